@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(glint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GLINT_BUILD_BENCH "Build the benchmarks under bench/" OFF)
+option(GLINT_BUILD_FUZZERS "Build the libFuzzer harnesses (needs clang)" OFF)
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(OpenEXR 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+
+add_subdirectory(src)
+
+if(GLINT_BUILD_TESTS)
+    enable_testing()
+    find_package(GTest REQUIRED)
+    add_subdirectory(tests)
+endif()
+
+if(GLINT_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()
+
+if(GLINT_BUILD_FUZZERS)
+    add_subdirectory(fuzz)
+endif()

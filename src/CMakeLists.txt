@@ -1,0 +1,41 @@
+file(READ "${PROJECT_SOURCE_DIR}/scenes/default.json" GLINT_DEFAULT_SCENE)
+configure_file(io/default_scene.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/scenes/default.json")
+
+add_library(glint_lib STATIC
+    core/parallel.cpp
+    core/progress.cpp
+    core/transform.cpp
+    scene/camera.cpp
+    scene/scene.cpp
+    scene/triangulate.cpp
+    accel/brute_force.cpp
+    accel/surface.cpp
+    film/tone_map.cpp
+    io/file_reader.cpp
+    io/glb_container.cpp
+    io/gltf_accessor.cpp
+    io/gltf_loader.cpp
+    io/gltf_validate.cpp
+    io/image_io.cpp
+    io/json_scene_loader.cpp
+    io/json_value.cpp
+    io/obj_line_index.cpp
+    io/obj_loader.cpp
+    io/scene_loader.cpp
+    trace/camera_rays.cpp
+    trace/integrator.cpp
+    trace/renderer.cpp
+    "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp"
+)
+target_include_directories(glint_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_definitions(glint_lib PUBLIC GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(glint_lib
+    PUBLIC glm::glm fmt::fmt TBB::tbb
+    PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
+            OpenEXR::OpenEXR PkgConfig::STB)
+
+add_executable(glint app/main.cpp app/render_command.cpp app/info_command.cpp)
+target_compile_definitions(glint PRIVATE GLINT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(glint PRIVATE glint_lib CLI11::CLI11)
+install(TARGETS glint)

@@ -1,0 +1,74 @@
+#include "film/tone_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace glint {
+
+ToneMap parse_tone_map(const std::string& name) {
+    if (name == "clamp") return ToneMap::kClamp;
+    if (name == "reinhard") return ToneMap::kReinhard;
+    if (name == "aces") return ToneMap::kAces;
+    throw InputError("", "--tonemap", "unknown tone map '" + name + "' (clamp, reinhard, aces)");
+}
+
+float srgb_encode(float v) {
+    v = std::clamp(v, 0.0f, 1.0f);
+    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float srgb_decode(float v) {
+    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+namespace {
+
+float tone_map_channel(float v, ToneMap tone_map) {
+    switch (tone_map) {
+        case ToneMap::kClamp: return v;
+        case ToneMap::kReinhard: return v / (1.0f + v);
+        case ToneMap::kAces:  // Narkowicz's fit of the ACES filmic curve
+            return (v * (2.51f * v + 0.03f)) / (v * (2.43f * v + 0.59f) + 0.14f);
+    }
+    return v;
+}
+
+uint8_t quantize(float v) {
+    if (!(v > 0.0f)) return 0;  // also NaN
+    return uint8_t(std::min(255.0f, v * 255.0f + 0.5f));
+}
+
+}  // namespace
+
+std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap tone_map) {
+    std::vector<uint8_t> out(image.pixels.size() * 3);
+    float depth_scale = 1.0f;
+    if (image.content == ImageContent::kDepth) {
+        float max_depth = 0.0f;
+        for (const Color& c : image.pixels)
+            if (std::isfinite(c.x)) max_depth = std::max(max_depth, c.x);
+        depth_scale = max_depth > 0.0f ? 1.0f / max_depth : 1.0f;
+    }
+    const float scale = std::exp2(exposure);
+    for (size_t i = 0; i < image.pixels.size(); ++i) {
+        // A normal image holds zero where no surface was hit: show it black, not mid-grey.
+        bool missed_normal = image.content == ImageContent::kNormal &&
+                             glm::dot(image.pixels[i], image.pixels[i]) < 1e-12f;
+        for (int ch = 0; ch < 3; ++ch) {
+            float v = image.pixels[i][ch];
+            switch (image.content) {
+                case ImageContent::kRadiance:
+                    v = srgb_encode(tone_map_channel(std::max(0.0f, v * scale), tone_map));
+                    break;
+                case ImageContent::kNormal: v = missed_normal ? 0.0f : 0.5f * (v + 1.0f); break;
+                case ImageContent::kDepth: v = v * depth_scale; break;
+            }
+            out[3 * i + ch] = quantize(v);
+        }
+    }
+    return out;
+}
+
+}  // namespace glint

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "film/image.h"
+
+namespace glint {
+
+enum class ToneMap { kClamp, kReinhard, kAces };
+
+ToneMap parse_tone_map(const std::string& name);  // throws InputError for unknown names
+
+// The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
+float srgb_encode(float linear);
+float srgb_decode(float encoded);
+
+// 8-bit RGB for display: radiance is scaled by 2^exposure, tone mapped and sRGB-encoded;
+// normal and depth images are mapped to [0, 1] as ImageContent describes, without sRGB.
+std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap tone_map);
+
+}  // namespace glint

@@ -1,0 +1,15 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace glint {
+
+// Checks a GLB container (header and chunk layout) before tinygltf reads it, because tinygltf
+// trusts the lengths it finds there. Throws InputError naming `source` and the byte offset.
+void validate_glb_container(const uint8_t* data, size_t size, const std::string& source);
+
+bool has_glb_magic(const uint8_t* data, size_t size);
+
+}  // namespace glint

@@ -1,0 +1,519 @@
+#include "io/gltf_loader.h"
+
+#include <tiny_gltf.h>
+
+#include <filesystem>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <sstream>
+#include <map>
+#include <set>
+
+#include "core/error.h"
+#include "io/file_reader.h"
+#include "io/glb_container.h"
+#include "io/gltf_accessor.h"
+#include "io/gltf_validate.h"
+#include "io/image_io.h"
+
+namespace glint {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::set<std::string>& supported_extensions() {
+    static const std::set<std::string> names = {
+        "KHR_lights_punctual",     "KHR_materials_unlit",     "KHR_texture_transform",
+        "KHR_mesh_quantization",   "KHR_materials_emissive_strength",
+        "KHR_materials_transmission", "KHR_materials_ior"};
+    return names;
+}
+
+// tinygltf would decode every image with stb; glint keeps the encoded bytes and decodes only
+// the images it uses, reporting failures with the image's glTF path.
+bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                        const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+std::string trim(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    return s;
+}
+
+double number_or(const tinygltf::Value& object, const char* key, double fallback) {
+    if (!object.IsObject() || !object.Has(key)) return fallback;
+    const tinygltf::Value& v = object.Get(key);
+    return v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : fallback;
+}
+
+class GltfImporter {
+public:
+    GltfImporter(const tinygltf::Model& model, const std::string& source, const ImportOptions& options,
+                 Scene& scene, Diagnostics& diagnostics)
+        : m_(model), source_(source), options_(options), scene_(scene), diagnostics_(diagnostics),
+          accessors_(model) {}
+
+    void run() {
+        check_extensions();
+        warn_unsupported_content();
+        for (size_t i = 0; i < m_.materials.size(); ++i) material_of_.push_back(convert_material(i));
+        std::vector<int> roots = root_nodes();
+        for (int root : roots) visit(root, glm::dmat4(options_.world_from_file.matrix));
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& place, const std::string& what) const {
+        throw InputError(source_, place, what);
+    }
+    void warn_once(const std::string& what) {
+        if (warned_.insert(what).second) diagnostics_.warn(source_ + ": " + what);
+    }
+
+    void check_extensions() {
+        for (const std::string& name : m_.extensionsRequired)
+            if (!supported_extensions().count(name))
+                fail("extensionsRequired", "requires extension " + name + ", which glint does not support");
+        for (const std::string& name : m_.extensionsUsed)
+            if (!supported_extensions().count(name))
+                warn_once("extension " + name + " is not supported; its content is ignored");
+    }
+
+    void warn_unsupported_content() {
+        if (!m_.animations.empty()) warn_once("animations are not supported; the file is shown unanimated");
+        if (!m_.skins.empty()) warn_once("skins are not supported; meshes are shown in their bind pose");
+        for (const auto& mesh : m_.meshes)
+            for (const auto& prim : mesh.primitives)
+                if (!prim.targets.empty()) {
+                    warn_once("morph targets are not supported; meshes are shown without them");
+                    return;
+                }
+    }
+
+    std::vector<int> root_nodes() const {
+        int scene = m_.defaultScene >= 0 ? m_.defaultScene : (m_.scenes.empty() ? -1 : 0);
+        if (scene >= 0) return m_.scenes[size_t(scene)].nodes;
+        // No scene at all: show every node that has no parent.
+        std::vector<bool> is_child(m_.nodes.size(), false);
+        for (const auto& n : m_.nodes)
+            for (int c : n.children) is_child[size_t(c)] = true;
+        std::vector<int> roots;
+        for (size_t i = 0; i < m_.nodes.size(); ++i)
+            if (!is_child[i]) roots.push_back(int(i));
+        return roots;
+    }
+
+    static glm::dmat4 local_transform(const tinygltf::Node& n) {
+        if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());
+        glm::dmat4 t(1.0), r(1.0), s(1.0);
+        if (n.translation.size() == 3) t = glm::translate(glm::dmat4(1.0), glm::make_vec3(n.translation.data()));
+        if (n.rotation.size() == 4) {
+            glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
+            double len = glm::length(q);
+            if (len > 0.0) r = glm::mat4_cast(q / len);
+        }
+        if (n.scale.size() == 3) s = glm::scale(glm::dmat4(1.0), glm::make_vec3(n.scale.data()));
+        return t * r * s;
+    }
+
+    void visit(int index, const glm::dmat4& parent) {
+        const tinygltf::Node& node = m_.nodes[size_t(index)];
+        std::string place = "nodes[" + std::to_string(index) + "]";
+        glm::dmat4 world = parent * local_transform(node);
+        if (node.mesh >= 0) add_mesh_instances(node.mesh, world, node.name);
+        if (node.camera >= 0) add_camera(node.camera, world);
+        if (node.extensions.count("EXT_mesh_gpu_instancing"))
+            warn_once("EXT_mesh_gpu_instancing is not supported; each mesh is drawn once");
+        auto light = node.extensions.find("KHR_lights_punctual");
+        if (light != node.extensions.end()) add_light(light->second, world, place);
+        for (int child : node.children) visit(child, world);
+    }
+
+    void add_mesh_instances(int mesh_index, const glm::dmat4& world, const std::string& node_name) {
+        auto [it, inserted] = meshes_.try_emplace(mesh_index);
+        if (inserted) it->second = convert_mesh(mesh_index);
+        Mat4 m(world);
+        if (std::fabs(glm::determinant(Mat3(m))) < 1e-30f || !std::isfinite(glm::determinant(Mat3(m)))) {
+            warn_once("a node with a singular transform is skipped");
+            return;
+        }
+        for (const auto& [mesh, material] : it->second) {
+            Instance inst;
+            inst.name = node_name.empty() ? m_.meshes[size_t(mesh_index)].name : node_name;
+            inst.kind = ShapeKind::kMesh;
+            inst.shape = mesh;
+            inst.world_from_object = Transform::from_matrix(m);
+            bool overridden = options_.material_override >= 0;
+            inst.material = overridden ? options_.material_override : material;
+            inst.override_face_materials = overridden;
+            scene_.instances.push_back(inst);
+        }
+    }
+
+    // One TriangleMesh per triangle primitive, with the scene material it uses.
+    std::vector<std::pair<uint32_t, int32_t>> convert_mesh(int mesh_index) {
+        std::vector<std::pair<uint32_t, int32_t>> out;
+        const tinygltf::Mesh& mesh = m_.meshes[size_t(mesh_index)];
+        for (size_t k = 0; k < mesh.primitives.size(); ++k) {
+            std::string place = "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(k) + "]";
+            TriangleMesh tri;
+            tri.name = mesh.name;
+            if (!convert_primitive(mesh.primitives[k], place, tri)) continue;
+            int material = mesh.primitives[k].material;
+            int32_t scene_material = material >= 0 ? material_of_[size_t(material)] : default_material();
+            scene_.meshes.push_back(std::move(tri));
+            out.emplace_back(uint32_t(scene_.meshes.size() - 1), scene_material);
+        }
+        return out;
+    }
+
+    // glTF's default material is single-sided white, unlike glint's own default.
+    int32_t default_material() {
+        if (default_material_ < 0) {
+            Material m;
+            m.name = "glTF default";
+            m.set_base_color(Color(1.0f));
+            m.one_sided = true;
+            default_material_ = scene_.add_material(m);
+        }
+        return default_material_;
+    }
+
+    const tinygltf::Accessor& attribute(const tinygltf::Primitive& prim, const char* name, int& index) const {
+        index = prim.attributes.at(name);
+        return m_.accessors[size_t(index)];
+    }
+
+    bool quantized() const {
+        for (const auto& e : m_.extensionsUsed)
+            if (e == "KHR_mesh_quantization") return true;
+        return false;
+    }
+
+    void check_attribute_format(const tinygltf::Accessor& a, const std::string& place, int type,
+                                bool allow_normalized_unsigned, bool allow_quantized) const {
+        if (a.type != type) fail(place, "has the wrong accessor type");
+        bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+        bool unsigned_normalized = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                    a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        bool quantized_ok = allow_quantized && quantized() &&
+                            a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
+        if (!is_float && !(allow_normalized_unsigned && unsigned_normalized) && !quantized_ok)
+            fail(place, "has an invalid component type for this attribute");
+        if (a.bufferView >= 0) {
+            const auto& view = m_.bufferViews[size_t(a.bufferView)];
+            if ((view.byteOffset + a.byteOffset) % 4 != 0 || view.byteStride % 4 != 0)
+                fail(place, "vertex attribute data must be aligned to 4 bytes");
+        }
+    }
+
+    bool convert_primitive(const tinygltf::Primitive& prim, const std::string& place, TriangleMesh& tri) {
+        if (prim.mode <= TINYGLTF_MODE_LINE_STRIP) {
+            warn_once("points and lines are not rendered; skipped");
+            return false;
+        }
+        if (!prim.attributes.count("POSITION")) {
+            warn_once("a primitive without POSITION is skipped");
+            return false;
+        }
+        std::map<int, int> views_used;  // buffer view → attribute accessors using it
+        int index;
+        const auto& pos = attribute(prim, "POSITION", index);
+        check_attribute_format(pos, place + ".attributes.POSITION", TINYGLTF_TYPE_VEC3, false, true);
+        std::vector<float> p = accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
+        const size_t count = pos.count;
+        for (size_t i = 0; i < count; ++i) tri.positions.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+
+        for (const auto& [name, accessor] : prim.attributes) {
+            const auto& a = m_.accessors[size_t(accessor)];
+            if (a.count != count) fail(place + ".attributes." + name, "has a different count than POSITION");
+            if (a.bufferView >= 0) ++views_used[a.bufferView];
+        }
+        for (const auto& [view, users] : views_used)
+            if (users > 1 && m_.bufferViews[size_t(view)].byteStride == 0)
+                fail(place, "attributes share bufferViews[" + std::to_string(view) + "], which has no byteStride");
+
+        if (prim.attributes.count("NORMAL")) {
+            const auto& a = attribute(prim, "NORMAL", index);
+            check_attribute_format(a, place + ".attributes.NORMAL", TINYGLTF_TYPE_VEC3, false, true);
+            std::vector<float> n = accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
+            for (size_t i = 0; i < count; ++i) tri.normals.emplace_back(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
+        }
+        std::string uv_name = "TEXCOORD_" + std::to_string(texcoord_set(prim));
+        if (prim.attributes.count(uv_name)) {
+            const auto& a = attribute(prim, uv_name.c_str(), index);
+            check_attribute_format(a, place + ".attributes." + uv_name, TINYGLTF_TYPE_VEC2, true, true);
+            std::vector<float> uv = accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
+            for (size_t i = 0; i < count; ++i) tri.uvs.emplace_back(uv[2 * i], uv[2 * i + 1]);
+        }
+        std::vector<uint32_t> indices = read_indices(prim, place, count);
+        assemble_triangles(prim.mode, indices, tri.indices);
+        return !tri.indices.empty();
+    }
+
+    // The texture coordinate set the base-colour texture reads (texCoord, or the transform's).
+    int texcoord_set(const tinygltf::Primitive& prim) const {
+        if (prim.material < 0) return 0;
+        const auto& info = m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture;
+        auto ext = info.extensions.find("KHR_texture_transform");
+        if (ext != info.extensions.end() && ext->second.Has("texCoord"))
+            return int(number_or(ext->second, "texCoord", info.texCoord));
+        return info.texCoord;
+    }
+
+    std::vector<uint32_t> read_indices(const tinygltf::Primitive& prim, const std::string& place, size_t count) const {
+        std::vector<uint32_t> indices;
+        if (prim.indices < 0) {
+            for (size_t i = 0; i < count; ++i) indices.push_back(uint32_t(i));
+            return indices;
+        }
+        const auto& a = m_.accessors[size_t(prim.indices)];
+        std::string ip = place + ".indices";
+        if (a.type != TINYGLTF_TYPE_SCALAR || a.normalized ||
+            (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+            fail(ip, "indices must be unsigned byte, short or int scalars");
+        if (a.bufferView < 0 || a.sparse.isSparse) fail(ip, "sparse or buffer-less indices are not supported");
+        if (m_.bufferViews[size_t(a.bufferView)].byteStride != 0) fail(ip, "index data must not have a byteStride");
+        indices = accessors_.read_indices(prim.indices);
+        uint32_t restart = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 0xFFu
+                           : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 0xFFFFu
+                                                                                        : 0xFFFFFFFFu;
+        for (size_t i = 0; i < indices.size(); ++i) {
+            if (indices[i] == restart) fail(ip, "index " + std::to_string(i) + " is the primitive restart value");
+            if (indices[i] >= count)
+                fail(ip, "index " + std::to_string(i) + " is " + std::to_string(indices[i]) + ", but there are only " +
+                             std::to_string(count) + " vertices");
+        }
+        return indices;
+    }
+
+    static void assemble_triangles(int mode, const std::vector<uint32_t>& v, std::vector<uint32_t>& out) {
+        auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
+            if (a != b && b != c && a != c) out.insert(out.end(), {a, b, c});
+        };
+        if (mode == TINYGLTF_MODE_TRIANGLES) {
+            for (size_t i = 0; i + 2 < v.size(); i += 3) emit(v[i], v[i + 1], v[i + 2]);
+        } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+            // Every other triangle swaps its first two corners to keep the winding.
+            for (size_t i = 0; i + 2 < v.size(); ++i)
+                i % 2 == 0 ? emit(v[i], v[i + 1], v[i + 2]) : emit(v[i + 1], v[i], v[i + 2]);
+        } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+            for (size_t i = 1; i + 1 < v.size(); ++i) emit(v[0], v[i], v[i + 1]);
+        }
+    }
+
+    int32_t convert_material(size_t index) {
+        const tinygltf::Material& g = m_.materials[index];
+        const auto& pbr = g.pbrMetallicRoughness;
+        Material m;
+        m.name = g.name;
+        m.set_base_color(Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]));
+        m.metallic = float(pbr.metallicFactor);
+        m.roughness = float(pbr.roughnessFactor);
+        m.one_sided = !g.doubleSided;
+        if (g.emissiveFactor.size() == 3) m.emission = Color(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]);
+        std::string place = "materials[" + std::to_string(index) + "]";
+        auto ext = [&](const char* name) -> const tinygltf::Value* {
+            auto it = g.extensions.find(name);
+            return it == g.extensions.end() ? nullptr : &it->second;
+        };
+        if (ext("KHR_materials_unlit")) m.unlit = true;
+        if (const auto* e = ext("KHR_materials_emissive_strength")) {
+            double strength = number_or(*e, "emissiveStrength", 1.0);
+            if (!(strength >= 0.0 && std::isfinite(strength)))
+                fail(place + ".extensions.KHR_materials_emissive_strength", "emissiveStrength must be a non-negative number");
+            m.emission *= float(strength);
+        }
+        if (const auto* e = ext("KHR_materials_transmission"))
+            m.transmission = float(glm::clamp(number_or(*e, "transmissionFactor", 0.0), 0.0, 1.0));
+        if (const auto* e = ext("KHR_materials_ior")) {
+            double ior = number_or(*e, "ior", 1.5);
+            m.ior = ior >= 1.0 && std::isfinite(ior) ? float(ior) : 1.5f;
+        }
+        if (pbr.baseColorTexture.index >= 0) {
+            m.base_color_texture = texture_of(pbr.baseColorTexture.index, place);
+            auto t = pbr.baseColorTexture.extensions.find("KHR_texture_transform");
+            if (t != pbr.baseColorTexture.extensions.end()) m.base_color_uv_transform = uv_transform(t->second);
+        }
+        return scene_.add_material(m);
+    }
+
+    // KHR_texture_transform: uv' = T · R · S · uv, with the extension's own matrices.
+    static Mat3 uv_transform(const tinygltf::Value& e) {
+        auto pair = [&](const char* key, double fallback) {
+            glm::dvec2 v(fallback);
+            if (e.Has(key) && e.Get(key).IsArray() && e.Get(key).ArrayLen() == 2)
+                for (int i = 0; i < 2; ++i)
+                    if (e.Get(key).Get(i).IsNumber() || e.Get(key).Get(i).IsInt()) v[i] = e.Get(key).Get(i).GetNumberAsDouble();
+            return Vec2(v);
+        };
+        Vec2 offset = pair("offset", 0.0), scale = pair("scale", 1.0);
+        float rotation = float(number_or(e, "rotation", 0.0));
+        Mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+        Mat3 rotate(std::cos(rotation), std::sin(rotation), 0, -std::sin(rotation), std::cos(rotation), 0, 0, 0, 1);
+        Mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+        Mat3 m = translation * rotate * scaling;
+        for (int c = 0; c < 3; ++c)
+            if (!is_finite(m[c])) return Mat3(1.0f);
+        return m;
+    }
+
+    int32_t texture_of(int texture_index, const std::string& material_place) {
+        int image = m_.textures[size_t(texture_index)].source;
+        if (image < 0) {
+            warn_once(material_place + ": texture has no image; using the base colour");
+            return -1;
+        }
+        auto cached = textures_.find(image);
+        if (cached != textures_.end()) return cached->second;
+        const tinygltf::Image& img = m_.images[size_t(image)];
+        std::string place = "images[" + std::to_string(image) + "]";
+        const uint8_t* data = img.image.data();
+        size_t size = img.image.size();
+        if (img.bufferView >= 0) {
+            const auto& view = m_.bufferViews[size_t(img.bufferView)];
+            data = m_.buffers[size_t(view.buffer)].data.data() + view.byteOffset;
+            size = view.byteLength;
+        }
+        int32_t result = -1;
+        if (size == 0) {
+            warn_once(place + ": image '" + img.uri + "' could not be read; using the base colour");
+        } else {
+            try {
+                scene_.textures.push_back(decode_texture(data, size, source_ + ":" + place, true));
+                result = int32_t(scene_.textures.size() - 1);
+            } catch (const InputError& e) {
+                fail(place, std::string("cannot decode image: ") + e.what());
+            }
+        }
+        textures_[image] = result;
+        return result;
+    }
+
+    void add_camera(int index, const glm::dmat4& world) {
+        const tinygltf::Camera& c = m_.cameras[size_t(index)];
+        std::string place = "cameras[" + std::to_string(index) + "]";
+        if (c.type != "perspective") {
+            warn_once(place + ": only perspective cameras are supported; this camera is ignored");
+            return;
+        }
+        const auto& p = c.perspective;
+        if (!(p.yfov > 0.0 && p.yfov < glm::pi<double>())) fail(place + ".perspective.yfov", "must be in (0, pi)");
+        if (!(p.znear > 0.0 && std::isfinite(p.znear))) fail(place + ".perspective.znear", "must be positive");
+        if (p.zfar != 0.0 && !(p.zfar > p.znear)) fail(place + ".perspective.zfar", "must be greater than znear");
+        if (p.aspectRatio != 0.0 && !(p.aspectRatio > 0.0 && std::isfinite(p.aspectRatio)))
+            fail(place + ".perspective.aspectRatio", "must be positive");
+        if (!options_.import_camera || scene_.has_camera) return;
+        // The node may scale; the view keeps only its position and orientation.
+        Camera camera;
+        glm::dvec3 x = glm::normalize(glm::dvec3(world[0])), y = glm::normalize(glm::dvec3(world[1]));
+        glm::dvec3 z = glm::normalize(glm::cross(x, y));
+        y = glm::cross(z, x);
+        camera.world_from_view = Mat4(glm::dmat4(glm::dvec4(x, 0), glm::dvec4(y, 0), glm::dvec4(z, 0), world[3]));
+        if (!is_finite(Vec3(camera.world_from_view[0])) || !is_finite(Vec3(camera.world_from_view[1]))) {
+            warn_once(place + ": camera node transform is degenerate; camera ignored");
+            return;
+        }
+        camera.vertical_fov_degrees = float(glm::degrees(p.yfov));
+        camera.aspect = float(p.aspectRatio);
+        camera.near_clip = float(p.znear);
+        camera.far_clip = p.zfar > 0.0 ? float(p.zfar) : float(p.znear) * 1e7f;
+        scene_.camera = camera;
+        scene_.has_camera = true;
+    }
+
+    void add_light(const tinygltf::Value& ext, const glm::dmat4& world, const std::string& node_place) {
+        std::string place = node_place + ".extensions.KHR_lights_punctual.light";
+        if (!ext.IsObject() || !ext.Has("light") || !(ext.Get("light").IsInt() || ext.Get("light").IsNumber()))
+            fail(place, "must be a light index");
+        int index = ext.Get("light").GetNumberAsInt();
+        if (index < 0 || size_t(index) >= m_.lights.size())
+            fail(place, "refers to light " + std::to_string(index) + ", which does not exist");
+        const tinygltf::Light& g = m_.lights[size_t(index)];
+        std::string light_place = "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+        Light light;
+        if (g.type == "point") light.type = LightType::kPoint;
+        else if (g.type == "spot") light.type = LightType::kSpot;
+        else if (g.type == "directional") light.type = LightType::kDirectional;
+        else fail(light_place + ".type", "unknown light type '" + g.type + "'");
+        if (g.color.size() == 3) light.color = Color(g.color[0], g.color[1], g.color[2]);
+        if (!is_finite(light.color) || glm::any(glm::lessThan(light.color, Color(0.0f))))
+            fail(light_place + ".color", "must be three non-negative numbers");
+        if (!(g.intensity >= 0.0 && std::isfinite(g.intensity))) fail(light_place + ".intensity", "must not be negative");
+        // DESIGN.md: C candela (or lux) import as I = C/π with inverse-square attenuation.
+        light.intensity = float(g.intensity / glm::pi<double>());
+        light.specular = light.color;
+        light.attenuation = Vec3(0, 0, 1);
+        light.range = float(g.range);
+        light.position = Vec3(world[3]);
+        light.direction = glm::normalize(Vec3(world * glm::dvec4(0, 0, -1, 0)));
+        if (light.type == LightType::kSpot) {
+            double inner = g.spot.innerConeAngle, outer = g.spot.outerConeAngle;
+            if (!(inner >= 0.0 && inner < outer && outer <= glm::half_pi<double>()))
+                fail(light_place + ".spot", "needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
+            light.inner_cone = float(inner);
+            light.outer_cone = float(outer);
+        }
+        if (!is_finite(light.position) || !is_finite(light.direction)) {
+            warn_once(place + ": light node transform is degenerate; light ignored");
+            return;
+        }
+        scene_.lights.push_back(light);
+    }
+
+    const tinygltf::Model& m_;
+    const std::string& source_;
+    const ImportOptions& options_;
+    Scene& scene_;
+    Diagnostics& diagnostics_;
+    GltfAccessorReader accessors_;
+    std::vector<int32_t> material_of_;
+    int32_t default_material_ = -1;
+    std::map<int, std::vector<std::pair<uint32_t, int32_t>>> meshes_;
+    std::map<int, int32_t> textures_;
+    std::set<std::string> warned_;
+};
+
+}  // namespace
+
+void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& source,
+                           const std::string& base_dir, const ImportOptions& options, Scene& scene,
+                           Diagnostics& diagnostics) {
+    if (size > std::numeric_limits<unsigned int>::max()) throw InputError(source, "", "file is too large");
+    tinygltf::TinyGLTF parser;
+    parser.SetImageLoader(keep_encoded_image, nullptr);
+    tinygltf::Model model;
+    std::string err, warn;
+    bool ok;
+    if (has_glb_magic(data, size)) {
+        validate_glb_container(data, size, source);
+        ok = parser.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir);
+    } else {
+        std::string text(reinterpret_cast<const char*>(data), size);
+        ok = parser.LoadASCIIFromString(&model, &err, &warn, text.c_str(), unsigned(text.size()), base_dir);
+    }
+    if (!ok) throw InputError(source, "", trim(err.empty() ? "cannot parse glTF" : err));
+    std::istringstream warnings(warn);
+    for (std::string line; std::getline(warnings, line);)
+        if (!line.empty()) diagnostics.warn(source + ": " + line);
+    if (model.asset.version.empty() || model.asset.version[0] != '2')
+        throw InputError(source, "asset.version", "glint reads glTF 2.x, this file says '" + model.asset.version + "'");
+    validate_gltf_document(model, source);
+    GltfImporter(model, source, options, scene, diagnostics).run();
+}
+
+void load_gltf(const std::string& path, const ImportOptions& options, Scene& scene,
+               Diagnostics& diagnostics) {
+    std::string bytes = read_file(path);
+    std::string base = fs::path(path).parent_path().string();
+    load_gltf_from_memory(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), path,
+                          base.empty() ? "." : base, options, scene, diagnostics);
+}
+
+}  // namespace glint

@@ -1,0 +1,126 @@
+#include "io/image_io.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfOutputFile.h>
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/error.h"
+#include "io/file_reader.h"
+
+namespace glint {
+
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    return ext;
+}
+
+void write_png(const std::string& path, const Image& image, const ImageWriteOptions& options) {
+    std::vector<uint8_t> rgb = to_display_rgb8(image, options.exposure, options.tone_map);
+    if (!stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
+        throw InputError(path, "", "cannot write PNG file");
+}
+
+void write_exr(const std::string& path, const Image& image, bool half) {
+    try {
+        Imf::Header header(image.width, image.height);
+        Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
+        for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
+        Imf::OutputFile file(path.c_str(), header);
+        Imf::FrameBuffer frame;
+        // OpenEXR converts float to half itself when the file's channel is half.
+        char* base = reinterpret_cast<char*>(const_cast<Color*>(image.pixels.data()));
+        const size_t x_stride = sizeof(Color), y_stride = sizeof(Color) * size_t(image.width);
+        frame.insert("R", Imf::Slice(Imf::FLOAT, base + 0 * sizeof(float), x_stride, y_stride));
+        frame.insert("G", Imf::Slice(Imf::FLOAT, base + 1 * sizeof(float), x_stride, y_stride));
+        frame.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), x_stride, y_stride));
+        file.setFrameBuffer(frame);
+        file.writePixels(image.height);
+    } catch (const std::exception& e) {
+        throw InputError(path, "", std::string("cannot write EXR file: ") + e.what());
+    }
+}
+
+// PFM: "PF", width height, a negative scale for little-endian, rows from the bottom up.
+void write_pfm(const std::string& path, const Image& image) {
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw InputError(path, "", "cannot open for writing");
+    out << "PF\n" << image.width << " " << image.height << "\n-1.0\n";
+    for (int y = image.height - 1; y >= 0; --y)
+        out.write(reinterpret_cast<const char*>(&image.at(0, y)),
+                  std::streamsize(sizeof(Color) * size_t(image.width)));
+    if (!out) throw InputError(path, "", "cannot write PFM file");
+}
+
+}  // namespace
+
+void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options) {
+    std::string ext = lower_extension(path);
+    if (ext == ".png") return write_png(path, image, options);
+    if (ext == ".exr") return write_exr(path, image, options.exr_half);
+    if (ext == ".pfm") return write_pfm(path, image);
+    throw InputError(path, "", "unknown image format '" + ext + "' (use .png, .exr or .pfm)");
+}
+
+Image read_pfm(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path, "", "cannot open file");
+    std::string magic;
+    int width = 0, height = 0;
+    float scale = 0.0f;
+    in >> magic >> width >> height >> scale;
+    in.get();
+    if (magic != "PF" || width <= 0 || height <= 0 || scale >= 0.0f)
+        throw InputError(path, "header", "not a little-endian colour PFM file");
+    Image image(width, height);
+    for (int y = height - 1; y >= 0; --y)
+        in.read(reinterpret_cast<char*>(&image.at(0, y)), std::streamsize(sizeof(Color) * size_t(width)));
+    if (!in) throw InputError(path, "", "truncated PFM file");
+    return image;
+}
+
+Texture decode_texture(const uint8_t* data, size_t size, const std::string& source, bool srgb) {
+    if (size > size_t(std::numeric_limits<int>::max()))
+        throw InputError(source, "", "image data too large");
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(data, int(size), &width, &height, &channels))
+        throw InputError(source, "", std::string("cannot decode image: ") + stbi_failure_reason());
+    constexpr int64_t kMaxTexels = int64_t(1) << 28;
+    if (int64_t(width) * height > kMaxTexels)
+        throw InputError(source, "", "image of " + std::to_string(width) + "x" +
+                                         std::to_string(height) + " texels is too large");
+    stbi_uc* pixels = stbi_load_from_memory(data, int(size), &width, &height, &channels, 4);
+    if (!pixels)
+        throw InputError(source, "", std::string("cannot decode image: ") + stbi_failure_reason());
+    Texture texture;
+    texture.name = source;
+    texture.width = width;
+    texture.height = height;
+    texture.texels.resize(size_t(width) * size_t(height));
+    float decode[256];
+    for (int i = 0; i < 256; ++i) decode[i] = srgb ? srgb_decode(float(i) / 255.0f) : float(i) / 255.0f;
+    for (size_t i = 0; i < texture.texels.size(); ++i) {
+        const stbi_uc* p = pixels + 4 * i;
+        texture.texels[i] = Vec4(decode[p[0]], decode[p[1]], decode[p[2]], float(p[3]) / 255.0f);
+    }
+    stbi_image_free(pixels);
+    return texture;
+}
+
+Texture read_texture(const std::string& path, bool srgb) {
+    std::string bytes = read_file(path);
+    return decode_texture(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size(), path, srgb);
+}
+
+}  // namespace glint

@@ -1,0 +1,30 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "film/image.h"
+#include "film/tone_map.h"
+#include "scene/texture.h"
+
+namespace glint {
+
+struct ImageWriteOptions {
+    float exposure = 0.0f;  // stops; PNG only
+    ToneMap tone_map = ToneMap::kClamp;  // PNG only
+    bool exr_half = false;  // EXR channels as half instead of float
+};
+
+// Writes PNG (8-bit sRGB), EXR (linear) or PFM (linear float), chosen by the file extension.
+// Throws InputError for an unknown extension or a file that cannot be written.
+void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options);
+
+// Reads a PFM file (used by tests and tools to check linear output).
+Image read_pfm(const std::string& path);
+
+// Decodes PNG or JPEG bytes into linear RGBA; colour data is sRGB-decoded, alpha stays linear.
+// `source` names the data in error messages. Throws InputError on undecodable data.
+Texture decode_texture(const uint8_t* data, size_t size, const std::string& source, bool srgb);
+Texture read_texture(const std::string& path, bool srgb);
+
+}  // namespace glint

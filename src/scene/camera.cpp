@@ -1,0 +1,19 @@
+#include "scene/camera.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace glint {
+
+Camera Camera::look_at(Vec3 eye, Vec3 target, Vec3 up, float vertical_fov_degrees) {
+    Camera camera;
+    camera.world_from_view = glm::inverse(glm::lookAtRH(eye, target, up));
+    camera.vertical_fov_degrees = vertical_fov_degrees;
+    return camera;
+}
+
+Mat4 Camera::clip_from_view(float image_aspect) const {
+    float a = aspect > 0.0f ? aspect : image_aspect;
+    return glm::perspectiveRH_NO(glm::radians(vertical_fov_degrees), a, near_clip, far_clip);
+}
+
+}  // namespace glint

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/bounds.h"
+#include "core/math.h"
+
+namespace glint {
+
+// An indexed triangle mesh in object space. normals and uvs are either empty or one per
+// position; face_materials is either empty (the instance's material) or one per triangle.
+struct TriangleMesh {
+    std::string name;
+    std::vector<Vec3> positions;
+    std::vector<Vec3> normals;
+    std::vector<Vec2> uvs;
+    std::vector<uint32_t> indices;  // three per triangle, counter-clockwise = front
+    std::vector<int32_t> face_materials;
+
+    size_t triangle_count() const { return indices.size() / 3; }
+
+    Bounds3 bounds() const {
+        Bounds3 b;
+        for (Vec3 p : positions) b.grow(p);
+        return b;
+    }
+};
+
+}  // namespace glint

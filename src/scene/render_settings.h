@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/math.h"
+
+namespace glint {
+
+struct RenderSettings {
+    int width = 640;
+    int height = 480;
+    int samples_per_pixel = 1;
+    std::string integrator = "normals";
+    int max_depth = 8;
+    uint64_t seed = 0;
+    Color background{0.0f};  // linear RGB radiance of rays that leave the scene
+};
+
+}  // namespace glint

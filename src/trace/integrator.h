@@ -1,0 +1,27 @@
+#pragma once
+
+#include <string>
+
+#include "accel/brute_force.h"
+#include "core/ray.h"
+#include "film/image.h"
+
+namespace glint {
+
+// The closed set of integrators; dispatched with a switch, not virtual calls, so the same code
+// can later run on a GPU.
+enum class IntegratorKind {
+    kNormals,  // world-space shading normal of the first hit
+    kDepth,    // distance from the eye to the first hit, in scene units; 0 where nothing is hit
+};
+
+// Throws InputError (naming `place`, e.g. "--integrator") for a name glint does not know.
+IntegratorKind parse_integrator(const std::string& name, const std::string& file = "",
+                                const std::string& place = "--integrator");
+std::string integrator_names();  // for help texts and error messages
+ImageContent integrator_content(IntegratorKind kind);
+
+// The value one camera ray contributes to its pixel.
+Color integrate(IntegratorKind kind, const BruteForceIntersector& scene, const Ray& ray);
+
+}  // namespace glint

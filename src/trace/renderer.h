@@ -1,0 +1,17 @@
+#pragma once
+
+#include "core/progress.h"
+#include "film/image.h"
+#include "scene/scene.h"
+
+namespace glint {
+
+// Throws InputError when an image of this size cannot be held in memory; called before any
+// allocation so that a typo like --width 1000000 fails at once instead of thrashing.
+void check_image_fits(int width, int height, int samples_per_pixel);
+
+// Renders the scene with scene.settings on `threads` threads (0: all cores). The result depends
+// only on the scene and its settings (seed included), never on the thread count.
+Image render(const Scene& scene, int threads, Progress* progress);
+
+}  // namespace glint
