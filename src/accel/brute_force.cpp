@@ -33,7 +33,9 @@ bool intersect_shape(const Scene& scene, const Instance& inst, const Ray& object
         case ShapeKind::kPlane:
             found = intersect_plane(object_ray, scene.planes[inst.shape], hit);
             break;
-        case ShapeKind::kBox: found = intersect_box(object_ray, scene.boxes[inst.shape], hit); break;
+        case ShapeKind::kBox:
+            found = intersect_box(object_ray, scene.boxes[inst.shape], hit);
+            break;
         case ShapeKind::kPolygon:
             found = intersect_polygon(object_ray, scene.polygons[inst.shape],
                                       scene.polygon_vertices.data(), hit);

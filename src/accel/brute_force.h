@@ -9,12 +9,12 @@ namespace glint {
 // Tests every primitive of every instance: O(n) per ray, no build step. The reference that
 // faster accelerators are checked against.
 class BruteForceIntersector {
-public:
+  public:
     explicit BruteForceIntersector(const Scene& scene) : scene_(scene) {}
 
     bool intersect(const Ray& ray, Hit& hit) const;
 
-private:
+  private:
     const Scene& scene_;
 };
 

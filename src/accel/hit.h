@@ -8,7 +8,7 @@ namespace glint {
 
 // The closest hit of a ray with the scene, in world space.
 struct Hit {
-    float t = kInfinity;        // ray parameter; the distance when the direction is unit length
+    float t = kInfinity;  // ray parameter; the distance when the direction is unit length
     Vec3 position{0.0f};
     Vec3 geometric_normal{0.0f};  // unit, on the shape's front side
     Vec3 shading_normal{0.0f};    // unit; interpolated vertex normal where a mesh has them

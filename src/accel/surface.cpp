@@ -16,8 +16,8 @@ Hit make_world_hit(const Scene& scene, const Instance& inst, const Ray& world_ra
         const uint32_t* idx = &mesh.indices[3 * sh.primitive];
         float b1 = sh.uv.x, b2 = sh.uv.y, b0 = 1.0f - b1 - b2;
         if (!mesh.normals.empty()) {
-            Vec3 n = b0 * mesh.normals[idx[0]] + b1 * mesh.normals[idx[1]] +
-                     b2 * mesh.normals[idx[2]];
+            Vec3 n =
+                b0 * mesh.normals[idx[0]] + b1 * mesh.normals[idx[1]] + b2 * mesh.normals[idx[2]];
             if (glm::dot(n, n) > 0.0f) object_shading_normal = n;
         }
         if (!mesh.uvs.empty())

@@ -28,8 +28,9 @@ int run_info(const InfoArgs& args) {
     if (b.empty())
         fmt::print("bounds:     empty\n");
     else
-        fmt::print("bounds:     ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g}){}\n", b.min.x, b.min.y, b.min.z,
-                   b.max.x, b.max.y, b.max.z, c.planes ? " (infinite planes not included)" : "");
+        fmt::print("bounds:     ({:g}, {:g}, {:g}) .. ({:g}, {:g}, {:g}){}\n", b.min.x, b.min.y,
+                   b.min.z, b.max.x, b.max.y, b.max.z,
+                   c.planes ? " (infinite planes not included)" : "");
     return 0;
 }
 

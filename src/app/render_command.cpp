@@ -32,13 +32,16 @@ void apply_camera_overrides(const RenderArgs& args, Scene& scene) {
     Vec3 eye = Vec3(m[3]), forward = -glm::normalize(Vec3(m[2])), up = glm::normalize(Vec3(m[1]));
     Vec3 target = eye + forward;
     if (args.eye) eye = parse_vec3(*args.eye, "--eye");
-    target = args.look_at ? parse_vec3(*args.look_at, "--look-at") : (args.eye ? eye + forward : target);
+    target =
+        args.look_at ? parse_vec3(*args.look_at, "--look-at") : (args.eye ? eye + forward : target);
     if (args.up) up = parse_vec3(*args.up, "--up");
-    if (glm::length(target - eye) == 0.0f) throw InputError("", "--look-at", "is the same point as the eye");
+    if (glm::length(target - eye) == 0.0f)
+        throw InputError("", "--look-at", "is the same point as the eye");
     if (glm::length(glm::cross(target - eye, up)) == 0.0f)
         throw InputError("", "--up", "is parallel to the viewing direction");
     float fov = args.fov.value_or(scene.camera.vertical_fov_degrees);
-    if (!(fov > 0.0f && fov < 180.0f)) throw InputError("", "--fov", "must be between 0 and 180 degrees");
+    if (!(fov > 0.0f && fov < 180.0f))
+        throw InputError("", "--fov", "must be between 0 and 180 degrees");
     Camera camera = Camera::look_at(eye, target, up, fov);
     camera.near_clip = scene.camera.near_clip;
     camera.far_clip = scene.camera.far_clip;
@@ -58,7 +61,8 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
 }  // namespace
 
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
-    cmd.add_option("scene", a.scene, "Scene file (.json, .gltf, .glb, .obj); default: the built-in scene");
+    cmd.add_option("scene", a.scene,
+                   "Scene file (.json, .gltf, .glb, .obj); default: the built-in scene");
     cmd.add_option("-o,--output", a.output, "Output image: .png (sRGB), .exr or .pfm (linear)")
         ->capture_default_str();
     cmd.add_option("--width", a.width, "Image width in pixels");
@@ -69,7 +73,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--threads", a.threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--seed", a.seed, "Random seed");
     cmd.add_option("--exposure", a.exposure, "Exposure in stops, PNG only")->capture_default_str();
-    cmd.add_option("--tonemap", a.tone_map, "PNG tone map: clamp, reinhard, aces")->capture_default_str();
+    cmd.add_option("--tonemap", a.tone_map, "PNG tone map: clamp, reinhard, aces")
+        ->capture_default_str();
     cmd.add_flag("--exr-half", a.exr_half, "Write EXR channels as half floats");
     cmd.add_option("--eye", a.eye, "Camera position x,y,z");
     cmd.add_option("--look-at", a.look_at, "Point the camera looks at, x,y,z");
@@ -80,7 +85,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
 
 int run_render(const RenderArgs& args) {
     Diagnostics diagnostics;
-    Scene scene = args.scene.empty() ? default_scene(diagnostics) : load_scene(args.scene, diagnostics);
+    Scene scene =
+        args.scene.empty() ? default_scene(diagnostics) : load_scene(args.scene, diagnostics);
     if (!args.quiet)
         for (const std::string& w : diagnostics.warnings) fmt::print(stderr, "warning: {}\n", w);
     apply_setting_overrides(args, scene.settings);

@@ -17,7 +17,8 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads,
     std::vector<Tile> tiles;
     for (int y = 0; y < height; y += tile_size)
         for (int x = 0; x < width; x += tile_size)
-            tiles.push_back({x, y, std::min(x + tile_size, width), std::min(y + tile_size, height)});
+            tiles.push_back(
+                {x, y, std::min(x + tile_size, width), std::min(y + tile_size, height)});
 
     std::optional<tbb::global_control> limit;
     if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);

@@ -6,7 +6,10 @@
 namespace glint {
 
 Progress::Progress(std::string label, Style style, std::FILE* out)
-    : label_(std::move(label)), style_(style), out_(out), start_(std::chrono::steady_clock::now()) {}
+    : label_(std::move(label)),
+      style_(style),
+      out_(out),
+      start_(std::chrono::steady_clock::now()) {}
 
 Progress::Style Progress::style_for(std::FILE* out, bool quiet) {
     if (quiet) return Style::kQuiet;
@@ -24,8 +27,8 @@ void Progress::update(int64_t done, int64_t total) {
         int decile = int(fraction * 10.0);
         if (decile == last_decile_) return;
         last_decile_ = decile;
-        fmt::print(out_, "{}: {:3d}%  {:.1f}s elapsed, ETA {:.1f}s\n", label_, decile * 10,
-                   elapsed, eta);
+        fmt::print(out_, "{}: {:3d}%  {:.1f}s elapsed, ETA {:.1f}s\n", label_, decile * 10, elapsed,
+                   eta);
     } else {
         int permille = int(fraction * 1000.0);
         if (permille == last_permille_) return;

@@ -10,7 +10,7 @@ namespace glint {
 // Render progress on stderr: a bar with ETA on a terminal, a line per ~10% otherwise (logs, CI),
 // nothing when quiet.
 class Progress {
-public:
+  public:
     enum class Style { kBar, kLines, kQuiet };
 
     Progress(std::string label, Style style, std::FILE* out = stderr);
@@ -19,7 +19,7 @@ public:
     void update(int64_t done, int64_t total);
     void finish();
 
-private:
+  private:
     std::string label_;
     Style style_;
     std::FILE* out_;

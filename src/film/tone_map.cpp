@@ -27,8 +27,10 @@ namespace {
 
 float tone_map_channel(float v, ToneMap tone_map) {
     switch (tone_map) {
-        case ToneMap::kClamp: return v;
-        case ToneMap::kReinhard: return v / (1.0f + v);
+        case ToneMap::kClamp:
+            return v;
+        case ToneMap::kReinhard:
+            return v / (1.0f + v);
         case ToneMap::kAces:  // Narkowicz's fit of the ACES filmic curve
             return (v * (2.51f * v + 0.03f)) / (v * (2.43f * v + 0.59f) + 0.14f);
     }
@@ -62,8 +64,12 @@ std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap
                 case ImageContent::kRadiance:
                     v = srgb_encode(tone_map_channel(std::max(0.0f, v * scale), tone_map));
                     break;
-                case ImageContent::kNormal: v = missed_normal ? 0.0f : 0.5f * (v + 1.0f); break;
-                case ImageContent::kDepth: v = v * depth_scale; break;
+                case ImageContent::kNormal:
+                    v = missed_normal ? 0.0f : 0.5f * (v + 1.0f);
+                    break;
+                case ImageContent::kDepth:
+                    v = v * depth_scale;
+                    break;
             }
             out[3 * i + ch] = quantize(v);
         }

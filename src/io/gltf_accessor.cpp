@@ -9,26 +9,38 @@ namespace glint {
 
 int gltf_component_count(int type) {
     switch (type) {
-        case TINYGLTF_TYPE_SCALAR: return 1;
-        case TINYGLTF_TYPE_VEC2: return 2;
-        case TINYGLTF_TYPE_VEC3: return 3;
-        case TINYGLTF_TYPE_VEC4: return 4;
-        case TINYGLTF_TYPE_MAT2: return 4;
-        case TINYGLTF_TYPE_MAT3: return 9;
-        case TINYGLTF_TYPE_MAT4: return 16;
-        default: return 0;
+        case TINYGLTF_TYPE_SCALAR:
+            return 1;
+        case TINYGLTF_TYPE_VEC2:
+            return 2;
+        case TINYGLTF_TYPE_VEC3:
+            return 3;
+        case TINYGLTF_TYPE_VEC4:
+            return 4;
+        case TINYGLTF_TYPE_MAT2:
+            return 4;
+        case TINYGLTF_TYPE_MAT3:
+            return 9;
+        case TINYGLTF_TYPE_MAT4:
+            return 16;
+        default:
+            return 0;
     }
 }
 
 int gltf_component_size(int component_type) {
     switch (component_type) {
         case TINYGLTF_COMPONENT_TYPE_BYTE:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return 1;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return 1;
         case TINYGLTF_COMPONENT_TYPE_SHORT:
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return 2;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return 2;
         case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return 4;
-        default: return 0;
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return 4;
+        default:
+            return 0;
     }
 }
 
@@ -44,7 +56,8 @@ T load(const uint8_t* p) {
 // glTF 2.0's normalisation: unsigned c / max, signed max(c / max, −1).
 float component_as_float(const uint8_t* p, int type, bool normalized) {
     switch (type) {
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: return load<float>(p);
+        case TINYGLTF_COMPONENT_TYPE_FLOAT:
+            return load<float>(p);
         case TINYGLTF_COMPONENT_TYPE_BYTE: {
             float v = load<int8_t>(p);
             return normalized ? std::max(v / 127.0f, -1.0f) : v;
@@ -61,17 +74,23 @@ float component_as_float(const uint8_t* p, int type, bool normalized) {
             float v = load<uint16_t>(p);
             return normalized ? v / 65535.0f : v;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return float(load<uint32_t>(p));
-        default: return 0.0f;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return float(load<uint32_t>(p));
+        default:
+            return 0.0f;
     }
 }
 
 uint32_t component_as_index(const uint8_t* p, int type) {
     switch (type) {
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return load<uint8_t>(p);
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return load<uint16_t>(p);
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return load<uint32_t>(p);
-        default: return 0;
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+            return load<uint8_t>(p);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+            return load<uint16_t>(p);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+            return load<uint32_t>(p);
+        default:
+            return 0;
     }
 }
 
@@ -95,12 +114,13 @@ std::vector<float> GltfAccessorReader::read_floats(int index, const std::string&
         const size_t component_size = size_t(gltf_component_size(a.componentType));
         for (size_t i = 0; i < a.count; ++i)
             for (size_t c = 0; c < components; ++c)
-                out[i * components + c] =
-                    component_as_float(base + i * stride + c * component_size, a.componentType, a.normalized);
+                out[i * components + c] = component_as_float(base + i * stride + c * component_size,
+                                                             a.componentType, a.normalized);
     }
     if (a.sparse.isSparse) {
         const auto& s = a.sparse;
-        const uint8_t* indices = view_data(model_, s.indices.bufferView, size_t(s.indices.byteOffset));
+        const uint8_t* indices =
+            view_data(model_, s.indices.bufferView, size_t(s.indices.byteOffset));
         const uint8_t* values = view_data(model_, s.values.bufferView, size_t(s.values.byteOffset));
         const size_t index_size = size_t(gltf_component_size(s.indices.componentType));
         int64_t previous = -1;
@@ -119,7 +139,9 @@ std::vector<float> GltfAccessorReader::read_floats(int index, const std::string&
     }
     for (size_t i = 0; i < out.size(); ++i)
         if (!std::isfinite(out[i]))
-            throw InputError(source, place, "element " + std::to_string(i / components) + " is not a finite number");
+            throw InputError(
+                source, place,
+                "element " + std::to_string(i / components) + " is not a finite number");
     return out;
 }
 
@@ -128,7 +150,8 @@ std::vector<uint32_t> GltfAccessorReader::read_indices(int index) const {
     std::vector<uint32_t> out(a.count);
     size_t size = size_t(gltf_component_size(a.componentType));
     const uint8_t* base = view_data(model_, a.bufferView, a.byteOffset);
-    for (size_t i = 0; i < a.count; ++i) out[i] = component_as_index(base + i * size, a.componentType);
+    for (size_t i = 0; i < a.count; ++i)
+        out[i] = component_as_index(base + i * size, a.componentType);
     return out;
 }
 

@@ -2,13 +2,14 @@
 
 #include <tiny_gltf.h>
 
+#include <cstring>
 #include <filesystem>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
-#include <sstream>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "core/error.h"
 #include "io/file_reader.h"
@@ -24,10 +25,13 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::set<std::string>& supported_extensions() {
-    static const std::set<std::string> names = {
-        "KHR_lights_punctual",     "KHR_materials_unlit",     "KHR_texture_transform",
-        "KHR_mesh_quantization",   "KHR_materials_emissive_strength",
-        "KHR_materials_transmission", "KHR_materials_ior"};
+    static const std::set<std::string> names = {"KHR_lights_punctual",
+                                                "KHR_materials_unlit",
+                                                "KHR_texture_transform",
+                                                "KHR_mesh_quantization",
+                                                "KHR_materials_emissive_strength",
+                                                "KHR_materials_transmission",
+                                                "KHR_materials_ior"};
     return names;
 }
 
@@ -52,21 +56,30 @@ double number_or(const tinygltf::Value& object, const char* key, double fallback
 }
 
 class GltfImporter {
-public:
-    GltfImporter(const tinygltf::Model& model, const std::string& source, const ImportOptions& options,
-                 Scene& scene, Diagnostics& diagnostics)
-        : m_(model), source_(source), options_(options), scene_(scene), diagnostics_(diagnostics),
+  public:
+    GltfImporter(const tinygltf::Model& model, const std::string& source,
+                 const ImportOptions& options, Scene& scene, Diagnostics& diagnostics)
+        : m_(model),
+          source_(source),
+          options_(options),
+          scene_(scene),
+          diagnostics_(diagnostics),
           accessors_(model) {}
 
     void run() {
         check_extensions();
         warn_unsupported_content();
-        for (size_t i = 0; i < m_.materials.size(); ++i) material_of_.push_back(convert_material(i));
+        for (size_t i = 0; i < m_.materials.size(); ++i)
+            material_of_.push_back(convert_material(i));
+        // Every mesh is converted, placed or not, so that a bad one is reported either way.
+        for (size_t i = 0; i < m_.meshes.size(); ++i) meshes_[int(i)] = convert_mesh(int(i));
+        for (size_t i = 0; i < m_.cameras.size(); ++i) check_camera(int(i));
+        for (size_t i = 0; i < m_.lights.size(); ++i) convert_light(int(i));
         std::vector<int> roots = root_nodes();
         for (int root : roots) visit(root, glm::dmat4(options_.world_from_file.matrix));
     }
 
-private:
+  private:
     [[noreturn]] void fail(const std::string& place, const std::string& what) const {
         throw InputError(source_, place, what);
     }
@@ -77,15 +90,18 @@ private:
     void check_extensions() {
         for (const std::string& name : m_.extensionsRequired)
             if (!supported_extensions().count(name))
-                fail("extensionsRequired", "requires extension " + name + ", which glint does not support");
+                fail("extensionsRequired",
+                     "requires extension " + name + ", which glint does not support");
         for (const std::string& name : m_.extensionsUsed)
             if (!supported_extensions().count(name))
                 warn_once("extension " + name + " is not supported; its content is ignored");
     }
 
     void warn_unsupported_content() {
-        if (!m_.animations.empty()) warn_once("animations are not supported; the file is shown unanimated");
-        if (!m_.skins.empty()) warn_once("skins are not supported; meshes are shown in their bind pose");
+        if (!m_.animations.empty())
+            warn_once("animations are not supported; the file is shown unanimated");
+        if (!m_.skins.empty())
+            warn_once("skins are not supported; meshes are shown in their bind pose");
         for (const auto& mesh : m_.meshes)
             for (const auto& prim : mesh.primitives)
                 if (!prim.targets.empty()) {
@@ -110,7 +126,8 @@ private:
     static glm::dmat4 local_transform(const tinygltf::Node& n) {
         if (n.matrix.size() == 16) return glm::make_mat4(n.matrix.data());
         glm::dmat4 t(1.0), r(1.0), s(1.0);
-        if (n.translation.size() == 3) t = glm::translate(glm::dmat4(1.0), glm::make_vec3(n.translation.data()));
+        if (n.translation.size() == 3)
+            t = glm::translate(glm::dmat4(1.0), glm::make_vec3(n.translation.data()));
         if (n.rotation.size() == 4) {
             glm::dquat q(n.rotation[3], n.rotation[0], n.rotation[1], n.rotation[2]);
             double len = glm::length(q);
@@ -134,10 +151,10 @@ private:
     }
 
     void add_mesh_instances(int mesh_index, const glm::dmat4& world, const std::string& node_name) {
-        auto [it, inserted] = meshes_.try_emplace(mesh_index);
-        if (inserted) it->second = convert_mesh(mesh_index);
+        auto it = meshes_.find(mesh_index);
         Mat4 m(world);
-        if (std::fabs(glm::determinant(Mat3(m))) < 1e-30f || !std::isfinite(glm::determinant(Mat3(m)))) {
+        if (std::fabs(glm::determinant(Mat3(m))) < 1e-30f ||
+            !std::isfinite(glm::determinant(Mat3(m)))) {
             warn_once("a node with a singular transform is skipped");
             return;
         }
@@ -159,12 +176,14 @@ private:
         std::vector<std::pair<uint32_t, int32_t>> out;
         const tinygltf::Mesh& mesh = m_.meshes[size_t(mesh_index)];
         for (size_t k = 0; k < mesh.primitives.size(); ++k) {
-            std::string place = "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(k) + "]";
+            std::string place =
+                "meshes[" + std::to_string(mesh_index) + "].primitives[" + std::to_string(k) + "]";
             TriangleMesh tri;
             tri.name = mesh.name;
             if (!convert_primitive(mesh.primitives[k], place, tri)) continue;
             int material = mesh.primitives[k].material;
-            int32_t scene_material = material >= 0 ? material_of_[size_t(material)] : default_material();
+            int32_t scene_material =
+                material >= 0 ? material_of_[size_t(material)] : default_material();
             scene_.meshes.push_back(std::move(tri));
             out.emplace_back(uint32_t(scene_.meshes.size() - 1), scene_material);
         }
@@ -183,7 +202,8 @@ private:
         return default_material_;
     }
 
-    const tinygltf::Accessor& attribute(const tinygltf::Primitive& prim, const char* name, int& index) const {
+    const tinygltf::Accessor& attribute(const tinygltf::Primitive& prim, const char* name,
+                                        int& index) const {
         index = prim.attributes.at(name);
         return m_.accessors[size_t(index)];
     }
@@ -198,8 +218,9 @@ private:
                                 bool allow_normalized_unsigned, bool allow_quantized) const {
         if (a.type != type) fail(place, "has the wrong accessor type");
         bool is_float = a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-        bool unsigned_normalized = a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                                    a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        bool unsigned_normalized =
+            a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                             a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
         bool quantized_ok = allow_quantized && quantized() &&
                             a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT;
         if (!is_float && !(allow_normalized_unsigned && unsigned_normalized) && !quantized_ok)
@@ -211,7 +232,8 @@ private:
         }
     }
 
-    bool convert_primitive(const tinygltf::Primitive& prim, const std::string& place, TriangleMesh& tri) {
+    bool convert_primitive(const tinygltf::Primitive& prim, const std::string& place,
+                           TriangleMesh& tri) {
         if (prim.mode <= TINYGLTF_MODE_LINE_STRIP) {
             warn_once("points and lines are not rendered; skipped");
             return false;
@@ -223,31 +245,46 @@ private:
         std::map<int, int> views_used;  // buffer view → attribute accessors using it
         int index;
         const auto& pos = attribute(prim, "POSITION", index);
-        check_attribute_format(pos, place + ".attributes.POSITION", TINYGLTF_TYPE_VEC3, false, true);
-        std::vector<float> p = accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
+        check_attribute_format(pos, place + ".attributes.POSITION", TINYGLTF_TYPE_VEC3, false,
+                               true);
+        std::vector<float> p =
+            accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
         const size_t count = pos.count;
-        for (size_t i = 0; i < count; ++i) tri.positions.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
+        for (size_t i = 0; i < count; ++i)
+            tri.positions.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
 
         for (const auto& [name, accessor] : prim.attributes) {
             const auto& a = m_.accessors[size_t(accessor)];
-            if (a.count != count) fail(place + ".attributes." + name, "has a different count than POSITION");
+            if (a.count != count)
+                fail(place + ".attributes." + name, "has a different count than POSITION");
             if (a.bufferView >= 0) ++views_used[a.bufferView];
         }
         for (const auto& [view, users] : views_used)
             if (users > 1 && m_.bufferViews[size_t(view)].byteStride == 0)
-                fail(place, "attributes share bufferViews[" + std::to_string(view) + "], which has no byteStride");
+                fail(place, "attributes share bufferViews[" + std::to_string(view) +
+                                "], which has no byteStride");
 
         if (prim.attributes.count("NORMAL")) {
             const auto& a = attribute(prim, "NORMAL", index);
-            check_attribute_format(a, place + ".attributes.NORMAL", TINYGLTF_TYPE_VEC3, false, true);
-            std::vector<float> n = accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
-            for (size_t i = 0; i < count; ++i) tri.normals.emplace_back(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
+            check_attribute_format(a, place + ".attributes.NORMAL", TINYGLTF_TYPE_VEC3, false,
+                                   true);
+            std::vector<float> n =
+                accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
+            for (size_t i = 0; i < count; ++i)
+                tri.normals.emplace_back(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
         }
         std::string uv_name = "TEXCOORD_" + std::to_string(texcoord_set(prim));
+        if (prim.material >= 0 &&
+            m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture.index >= 0 &&
+            !prim.attributes.count(uv_name))
+            fail(place, "its material's base colour texture reads " + uv_name +
+                            ", which the primitive lacks");
         if (prim.attributes.count(uv_name)) {
             const auto& a = attribute(prim, uv_name.c_str(), index);
-            check_attribute_format(a, place + ".attributes." + uv_name, TINYGLTF_TYPE_VEC2, true, true);
-            std::vector<float> uv = accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
+            check_attribute_format(a, place + ".attributes." + uv_name, TINYGLTF_TYPE_VEC2, true,
+                                   true);
+            std::vector<float> uv =
+                accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
             for (size_t i = 0; i < count; ++i) tri.uvs.emplace_back(uv[2 * i], uv[2 * i + 1]);
         }
         std::vector<uint32_t> indices = read_indices(prim, place, count);
@@ -258,14 +295,16 @@ private:
     // The texture coordinate set the base-colour texture reads (texCoord, or the transform's).
     int texcoord_set(const tinygltf::Primitive& prim) const {
         if (prim.material < 0) return 0;
-        const auto& info = m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture;
+        const auto& info =
+            m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture;
         auto ext = info.extensions.find("KHR_texture_transform");
         if (ext != info.extensions.end() && ext->second.Has("texCoord"))
             return int(number_or(ext->second, "texCoord", info.texCoord));
         return info.texCoord;
     }
 
-    std::vector<uint32_t> read_indices(const tinygltf::Primitive& prim, const std::string& place, size_t count) const {
+    std::vector<uint32_t> read_indices(const tinygltf::Primitive& prim, const std::string& place,
+                                       size_t count) const {
         std::vector<uint32_t> indices;
         if (prim.indices < 0) {
             for (size_t i = 0; i < count; ++i) indices.push_back(uint32_t(i));
@@ -278,25 +317,28 @@ private:
              a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
              a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
             fail(ip, "indices must be unsigned byte, short or int scalars");
-        if (a.bufferView < 0 || a.sparse.isSparse) fail(ip, "sparse or buffer-less indices are not supported");
-        if (m_.bufferViews[size_t(a.bufferView)].byteStride != 0) fail(ip, "index data must not have a byteStride");
+        if (a.bufferView < 0 || a.sparse.isSparse)
+            fail(ip, "sparse or buffer-less indices are not supported");
+        if (m_.bufferViews[size_t(a.bufferView)].byteStride != 0)
+            fail(ip, "index data must not have a byteStride");
         indices = accessors_.read_indices(prim.indices);
-        uint32_t restart = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE    ? 0xFFu
-                           : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT ? 0xFFFFu
-                                                                                        : 0xFFFFFFFFu;
+        uint32_t restart = a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ? 0xFFu
+                           : a.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT
+                               ? 0xFFFFu
+                               : 0xFFFFFFFFu;
         for (size_t i = 0; i < indices.size(); ++i) {
-            if (indices[i] == restart) fail(ip, "index " + std::to_string(i) + " is the primitive restart value");
+            if (indices[i] == restart)
+                fail(ip, "index " + std::to_string(i) + " is the primitive restart value");
             if (indices[i] >= count)
-                fail(ip, "index " + std::to_string(i) + " is " + std::to_string(indices[i]) + ", but there are only " +
-                             std::to_string(count) + " vertices");
+                fail(ip, "index " + std::to_string(i) + " is " + std::to_string(indices[i]) +
+                             ", but there are only " + std::to_string(count) + " vertices");
         }
         return indices;
     }
 
-    static void assemble_triangles(int mode, const std::vector<uint32_t>& v, std::vector<uint32_t>& out) {
-        auto emit = [&](uint32_t a, uint32_t b, uint32_t c) {
-            if (a != b && b != c && a != c) out.insert(out.end(), {a, b, c});
-        };
+    static void assemble_triangles(int mode, const std::vector<uint32_t>& v,
+                                   std::vector<uint32_t>& out) {
+        auto emit = [&](uint32_t a, uint32_t b, uint32_t c) { out.insert(out.end(), {a, b, c}); };
         if (mode == TINYGLTF_MODE_TRIANGLES) {
             for (size_t i = 0; i + 2 < v.size(); i += 3) emit(v[i], v[i + 1], v[i + 2]);
         } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
@@ -313,11 +355,13 @@ private:
         const auto& pbr = g.pbrMetallicRoughness;
         Material m;
         m.name = g.name;
-        m.set_base_color(Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]));
+        m.set_base_color(
+            Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]));
         m.metallic = float(pbr.metallicFactor);
         m.roughness = float(pbr.roughnessFactor);
         m.one_sided = !g.doubleSided;
-        if (g.emissiveFactor.size() == 3) m.emission = Color(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]);
+        if (g.emissiveFactor.size() == 3)
+            m.emission = Color(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]);
         std::string place = "materials[" + std::to_string(index) + "]";
         auto ext = [&](const char* name) -> const tinygltf::Value* {
             auto it = g.extensions.find(name);
@@ -327,7 +371,8 @@ private:
         if (const auto* e = ext("KHR_materials_emissive_strength")) {
             double strength = number_or(*e, "emissiveStrength", 1.0);
             if (!(strength >= 0.0 && std::isfinite(strength)))
-                fail(place + ".extensions.KHR_materials_emissive_strength", "emissiveStrength must be a non-negative number");
+                fail(place + ".extensions.KHR_materials_emissive_strength",
+                     "emissiveStrength must be a non-negative number");
             m.emission *= float(strength);
         }
         if (const auto* e = ext("KHR_materials_transmission"))
@@ -339,7 +384,8 @@ private:
         if (pbr.baseColorTexture.index >= 0) {
             m.base_color_texture = texture_of(pbr.baseColorTexture.index, place);
             auto t = pbr.baseColorTexture.extensions.find("KHR_texture_transform");
-            if (t != pbr.baseColorTexture.extensions.end()) m.base_color_uv_transform = uv_transform(t->second);
+            if (t != pbr.baseColorTexture.extensions.end())
+                m.base_color_uv_transform = uv_transform(t->second);
         }
         return scene_.add_material(m);
     }
@@ -350,13 +396,15 @@ private:
             glm::dvec2 v(fallback);
             if (e.Has(key) && e.Get(key).IsArray() && e.Get(key).ArrayLen() == 2)
                 for (int i = 0; i < 2; ++i)
-                    if (e.Get(key).Get(i).IsNumber() || e.Get(key).Get(i).IsInt()) v[i] = e.Get(key).Get(i).GetNumberAsDouble();
+                    if (e.Get(key).Get(i).IsNumber() || e.Get(key).Get(i).IsInt())
+                        v[i] = e.Get(key).Get(i).GetNumberAsDouble();
             return Vec2(v);
         };
         Vec2 offset = pair("offset", 0.0), scale = pair("scale", 1.0);
         float rotation = float(number_or(e, "rotation", 0.0));
         Mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
-        Mat3 rotate(std::cos(rotation), std::sin(rotation), 0, -std::sin(rotation), std::cos(rotation), 0, 0, 0, 1);
+        Mat3 rotate(std::cos(rotation), std::sin(rotation), 0, -std::sin(rotation),
+                    std::cos(rotation), 0, 0, 0, 1);
         Mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
         Mat3 m = translation * rotate * scaling;
         for (int c = 0; c < 3; ++c)
@@ -396,6 +444,29 @@ private:
         return result;
     }
 
+    void check_camera(int index) {
+        const tinygltf::Camera& c = m_.cameras[size_t(index)];
+        std::string place = "cameras[" + std::to_string(index) + "]";
+        if (c.type == "orthographic") {
+            const auto& o = c.orthographic;
+            if (o.xmag == 0.0 || o.ymag == 0.0 || !std::isfinite(o.xmag) || !std::isfinite(o.ymag))
+                fail(place + ".orthographic", "xmag and ymag must be finite and non-zero");
+            if (!(o.zfar > o.znear && o.znear >= 0.0 && std::isfinite(o.zfar)))
+                fail(place + ".orthographic", "needs 0 <= znear < zfar");
+            return;
+        }
+        if (c.type != "perspective") fail(place + ".type", "unknown camera type '" + c.type + "'");
+        const auto& p = c.perspective;
+        if (!(p.yfov > 0.0 && p.yfov < glm::pi<double>()))
+            fail(place + ".perspective.yfov", "must be in (0, pi)");
+        if (!(p.znear > 0.0 && std::isfinite(p.znear)))
+            fail(place + ".perspective.znear", "must be positive");
+        if (p.zfar != 0.0 && !(p.zfar > p.znear))
+            fail(place + ".perspective.zfar", "must be greater than znear");
+        if (p.aspectRatio != 0.0 && !(p.aspectRatio > 0.0 && std::isfinite(p.aspectRatio)))
+            fail(place + ".perspective.aspectRatio", "must be positive");
+    }
+
     void add_camera(int index, const glm::dmat4& world) {
         const tinygltf::Camera& c = m_.cameras[size_t(index)];
         std::string place = "cameras[" + std::to_string(index) + "]";
@@ -404,19 +475,17 @@ private:
             return;
         }
         const auto& p = c.perspective;
-        if (!(p.yfov > 0.0 && p.yfov < glm::pi<double>())) fail(place + ".perspective.yfov", "must be in (0, pi)");
-        if (!(p.znear > 0.0 && std::isfinite(p.znear))) fail(place + ".perspective.znear", "must be positive");
-        if (p.zfar != 0.0 && !(p.zfar > p.znear)) fail(place + ".perspective.zfar", "must be greater than znear");
-        if (p.aspectRatio != 0.0 && !(p.aspectRatio > 0.0 && std::isfinite(p.aspectRatio)))
-            fail(place + ".perspective.aspectRatio", "must be positive");
         if (!options_.import_camera || scene_.has_camera) return;
         // The node may scale; the view keeps only its position and orientation.
         Camera camera;
-        glm::dvec3 x = glm::normalize(glm::dvec3(world[0])), y = glm::normalize(glm::dvec3(world[1]));
+        glm::dvec3 x = glm::normalize(glm::dvec3(world[0])),
+                   y = glm::normalize(glm::dvec3(world[1]));
         glm::dvec3 z = glm::normalize(glm::cross(x, y));
         y = glm::cross(z, x);
-        camera.world_from_view = Mat4(glm::dmat4(glm::dvec4(x, 0), glm::dvec4(y, 0), glm::dvec4(z, 0), world[3]));
-        if (!is_finite(Vec3(camera.world_from_view[0])) || !is_finite(Vec3(camera.world_from_view[1]))) {
+        camera.world_from_view =
+            Mat4(glm::dmat4(glm::dvec4(x, 0), glm::dvec4(y, 0), glm::dvec4(z, 0), world[3]));
+        if (!is_finite(Vec3(camera.world_from_view[0])) ||
+            !is_finite(Vec3(camera.world_from_view[1]))) {
             warn_once(place + ": camera node transform is degenerate; camera ignored");
             return;
         }
@@ -428,31 +497,51 @@ private:
         scene_.has_camera = true;
     }
 
-    void add_light(const tinygltf::Value& ext, const glm::dmat4& world, const std::string& node_place) {
+    void add_light(const tinygltf::Value& ext, const glm::dmat4& world,
+                   const std::string& node_place) {
         std::string place = node_place + ".extensions.KHR_lights_punctual.light";
-        if (!ext.IsObject() || !ext.Has("light") || !(ext.Get("light").IsInt() || ext.Get("light").IsNumber()))
+        if (!ext.IsObject() || !ext.Has("light") ||
+            !(ext.Get("light").IsInt() || ext.Get("light").IsNumber()))
             fail(place, "must be a light index");
         int index = ext.Get("light").GetNumberAsInt();
         if (index < 0 || size_t(index) >= m_.lights.size())
             fail(place, "refers to light " + std::to_string(index) + ", which does not exist");
+        Light light = lights_[size_t(index)];
+        light.position = Vec3(world[3]);
+        light.direction = glm::normalize(Vec3(world * glm::dvec4(0, 0, -1, 0)));
+        if (!is_finite(light.position) || !is_finite(light.direction)) {
+            warn_once(place + ": light node transform is degenerate; light ignored");
+            return;
+        }
+        scene_.lights.push_back(light);
+    }
+
+    // The light as the extension defines it, before a node places it.
+    void convert_light(int index) {
         const tinygltf::Light& g = m_.lights[size_t(index)];
-        std::string light_place = "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+        std::string light_place =
+            "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
         Light light;
-        if (g.type == "point") light.type = LightType::kPoint;
-        else if (g.type == "spot") light.type = LightType::kSpot;
-        else if (g.type == "directional") light.type = LightType::kDirectional;
-        else fail(light_place + ".type", "unknown light type '" + g.type + "'");
+        if (g.type == "point")
+            light.type = LightType::kPoint;
+        else if (g.type == "spot")
+            light.type = LightType::kSpot;
+        else if (g.type == "directional")
+            light.type = LightType::kDirectional;
+        else
+            fail(light_place + ".type", "unknown light type '" + g.type + "'");
         if (g.color.size() == 3) light.color = Color(g.color[0], g.color[1], g.color[2]);
         if (!is_finite(light.color) || glm::any(glm::lessThan(light.color, Color(0.0f))))
             fail(light_place + ".color", "must be three non-negative numbers");
-        if (!(g.intensity >= 0.0 && std::isfinite(g.intensity))) fail(light_place + ".intensity", "must not be negative");
+        if (!(g.intensity >= 0.0 && std::isfinite(g.intensity)))
+            fail(light_place + ".intensity", "must not be negative");
         // DESIGN.md: C candela (or lux) import as I = C/π with inverse-square attenuation.
         light.intensity = float(g.intensity / glm::pi<double>());
         light.specular = light.color;
         light.attenuation = Vec3(0, 0, 1);
         light.range = float(g.range);
-        light.position = Vec3(world[3]);
-        light.direction = glm::normalize(Vec3(world * glm::dvec4(0, 0, -1, 0)));
+        if (!(g.range >= 0.0 && std::isfinite(g.range)))
+            fail(light_place + ".range", "must not be negative");
         if (light.type == LightType::kSpot) {
             double inner = g.spot.innerConeAngle, outer = g.spot.outerConeAngle;
             if (!(inner >= 0.0 && inner < outer && outer <= glm::half_pi<double>()))
@@ -460,11 +549,7 @@ private:
             light.inner_cone = float(inner);
             light.outer_cone = float(outer);
         }
-        if (!is_finite(light.position) || !is_finite(light.direction)) {
-            warn_once(place + ": light node transform is degenerate; light ignored");
-            return;
-        }
-        scene_.lights.push_back(light);
+        lights_.push_back(light);
     }
 
     const tinygltf::Model& m_;
@@ -477,6 +562,7 @@ private:
     int32_t default_material_ = -1;
     std::map<int, std::vector<std::pair<uint32_t, int32_t>>> meshes_;
     std::map<int, int32_t> textures_;
+    std::vector<Light> lights_;
     std::set<std::string> warned_;
 };
 
@@ -485,25 +571,36 @@ private:
 void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& source,
                            const std::string& base_dir, const ImportOptions& options, Scene& scene,
                            Diagnostics& diagnostics) {
-    if (size > std::numeric_limits<unsigned int>::max()) throw InputError(source, "", "file is too large");
+    if (size > std::numeric_limits<unsigned int>::max())
+        throw InputError(source, "", "file is too large");
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(keep_encoded_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     bool ok;
-    if (has_glb_magic(data, size)) {
+    if (has_glb_magic(data, size))
         validate_glb_container(data, size, source);
-        ok = parser.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir);
-    } else {
-        std::string text(reinterpret_cast<const char*>(data), size);
-        ok = parser.LoadASCIIFromString(&model, &err, &warn, text.c_str(), unsigned(text.size()), base_dir);
+    else if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0)
+        throw InputError(source, "1:1", "glTF JSON must not start with a byte order mark");
+    try {
+        if (has_glb_magic(data, size)) {
+            ok = parser.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir);
+        } else {
+            std::string text(reinterpret_cast<const char*>(data), size);
+            ok = parser.LoadASCIIFromString(&model, &err, &warn, text.c_str(),
+                                            unsigned(text.size()), base_dir);
+        }
+    } catch (const std::exception& e) {
+        // tinygltf throws (bad_alloc, nlohmann's errors) on some malformed input.
+        throw InputError(source, "", std::string("malformed glTF: ") + e.what());
     }
     if (!ok) throw InputError(source, "", trim(err.empty() ? "cannot parse glTF" : err));
     std::istringstream warnings(warn);
     for (std::string line; std::getline(warnings, line);)
         if (!line.empty()) diagnostics.warn(source + ": " + line);
     if (model.asset.version.empty() || model.asset.version[0] != '2')
-        throw InputError(source, "asset.version", "glint reads glTF 2.x, this file says '" + model.asset.version + "'");
+        throw InputError(source, "asset.version",
+                         "glint reads glTF 2.x, this file says '" + model.asset.version + "'");
     validate_gltf_document(model, source);
     GltfImporter(model, source, options, scene, diagnostics).run();
 }

@@ -12,9 +12,10 @@ namespace glint {
 // glTF 2.0 (.gltf with external or embedded buffers, .glb): triangle meshes (strips and fans
 // converted; points and lines skipped with a warning), the node hierarchy, metallic-roughness
 // materials with base-colour textures, perspective cameras and KHR_lights_punctual;
-// KHR_materials_unlit, KHR_texture_transform, KHR_mesh_quantization, KHR_materials_emissive_strength,
-// KHR_materials_transmission and KHR_materials_ior are understood. Animations, skins and morph
-// targets are skipped with one warning each. Everything read is validated first.
+// KHR_materials_unlit, KHR_texture_transform, KHR_mesh_quantization,
+// KHR_materials_emissive_strength, KHR_materials_transmission and KHR_materials_ior are understood.
+// Animations, skins and morph targets are skipped with one warning each. Everything read is
+// validated first.
 void load_gltf(const std::string& path, const ImportOptions& options, Scene& scene,
                Diagnostics& diagnostics);
 

@@ -1,6 +1,7 @@
 #include "io/gltf_validate.h"
 
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "core/error.h"
@@ -11,8 +12,9 @@ namespace glint {
 namespace {
 
 class Validator {
-public:
-    Validator(const tinygltf::Model& model, const std::string& source) : m_(model), source_(source) {}
+  public:
+    Validator(const tinygltf::Model& model, const std::string& source)
+        : m_(model), source_(source) {}
 
     void run() {
         for (size_t i = 0; i < m_.buffers.size(); ++i) buffer(i);
@@ -26,15 +28,18 @@ public:
         node_graph();
         for (size_t i = 0; i < m_.scenes.size(); ++i)
             for (size_t k = 0; k < m_.scenes[i].nodes.size(); ++k)
-                ref(m_.scenes[i].nodes[k], m_.nodes.size(), path("scenes", i) + ".nodes[" + std::to_string(k) + "]");
+                ref(m_.scenes[i].nodes[k], m_.nodes.size(),
+                    path("scenes", i) + ".nodes[" + std::to_string(k) + "]");
         if (m_.defaultScene >= 0) ref(m_.defaultScene, m_.scenes.size(), "scene");
     }
 
-private:
+  private:
     [[noreturn]] void fail(const std::string& place, const std::string& what) const {
         throw InputError(source_, place, what);
     }
-    static std::string path(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
+    static std::string path(const char* array, size_t i) {
+        return std::string(array) + "[" + std::to_string(i) + "]";
+    }
 
     void ref(int index, size_t count, const std::string& place) const {
         if (index < 0 || size_t(index) >= count)
@@ -55,9 +60,13 @@ private:
         if (v.byteOffset > size || v.byteLength > size - v.byteOffset)
             fail(p, "bytes [" + std::to_string(v.byteOffset) + ", " +
                         std::to_string(uint64_t(v.byteOffset) + v.byteLength) +
-                        ") lie outside buffer " + std::to_string(v.buffer) + " of " + std::to_string(size) + " bytes");
+                        ") lie outside buffer " + std::to_string(v.buffer) + " of " +
+                        std::to_string(size) + " bytes");
         if (v.byteStride != 0 && (v.byteStride < 4 || v.byteStride > 252 || v.byteStride % 4 != 0))
             fail(p + ".byteStride", "must be a multiple of 4 between 4 and 252");
+        if (v.byteStride > v.byteLength) fail(p + ".byteStride", "is larger than the buffer view");
+        if (v.byteStride != 0 && v.target == TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER)
+            fail(p + ".byteStride", "index buffer views must not have a byteStride");
     }
 
     void accessor(size_t i) const {
@@ -65,7 +74,8 @@ private:
         std::string p = path("accessors", i);
         int component_size = gltf_component_size(a.componentType);
         int components = gltf_component_count(a.type);
-        if (component_size == 0) fail(p + ".componentType", "invalid component type " + std::to_string(a.componentType));
+        if (component_size == 0)
+            fail(p + ".componentType", "invalid component type " + std::to_string(a.componentType));
         if (components == 0) fail(p + ".type", "invalid accessor type");
         if (a.count < 1) fail(p + ".count", "must be at least 1");
         if (a.normalized && (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
@@ -78,37 +88,61 @@ private:
             ref(a.bufferView, m_.bufferViews.size(), p + ".bufferView");
             const auto& v = m_.bufferViews[size_t(a.bufferView)];
             uint64_t stride = v.byteStride ? v.byteStride : element;
-            if (stride < element) fail(p, "buffer view stride " + std::to_string(stride) + " is smaller than an element");
+            if (stride < element)
+                fail(p, "buffer view stride " + std::to_string(stride) +
+                            " is smaller than an element");
             if (a.byteOffset % size_t(component_size) != 0)
                 fail(p + ".byteOffset", "is not a multiple of the component size");
             if ((v.byteOffset + a.byteOffset) % size_t(component_size) != 0)
-                fail(p, "buffer view offset plus accessor offset is not a multiple of the component size");
+                fail(p,
+                     "buffer view offset plus accessor offset is not a multiple of the component "
+                     "size");
             // count ≤ byteLength keeps the product below 2^64 for any real buffer.
             if (a.count > v.byteLength ||
                 uint64_t(a.byteOffset) + stride * (a.count - 1) + element > v.byteLength)
                 fail(p, std::to_string(a.count) + " elements do not fit in bufferViews[" +
-                            std::to_string(a.bufferView) + "] of " + std::to_string(v.byteLength) + " bytes");
+                            std::to_string(a.bufferView) + "] of " + std::to_string(v.byteLength) +
+                            " bytes");
         }
         if (a.sparse.isSparse) sparse(a, p, element);
+        if (a.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT && a.bufferView >= 0)
+            finite_floats(a, p, element);
+    }
+
+    void finite_floats(const tinygltf::Accessor& a, const std::string& p, uint64_t element) const {
+        const auto& v = m_.bufferViews[size_t(a.bufferView)];
+        size_t stride = v.byteStride ? v.byteStride : size_t(element);
+        const uint8_t* base =
+            m_.buffers[size_t(v.buffer)].data.data() + v.byteOffset + a.byteOffset;
+        for (size_t i = 0; i < a.count; ++i)
+            for (size_t c = 0; c < element / 4; ++c) {
+                float f;
+                std::memcpy(&f, base + i * stride + c * 4, 4);
+                if (!std::isfinite(f))
+                    fail(p, "element " + std::to_string(i) + " is not a finite number");
+            }
     }
 
     void sparse(const tinygltf::Accessor& a, const std::string& p, uint64_t element) const {
         const auto& s = a.sparse;
-        if (s.count < 1 || size_t(s.count) > a.count) fail(p + ".sparse.count", "must be between 1 and the accessor's count");
+        if (s.count < 1 || size_t(s.count) > a.count)
+            fail(p + ".sparse.count", "must be between 1 and the accessor's count");
         int index_size = gltf_component_size(s.indices.componentType);
         if (s.indices.componentType == TINYGLTF_COMPONENT_TYPE_BYTE ||
             s.indices.componentType == TINYGLTF_COMPONENT_TYPE_SHORT ||
             s.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT || index_size == 0)
             fail(p + ".sparse.indices.componentType", "must be an unsigned integer type");
-        sparse_block(s.indices.bufferView, s.indices.byteOffset, uint64_t(index_size) * uint64_t(s.count),
-                     p + ".sparse.indices");
-        sparse_block(s.values.bufferView, s.values.byteOffset, element * uint64_t(s.count), p + ".sparse.values");
+        sparse_block(s.indices.bufferView, s.indices.byteOffset,
+                     uint64_t(index_size) * uint64_t(s.count), p + ".sparse.indices");
+        sparse_block(s.values.bufferView, s.values.byteOffset, element * uint64_t(s.count),
+                     p + ".sparse.values");
     }
 
     void sparse_block(int view, int offset, uint64_t bytes, const std::string& p) const {
         ref(view, m_.bufferViews.size(), p + ".bufferView");
         const auto& v = m_.bufferViews[size_t(view)];
-        if (offset < 0 || uint64_t(offset) + bytes > v.byteLength) fail(p, "runs past the end of its buffer view");
+        if (offset < 0 || uint64_t(offset) + bytes > v.byteLength)
+            fail(p, "runs past the end of its buffer view");
         if (v.byteStride != 0) fail(p, "sparse data must not use a byteStride");
     }
 
@@ -117,7 +151,8 @@ private:
         if (img.bufferView >= 0) {
             ref(img.bufferView, m_.bufferViews.size(), path("images", i) + ".bufferView");
             if (m_.bufferViews[size_t(img.bufferView)].byteStride != 0)
-                fail(path("images", i) + ".bufferView", "an image's buffer view must not have a byteStride");
+                fail(path("images", i) + ".bufferView",
+                     "an image's buffer view must not have a byteStride");
         }
     }
 
@@ -133,26 +168,34 @@ private:
         auto texture_ref = [&](int index, const char* name) {
             if (index >= 0) ref(index, m_.textures.size(), p + "." + name + ".index");
         };
-        texture_ref(mat.pbrMetallicRoughness.baseColorTexture.index, "pbrMetallicRoughness.baseColorTexture");
+        texture_ref(mat.pbrMetallicRoughness.baseColorTexture.index,
+                    "pbrMetallicRoughness.baseColorTexture");
         texture_ref(mat.pbrMetallicRoughness.metallicRoughnessTexture.index,
                     "pbrMetallicRoughness.metallicRoughnessTexture");
         texture_ref(mat.normalTexture.index, "normalTexture");
         texture_ref(mat.occlusionTexture.index, "occlusionTexture");
         texture_ref(mat.emissiveTexture.index, "emissiveTexture");
         const auto& factor = mat.pbrMetallicRoughness.baseColorFactor;
-        if (factor.size() != 4) fail(p + ".pbrMetallicRoughness.baseColorFactor", "must have 4 components");
+        if (factor.size() != 4)
+            fail(p + ".pbrMetallicRoughness.baseColorFactor", "must have 4 components");
         for (double f : factor)
-            if (!(f >= 0.0 && f <= 1.0)) fail(p + ".pbrMetallicRoughness.baseColorFactor", "components must lie in [0, 1]");
+            if (!(f >= 0.0 && f <= 1.0))
+                fail(p + ".pbrMetallicRoughness.baseColorFactor", "components must lie in [0, 1]");
         for (double f : mat.emissiveFactor)
-            if (!(f >= 0.0 && f <= 1.0)) fail(p + ".emissiveFactor", "components must lie in [0, 1]");
-        double metal = mat.pbrMetallicRoughness.metallicFactor, rough = mat.pbrMetallicRoughness.roughnessFactor;
-        if (!(metal >= 0.0 && metal <= 1.0)) fail(p + ".pbrMetallicRoughness.metallicFactor", "must lie in [0, 1]");
-        if (!(rough >= 0.0 && rough <= 1.0)) fail(p + ".pbrMetallicRoughness.roughnessFactor", "must lie in [0, 1]");
+            if (!(f >= 0.0 && f <= 1.0))
+                fail(p + ".emissiveFactor", "components must lie in [0, 1]");
+        double metal = mat.pbrMetallicRoughness.metallicFactor,
+               rough = mat.pbrMetallicRoughness.roughnessFactor;
+        if (!(metal >= 0.0 && metal <= 1.0))
+            fail(p + ".pbrMetallicRoughness.metallicFactor", "must lie in [0, 1]");
+        if (!(rough >= 0.0 && rough <= 1.0))
+            fail(p + ".pbrMetallicRoughness.roughnessFactor", "must lie in [0, 1]");
     }
 
     void mesh(size_t i) const {
         const auto& mesh = m_.meshes[i];
-        if (mesh.primitives.empty()) fail(path("meshes", i) + ".primitives", "a mesh needs at least one primitive");
+        if (mesh.primitives.empty())
+            fail(path("meshes", i) + ".primitives", "a mesh needs at least one primitive");
         for (size_t k = 0; k < mesh.primitives.size(); ++k) {
             const auto& prim = mesh.primitives[k];
             std::string p = path("meshes", i) + ".primitives[" + std::to_string(k) + "]";
@@ -160,10 +203,12 @@ private:
                 ref(accessor, m_.accessors.size(), p + ".attributes." + name);
             if (prim.indices >= 0) ref(prim.indices, m_.accessors.size(), p + ".indices");
             if (prim.material >= 0) ref(prim.material, m_.materials.size(), p + ".material");
-            if (prim.mode < 0 || prim.mode > 6) fail(p + ".mode", "invalid primitive mode " + std::to_string(prim.mode));
+            if (prim.mode < 0 || prim.mode > 6)
+                fail(p + ".mode", "invalid primitive mode " + std::to_string(prim.mode));
             for (size_t t = 0; t < prim.targets.size(); ++t)
                 for (const auto& [name, accessor] : prim.targets[t])
-                    ref(accessor, m_.accessors.size(), p + ".targets[" + std::to_string(t) + "]." + name);
+                    ref(accessor, m_.accessors.size(),
+                        p + ".targets[" + std::to_string(t) + "]." + name);
         }
     }
 
@@ -194,7 +239,8 @@ private:
         for (size_t i = 0; i < m_.nodes.size(); ++i)
             for (int child : m_.nodes[i].children) {
                 if (parent[size_t(child)] >= 0 || child == int(i))
-                    fail(path("nodes", size_t(child)), "node has more than one parent or is its own child");
+                    fail(path("nodes", size_t(child)),
+                         "node has more than one parent or is its own child");
                 parent[size_t(child)] = int(i);
             }
         for (size_t i = 0; i < m_.nodes.size(); ++i) {
@@ -205,7 +251,8 @@ private:
         for (size_t s = 0; s < m_.scenes.size(); ++s)
             for (int root : m_.scenes[s].nodes)
                 if (root >= 0 && size_t(root) < parent.size() && parent[size_t(root)] >= 0)
-                    fail(path("scenes", s), "scene lists node " + std::to_string(root) + ", which is not a root");
+                    fail(path("scenes", s),
+                         "scene lists node " + std::to_string(root) + ", which is not a root");
     }
 
     const tinygltf::Model& m_;

@@ -1,5 +1,6 @@
 #include "io/image_io.h"
 
+#include <Imath/half.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -22,7 +23,8 @@ namespace {
 
 std::string lower_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     return ext;
 }
 
@@ -32,19 +34,28 @@ void write_png(const std::string& path, const Image& image, const ImageWriteOpti
         throw InputError(path, "", "cannot write PNG file");
 }
 
-void write_exr(const std::string& path, const Image& image, bool half) {
+void write_exr(const std::string& path, const Image& image, bool half_channels) {
     try {
         Imf::Header header(image.width, image.height);
-        Imf::PixelType type = half ? Imf::HALF : Imf::FLOAT;
+        Imf::PixelType type = half_channels ? Imf::HALF : Imf::FLOAT;
         for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
         Imf::OutputFile file(path.c_str(), header);
         Imf::FrameBuffer frame;
-        // OpenEXR converts float to half itself when the file's channel is half.
+        // The frame buffer's type must match the file's, so half output converts here.
+        std::vector<half> halves;
         char* base = reinterpret_cast<char*>(const_cast<Color*>(image.pixels.data()));
-        const size_t x_stride = sizeof(Color), y_stride = sizeof(Color) * size_t(image.width);
-        frame.insert("R", Imf::Slice(Imf::FLOAT, base + 0 * sizeof(float), x_stride, y_stride));
-        frame.insert("G", Imf::Slice(Imf::FLOAT, base + 1 * sizeof(float), x_stride, y_stride));
-        frame.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), x_stride, y_stride));
+        size_t component = sizeof(float);
+        if (half_channels) {
+            halves.reserve(image.pixels.size() * 3);
+            for (const Color& c : image.pixels)
+                halves.insert(halves.end(), {half(c.x), half(c.y), half(c.z)});
+            base = reinterpret_cast<char*>(halves.data());
+            component = sizeof(half);
+        }
+        const size_t x_stride = 3 * component, y_stride = x_stride * size_t(image.width);
+        const char* names[] = {"R", "G", "B"};
+        for (size_t ch = 0; ch < 3; ++ch)
+            frame.insert(names[ch], Imf::Slice(type, base + ch * component, x_stride, y_stride));
         file.setFrameBuffer(frame);
         file.writePixels(image.height);
     } catch (const std::exception& e) {
@@ -85,7 +96,8 @@ Image read_pfm(const std::string& path) {
         throw InputError(path, "header", "not a little-endian colour PFM file");
     Image image(width, height);
     for (int y = height - 1; y >= 0; --y)
-        in.read(reinterpret_cast<char*>(&image.at(0, y)), std::streamsize(sizeof(Color) * size_t(width)));
+        in.read(reinterpret_cast<char*>(&image.at(0, y)),
+                std::streamsize(sizeof(Color) * size_t(width)));
     if (!in) throw InputError(path, "", "truncated PFM file");
     return image;
 }
@@ -98,8 +110,9 @@ Texture decode_texture(const uint8_t* data, size_t size, const std::string& sour
         throw InputError(source, "", std::string("cannot decode image: ") + stbi_failure_reason());
     constexpr int64_t kMaxTexels = int64_t(1) << 28;
     if (int64_t(width) * height > kMaxTexels)
-        throw InputError(source, "", "image of " + std::to_string(width) + "x" +
-                                         std::to_string(height) + " texels is too large");
+        throw InputError(source, "",
+                         "image of " + std::to_string(width) + "x" + std::to_string(height) +
+                             " texels is too large");
     stbi_uc* pixels = stbi_load_from_memory(data, int(size), &width, &height, &channels, 4);
     if (!pixels)
         throw InputError(source, "", std::string("cannot decode image: ") + stbi_failure_reason());
@@ -109,7 +122,8 @@ Texture decode_texture(const uint8_t* data, size_t size, const std::string& sour
     texture.height = height;
     texture.texels.resize(size_t(width) * size_t(height));
     float decode[256];
-    for (int i = 0; i < 256; ++i) decode[i] = srgb ? srgb_decode(float(i) / 255.0f) : float(i) / 255.0f;
+    for (int i = 0; i < 256; ++i)
+        decode[i] = srgb ? srgb_decode(float(i) / 255.0f) : float(i) / 255.0f;
     for (size_t i = 0; i < texture.texels.size(); ++i) {
         const stbi_uc* p = pixels + 4 * i;
         texture.texels[i] = Vec4(decode[p[0]], decode[p[1]], decode[p[2]], float(p[3]) / 255.0f);

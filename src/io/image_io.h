@@ -10,9 +10,9 @@
 namespace glint {
 
 struct ImageWriteOptions {
-    float exposure = 0.0f;  // stops; PNG only
+    float exposure = 0.0f;               // stops; PNG only
     ToneMap tone_map = ToneMap::kClamp;  // PNG only
-    bool exr_half = false;  // EXR channels as half instead of float
+    bool exr_half = false;               // EXR channels as half instead of float
 };
 
 // Writes PNG (8-bit sRGB), EXR (linear) or PFM (linear float), chosen by the file extension.

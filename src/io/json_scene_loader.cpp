@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 class JsonSceneReader {
-public:
+  public:
     JsonSceneReader(const std::string& base_dir, Scene& scene, Diagnostics& diagnostics)
         : base_dir_(base_dir), scene_(scene), diagnostics_(diagnostics) {}
 
@@ -34,7 +34,7 @@ public:
             for (size_t i = 0; i < v->size(); ++i) read_object(v->at(i));
     }
 
-private:
+  private:
     std::string resolve(const std::string& relative) const {
         fs::path p(relative);
         return (p.is_absolute() ? p : fs::path(base_dir_) / p).lexically_normal().string();
@@ -121,7 +121,8 @@ private:
             scene_.textures.push_back(read_texture(path, true));
             return int32_t(scene_.textures.size() - 1);
         } catch (const std::exception& e) {
-            diagnostics_.warn(v.file() + ":" + v.pointer() + ": texture not loaded, using the base colour (" + e.what() + ")");
+            diagnostics_.warn(v.file() + ":" + v.pointer() +
+                              ": texture not loaded, using the base colour (" + e.what() + ")");
             return -1;
         }
     }
@@ -148,10 +149,14 @@ private:
                      "attenuation", "inner_angle", "outer_angle", "range"});
         Light light;
         std::string type = v.at("type").as_string();
-        if (type == "point") light.type = LightType::kPoint;
-        else if (type == "directional") light.type = LightType::kDirectional;
-        else if (type == "spot") light.type = LightType::kSpot;
-        else v.at("type").fail("unknown light type '" + type + "' (point, directional, spot)");
+        if (type == "point")
+            light.type = LightType::kPoint;
+        else if (type == "directional")
+            light.type = LightType::kDirectional;
+        else if (type == "spot")
+            light.type = LightType::kSpot;
+        else
+            v.at("type").fail("unknown light type '" + type + "' (point, directional, spot)");
 
         if (light.type != LightType::kDirectional) light.position = v.at("position").as_vec3();
         if (light.type != LightType::kPoint) {
@@ -171,7 +176,8 @@ private:
                 a->fail("attenuation (c, l, q) must be non-negative and not all zero");
         }
         if (light.type == LightType::kSpot) {
-            float inner = v.get_float("inner_angle", 0.0f), outer = v.get_float("outer_angle", 45.0f);
+            float inner = v.get_float("inner_angle", 0.0f),
+                  outer = v.get_float("outer_angle", 45.0f);
             if (!(inner >= 0.0f && inner <= outer && outer > 0.0f && outer <= 90.0f))
                 v.fail("spot angles need 0 <= inner_angle <= outer_angle <= 90 degrees");
             light.inner_cone = glm::radians(inner);
@@ -199,7 +205,8 @@ private:
         }
         if (auto s = v.find("scale")) {
             Vec3 f = s->raw().is_number() ? Vec3(s->as_float()) : s->as_vec3();
-            if (f.x == 0.0f || f.y == 0.0f || f.z == 0.0f) s->fail("scale factors must not be zero");
+            if (f.x == 0.0f || f.y == 0.0f || f.z == 0.0f)
+                s->fail("scale factors must not be zero");
             t = t * Transform::scale(f);
         }
         return t;
@@ -219,8 +226,10 @@ private:
             if (material) options.material_override = material_ref(*material);
             options.import_camera = !scene_.has_camera;
             std::string file = resolve(v.at("file").as_string());
-            if (type == "gltf") load_gltf(file, options, scene_, diagnostics_);
-            else load_obj(file, options, scene_, diagnostics_);
+            if (type == "gltf")
+                load_gltf(file, options, scene_, diagnostics_);
+            else
+                load_obj(file, options, scene_, diagnostics_);
             return;
         }
         inst.material = material ? material_ref(*material) : 0;

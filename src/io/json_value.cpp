@@ -15,9 +15,12 @@ const char* type_name(const nlohmann::json& v) { return v.type_name(); }
 std::string escape_token(const std::string& key) {
     std::string out;
     for (char c : key) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
+        if (c == '~')
+            out += "~0";
+        else if (c == '/')
+            out += "~1";
+        else
+            out += c;
     }
     return out;
 }
@@ -154,13 +157,23 @@ void JsonValue::only_keys(std::initializer_list<const char*> allowed) const {
 nlohmann::json parse_json(const std::string& text, const std::string& file) {
     try {
         return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number too large for a double ("1e999"); nlohmann gives no position, so find it.
+        std::string what = e.what();
+        auto quote = what.find('\'');
+        std::string token =
+            quote == std::string::npos ? "" : what.substr(quote + 1, what.rfind('\'') - quote - 1);
+        size_t at = token.empty() ? std::string::npos : text.find(token);
+        throw InputError(file, at == std::string::npos ? "" : line_column(text, at),
+                         "number " + token + " is not finite in double precision");
     } catch (const nlohmann::json::parse_error& e) {
         std::string what = e.what();
         // nlohmann's message starts with its own "[json.exception.parse_error.101] parse error
         // at line 1, column 2:"; keep only the description after the position.
         auto colon = what.find(": ", what.find("parse error"));
-        throw InputError(file, line_column(text, e.byte > 0 ? e.byte - 1 : 0),
-                         "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+        throw InputError(
+            file, line_column(text, e.byte > 0 ? e.byte - 1 : 0),
+            "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
     }
 }
 

@@ -14,7 +14,7 @@ namespace glint {
 // it names its place: "scene.json:/objects/3/radius: must be positive". only_keys() rejects
 // members glint does not know, which catches typos instead of silently ignoring them.
 class JsonValue {
-public:
+  public:
     JsonValue(const nlohmann::json& value, std::string file, std::string pointer = "");
 
     const std::string& file() const { return file_; }
@@ -49,7 +49,7 @@ public:
     // Fails, naming the first key not in `allowed`.
     void only_keys(std::initializer_list<const char*> allowed) const;
 
-private:
+  private:
     JsonValue child(const nlohmann::json& value, const std::string& token) const;
 
     const nlohmann::json& value_;

@@ -6,20 +6,22 @@
 
 namespace glint {
 
-// Line numbers of an OBJ file's elements, so that errors found after tinyobjloader has parsed
-// the file (an index out of range, a NaN) can name the line. Lines are split the way
-// tinyobjloader splits them (LF, CRLF or a lone CR), and faces with fewer than three corners
-// are left out as tinyobjloader leaves them out.
+// A pass over an OBJ file beside tinyobjloader's, for what tinyobjloader lets through: it
+// rejects numbers that do not parse or are not finite (tinyobjloader reads them as 0), too few
+// coordinates, and faces with fewer than three corners (tinyobjloader drops them), naming the
+// line; and it remembers each element's line so that later errors (an index out of range) can
+// name it too. Lines are split as tinyobjloader splits them: LF, CRLF or a lone CR.
 class ObjLineIndex {
-public:
-    explicit ObjLineIndex(const std::string& text);
+  public:
+    // Throws InputError naming `source` and the line.
+    ObjLineIndex(const std::string& text, const std::string& source);
 
     // "line 12" for the n-th (0-based) element of a keyword ("v", "vn", "vt"), or a description
     // when the count does not match what tinyobjloader read.
     std::string element_place(const std::string& keyword, size_t n) const;
     std::string face_place(size_t n) const;
 
-private:
+  private:
     std::map<std::string, std::vector<size_t>> lines_;
 };
 

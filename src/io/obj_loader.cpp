@@ -22,7 +22,7 @@ namespace fs = std::filesystem;
 // Reads MTL files for tinyobjloader and remembers which keys each material set, because
 // tinyobjloader reports an absent Ka, Pr or Pm as zero, while glint's defaults differ.
 class MtlReader : public tinyobj::MaterialReader {
-public:
+  public:
     explicit MtlReader(std::string base_dir) : base_dir_(std::move(base_dir)) {}
 
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
@@ -48,7 +48,7 @@ public:
         return it != keys_.end() && it->second.count(key) > 0;
     }
 
-private:
+  private:
     void record_keys(const std::string& text) {
         std::istringstream lines(text);
         std::string line, current;
@@ -99,17 +99,28 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
     if (keys.has(m.name, "Pm")) out.metallic = glm::clamp(float(m.metallic), 0.0f, 1.0f);
 
     switch (m.illum) {
-        case 0: out.unlit = true; break;                 // colour on, no lighting
-        case 1: out.specular = Color(0.0f); break;       // diffuse only
-        case 3: case 5: case 8:                          // mirror reflection
+        case 0:
+            out.unlit = true;
+            break;  // colour on, no lighting
+        case 1:
+            out.specular = Color(0.0f);
+            break;  // diffuse only
+        case 3:
+        case 5:
+        case 8:  // mirror reflection
             out.reflectivity = glm::clamp(max3(m.specular), 0.0f, 1.0f);
             break;
-        case 4: case 6: case 7: case 9:                  // glass: reflection and refraction
+        case 4:
+        case 6:
+        case 7:
+        case 9:  // glass: reflection and refraction
             out.reflectivity = glm::clamp(max3(m.specular), 0.0f, 1.0f);
             if (m.illum != 4 && m.illum != 9)
-                out.transmission = std::max(out.transmission, glm::clamp(max3(m.transmittance), 0.0f, 1.0f));
+                out.transmission =
+                    std::max(out.transmission, glm::clamp(max3(m.transmittance), 0.0f, 1.0f));
             break;
-        default: break;
+        default:
+            break;
     }
 
     if (!m.diffuse_texname.empty()) {
@@ -127,8 +138,9 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
 
 // Gathers one OBJ shape into a triangle mesh with one vertex per distinct (v, vn, vt) tuple.
 class MeshBuilder {
-public:
-    MeshBuilder(const tinyobj::attrib_t& attrib, const ObjLineIndex& lines, const std::string& source)
+  public:
+    MeshBuilder(const tinyobj::attrib_t& attrib, const ObjLineIndex& lines,
+                const std::string& source)
         : attrib_(attrib), lines_(lines), source_(source) {}
 
     TriangleMesh build(const tinyobj::shape_t& shape, size_t& face_counter,
@@ -153,8 +165,8 @@ public:
                 if (i.normal_index >= 0)
                     check_index(i.normal_index, attrib_.normals.size() / 3, "normal", face_counter);
                 if (i.texcoord_index >= 0)
-                    check_index(i.texcoord_index, attrib_.texcoords.size() / 2, "texture coordinate",
-                                face_counter);
+                    check_index(i.texcoord_index, attrib_.texcoords.size() / 2,
+                                "texture coordinate", face_counter);
                 positions[k] = vec3_at(attrib_.vertices, i.vertex_index);
                 corner[k] = vertex_for(i, mesh, any_normals, any_uvs);
             }
@@ -164,16 +176,18 @@ public:
                 for (size_t k = 0; k < count; ++k)
                     if (idx[offset + k].normal_index < 0) mesh.normals[corner[k]] = normal;
             int32_t material = shape.mesh.material_ids[f];
-            for (uint32_t local : triangulate_polygon(positions, normal)) mesh.indices.push_back(corner[local]);
+            for (uint32_t local : triangulate_polygon(positions, normal))
+                mesh.indices.push_back(corner[local]);
             for (size_t t = 0; t + 2 < count; ++t)
-                mesh.face_materials.push_back(
-                    material >= 0 && size_t(material) < material_of.size() ? material_of[size_t(material)] : -1);
+                mesh.face_materials.push_back(material >= 0 && size_t(material) < material_of.size()
+                                                  ? material_of[size_t(material)]
+                                                  : -1);
             offset += count;
         }
         return mesh;
     }
 
-private:
+  private:
     static Vec3 vec3_at(const std::vector<tinyobj::real_t>& a, int i) {
         return Vec3(a[3 * size_t(i)], a[3 * size_t(i) + 1], a[3 * size_t(i) + 2]);
     }
@@ -194,10 +208,12 @@ private:
             mesh.normals.push_back(i.normal_index >= 0 ? vec3_at(attrib_.normals, i.normal_index)
                                                        : Vec3(0.0f));
         if (uvs)
-            mesh.uvs.push_back(i.texcoord_index >= 0
-                                   ? Vec2(attrib_.texcoords[2 * size_t(i.texcoord_index)],
-                                          attrib_.texcoords[2 * size_t(i.texcoord_index) + 1])
-                                   : Vec2(0.0f));
+            mesh.uvs.push_back(
+                i.texcoord_index >= 0
+                    // OBJ's v points up the image; glint's (glTF's) points down.
+                    ? Vec2(attrib_.texcoords[2 * size_t(i.texcoord_index)],
+                           1.0f - attrib_.texcoords[2 * size_t(i.texcoord_index) + 1])
+                    : Vec2(0.0f));
         return it->second;
     }
 
@@ -207,19 +223,12 @@ private:
     std::map<std::tuple<int, int, int>, uint32_t> vertex_ids_;
 };
 
-void check_finite(const std::vector<tinyobj::real_t>& values, int stride, const char* keyword,
-                  const ObjLineIndex& lines, const std::string& source) {
-    for (size_t i = 0; i < values.size(); ++i)
-        if (!std::isfinite(values[i]))
-            throw InputError(source, lines.element_place(keyword, i / size_t(stride)),
-                             std::string("'") + keyword + "' has a number that is not finite");
-}
-
 }  // namespace
 
 void load_obj_from_string(const std::string& text, const std::string& source,
                           const std::string& base_dir, const ImportOptions& options, Scene& scene,
                           Diagnostics& diagnostics) {
+    ObjLineIndex lines(text, source);
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
@@ -235,11 +244,6 @@ void load_obj_from_string(const std::string& text, const std::string& source,
     std::istringstream warnings(warn);
     for (std::string line; std::getline(warnings, line);)
         if (!line.empty()) diagnostics.warn(source + ": " + line);
-
-    ObjLineIndex lines(text);
-    check_finite(attrib.vertices, 3, "v", lines, source);
-    check_finite(attrib.normals, 3, "vn", lines, source);
-    check_finite(attrib.texcoords, 2, "vt", lines, source);
 
     std::vector<int32_t> material_of;
     for (const auto& m : materials)

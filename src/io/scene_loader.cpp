@@ -18,7 +18,8 @@ Camera framing_camera(const Scene& scene) {
     float radius = std::max(0.5f * glm::length(b.extent()), 1e-3f);
     float fov = 45.0f;
     float distance = radius / std::sin(glm::radians(0.5f * fov));
-    Camera camera = Camera::look_at(center + Vec3(0.0f, 0.0f, distance), center, Vec3(0, 1, 0), fov);
+    Camera camera =
+        Camera::look_at(center + Vec3(0.0f, 0.0f, distance), center, Vec3(0, 1, 0), fov);
     camera.near_clip = std::max(1e-4f, 0.01f * radius);
     camera.far_clip = 2.0f * distance + 2.0f * radius;
     return camera;
@@ -26,7 +27,8 @@ Camera framing_camera(const Scene& scene) {
 
 Scene load_scene(const std::string& path, Diagnostics& diagnostics) {
     std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return std::tolower(c); });
     Scene scene;
     if (ext == ".json") {
         load_json_scene(path, scene, diagnostics);
@@ -35,7 +37,8 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics) {
     } else if (ext == ".obj") {
         load_obj(path, ImportOptions{}, scene, diagnostics);
     } else {
-        throw InputError(path, "", "unknown scene format '" + ext + "' (use .json, .gltf, .glb or .obj)");
+        throw InputError(path, "",
+                         "unknown scene format '" + ext + "' (use .json, .gltf, .glb or .obj)");
     }
     if (!scene.has_camera) {
         scene.camera = framing_camera(scene);

@@ -14,8 +14,8 @@ namespace glint {
 struct Material {
     std::string name;
 
-    Color base_color{0.8f};         // linear RGB albedo
-    int32_t base_color_texture = -1;  // index into Scene::textures; multiplies base_color
+    Color base_color{0.8f};              // linear RGB albedo
+    int32_t base_color_texture = -1;     // index into Scene::textures; multiplies base_color
     Mat3 base_color_uv_transform{1.0f};  // applied to (u, v, 1); KHR_texture_transform
 
     Color ambient{0.8f};  // classic ambient reflectance

@@ -30,11 +30,21 @@ SceneCounts Scene::counts() const {
     c.objects = instances.size();
     for (const Instance& inst : instances) {
         switch (inst.kind) {
-            case ShapeKind::kMesh: c.triangles += meshes[inst.shape].triangle_count(); break;
-            case ShapeKind::kSphere: ++c.spheres; break;
-            case ShapeKind::kPlane: ++c.planes; break;
-            case ShapeKind::kPolygon: ++c.polygons; break;
-            case ShapeKind::kBox: ++c.boxes; break;
+            case ShapeKind::kMesh:
+                c.triangles += meshes[inst.shape].triangle_count();
+                break;
+            case ShapeKind::kSphere:
+                ++c.spheres;
+                break;
+            case ShapeKind::kPlane:
+                ++c.planes;
+                break;
+            case ShapeKind::kPolygon:
+                ++c.polygons;
+                break;
+            case ShapeKind::kBox:
+                ++c.boxes;
+                break;
         }
     }
     c.lights = lights.size();
@@ -46,14 +56,17 @@ SceneCounts Scene::counts() const {
 Bounds3 Scene::object_bounds(const Instance& inst) const {
     Bounds3 b;
     switch (inst.kind) {
-        case ShapeKind::kMesh: b = meshes[inst.shape].bounds(); break;
+        case ShapeKind::kMesh:
+            b = meshes[inst.shape].bounds();
+            break;
         case ShapeKind::kSphere: {
             const Sphere& s = spheres[inst.shape];
             b.grow(s.center - Vec3(s.radius));
             b.grow(s.center + Vec3(s.radius));
             break;
         }
-        case ShapeKind::kPlane: break;
+        case ShapeKind::kPlane:
+            break;
         case ShapeKind::kPolygon: {
             const Polygon& p = polygons[inst.shape];
             for (uint32_t i = 0; i < p.vertex_count; ++i)
@@ -71,7 +84,8 @@ Bounds3 Scene::object_bounds(const Instance& inst) const {
 
 Bounds3 Scene::finite_bounds() const {
     Bounds3 b;
-    for (const Instance& inst : instances) b.grow(inst.world_from_object.apply(object_bounds(inst)));
+    for (const Instance& inst : instances)
+        b.grow(inst.world_from_object.apply(object_bounds(inst)));
     return b;
 }
 

@@ -14,7 +14,9 @@ Vec3 polygon_normal(const std::vector<Vec3>& v) {
 
 namespace {
 
-float cross2(Vec2 a, Vec2 b, Vec2 c) { return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x); }
+float cross2(Vec2 a, Vec2 b, Vec2 c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
 
 bool inside_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
     return cross2(a, b, p) >= 0.0f && cross2(b, c, p) >= 0.0f && cross2(c, a, p) >= 0.0f;
@@ -33,7 +35,7 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& vertices, Vec
     }
     // Project onto the plane so that counter-clockwise about the normal stays counter-clockwise.
     Vec3 u = glm::normalize(glm::abs(normal.x) > 0.9f ? glm::cross(normal, Vec3(0, 1, 0))
-                                                       : glm::cross(normal, Vec3(1, 0, 0)));
+                                                      : glm::cross(normal, Vec3(1, 0, 0)));
     Vec3 w = glm::cross(normal, u);
     std::vector<Vec2> p(n);
     for (size_t i = 0; i < n; ++i) p[i] = Vec2(glm::dot(vertices[i], u), glm::dot(vertices[i], w));

@@ -20,7 +20,8 @@ constexpr NamedIntegrator kIntegrators[] = {
 
 std::string integrator_names() {
     std::string names;
-    for (const auto& entry : kIntegrators) names += (names.empty() ? "" : ", ") + std::string(entry.name);
+    for (const auto& entry : kIntegrators)
+        names += (names.empty() ? "" : ", ") + std::string(entry.name);
     return names;
 }
 
@@ -34,8 +35,10 @@ IntegratorKind parse_integrator(const std::string& name, const std::string& file
 
 ImageContent integrator_content(IntegratorKind kind) {
     switch (kind) {
-        case IntegratorKind::kNormals: return ImageContent::kNormal;
-        case IntegratorKind::kDepth: return ImageContent::kDepth;
+        case IntegratorKind::kNormals:
+            return ImageContent::kNormal;
+        case IntegratorKind::kDepth:
+            return ImageContent::kDepth;
     }
     return ImageContent::kRadiance;
 }
@@ -44,8 +47,10 @@ Color integrate(IntegratorKind kind, const BruteForceIntersector& scene, const R
     Hit hit;
     if (!scene.intersect(ray, hit)) return Color(0.0f);
     switch (kind) {
-        case IntegratorKind::kNormals: return hit.shading_normal;
-        case IntegratorKind::kDepth: return Color(hit.t * glm::length(ray.direction));
+        case IntegratorKind::kNormals:
+            return hit.shading_normal;
+        case IntegratorKind::kDepth:
+            return Color(hit.t * glm::length(ray.direction));
     }
     return Color(0.0f);
 }

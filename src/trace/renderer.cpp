@@ -25,11 +25,12 @@ std::string fmt_resolution(int width, int height) {
 void check_image_fits(int width, int height, int samples_per_pixel) {
     constexpr int kMaxSide = 1 << 16;
     if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide)
-        throw InputError("", "resolution",
-                         fmt_resolution(width, height) + " is outside 1.." + std::to_string(kMaxSide));
+        throw InputError(
+            "", "resolution",
+            fmt_resolution(width, height) + " is outside 1.." + std::to_string(kMaxSide));
     if (samples_per_pixel < 1)
-        throw InputError("", "samples per pixel", "must be at least 1, got " +
-                                                      std::to_string(samples_per_pixel));
+        throw InputError("", "samples per pixel",
+                         "must be at least 1, got " + std::to_string(samples_per_pixel));
     // The float film plus the 8-bit copy for PNG output must fit in half of physical memory.
     double bytes = double(width) * double(height) * (sizeof(Color) + 3.0);
     double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
@@ -74,7 +75,8 @@ Image render(const Scene& scene, int threads, Progress* progress) {
                         std::swap(rows[size_t(i)], rows[rng.next_u32() % uint32_t(i + 1)]);
                     Color sum(0.0f);
                     for (int s = 0; s < spp; ++s) {
-                        Vec2 film = Vec2(float(x), float(y)) + sample_offset(s, spp, rows.data(), rng);
+                        Vec2 film =
+                            Vec2(float(x), float(y)) + sample_offset(s, spp, rows.data(), rng);
                         sum += integrate(kind, intersector, camera.generate(film));
                     }
                     image.at(x, y) = sum / float(spp);

@@ -1,0 +1,124 @@
+#include "io/obj_loader.h"
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace glint {
+namespace {
+
+Scene load_text(const std::string& obj, Diagnostics* diagnostics_out = nullptr,
+                const std::string& dir = ".") {
+    Scene scene;
+    Diagnostics diagnostics;
+    load_obj_from_string(obj, "test.obj", dir, ImportOptions{}, scene, diagnostics);
+    if (diagnostics_out) *diagnostics_out = diagnostics;
+    return scene;
+}
+
+std::string error_of(const std::string& obj) {
+    return test::input_error_of([&] { load_text(obj); });
+}
+
+TEST(ObjLoader, CornellBoxHasItsObjectsMaterialsAndLight) {
+    GLINT_REQUIRE_SHARED();
+    Scene scene;
+    Diagnostics diagnostics;
+    load_obj((test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(), ImportOptions{},
+             scene, diagnostics);
+    SceneCounts c = scene.counts();
+    EXPECT_EQ(c.objects, 8u);     // floor, ceiling, 3 walls, light, 2 blocks
+    EXPECT_EQ(c.triangles, 32u);  // 5 walls + light = 6 quads, blocks 2 × 5 quads
+    EXPECT_EQ(c.materials, 4u);
+    bool found_light = false;
+    for (const Material& m : scene.materials)
+        if (m.name == "light") {
+            found_light = true;
+            EXPECT_EQ(m.emission, Vec3(17, 12, 4));
+            EXPECT_EQ(m.ambient, m.base_color);  // no Ka: ambient follows the base colour
+        }
+    EXPECT_TRUE(found_light);
+    Bounds3 b = scene.finite_bounds();
+    EXPECT_FLOAT_EQ(b.max.x, 556.0f);
+    EXPECT_FLOAT_EQ(b.max.z, 559.2f);
+}
+
+TEST(ObjLoader, MapsMtlTermsOntoMaterials) {
+    test::TempDir dir;
+    dir.file("m.mtl",
+             "newmtl glass\nKa 0.1 0.2 0.3\nKd 0.5 0.5 0.5\nKs 0.9 0.9 0.9\nNs 50\nNi 1.33\nd "
+             "0.25\nillum 7\n"
+             "newmtl plain\nKd 0.2 0.4 0.6\nillum 1\nKs 1 1 1\n");
+    Scene scene = load_text(
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl glass\nf 1 2 3\nusemtl plain\nf 1 3 2\n",
+        nullptr, dir.path().string());
+    ASSERT_EQ(scene.materials.size(), 3u);
+    const Material& glass = scene.materials[1];
+    EXPECT_EQ(glass.ambient, Vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(glass.diffuse, Vec3(0.5f));
+    EXPECT_EQ(glass.specular, Vec3(0.9f));
+    EXPECT_FLOAT_EQ(glass.shininess, 50.0f);
+    EXPECT_FLOAT_EQ(glass.ior, 1.33f);
+    EXPECT_FLOAT_EQ(glass.transmission, 0.75f);
+    EXPECT_FLOAT_EQ(glass.reflectivity, 0.9f);
+    const Material& plain = scene.materials[2];
+    EXPECT_EQ(plain.ambient, Vec3(0.2f, 0.4f, 0.6f));
+    EXPECT_EQ(plain.specular, Vec3(0.0f));  // illum 1: no specular
+    EXPECT_EQ(scene.meshes[0].face_materials, (std::vector<int32_t>{1, 2}));
+}
+
+TEST(ObjLoader, ConcaveFaceIsTriangulatedByEarClipping) {
+    // An L-shaped hexagon: a fan from vertex 1 would cover the notch.
+    Scene scene =
+        load_text("v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n");
+    const TriangleMesh& mesh = scene.meshes[0];
+    ASSERT_EQ(mesh.triangle_count(), 4u);
+    float area = 0.0f;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        Vec3 a = mesh.positions[mesh.indices[3 * t]], b = mesh.positions[mesh.indices[3 * t + 1]],
+             c = mesh.positions[mesh.indices[3 * t + 2]];
+        float signed_area = 0.5f * glm::cross(b - a, c - a).z;
+        EXPECT_GT(signed_area, 0.0f);
+        area += signed_area;
+    }
+    EXPECT_NEAR(area, 3.0f, 1e-5f);
+}
+
+TEST(ObjLoader, NormalsAndUvsFollowTheFaceCorners) {
+    Scene scene = load_text(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1/1 2/2/1 3/3/1\n");
+    const TriangleMesh& mesh = scene.meshes[0];
+    ASSERT_EQ(mesh.normals.size(), 3u);
+    EXPECT_EQ(mesh.normals[0], Vec3(0, 0, 1));
+    ASSERT_EQ(mesh.uvs.size(), 3u);
+    EXPECT_EQ(mesh.uvs[2], Vec2(0, 0));  // vt 0 1 is the image's top row: v flips to glTF's
+    EXPECT_EQ(mesh.uvs[0], Vec2(0, 1));
+}
+
+TEST(ObjLoader, IndexOutOfRangeNamesTheLine) {
+    EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\n# a comment\nf 1 2 3\nf 1 2 9\n"),
+              "test.obj:6: vertex index 9 is out of range (the file has 3)");
+    EXPECT_EQ(error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//4\n"),
+              "test.obj:5: normal index 4 is out of range (the file has 1)");
+}
+
+TEST(ObjLoader, NonFiniteNumbersNameTheLine) {
+    EXPECT_EQ(error_of("v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"),
+              "test.obj:2: 'v' has a number that is not finite");
+    EXPECT_NE(
+        error_of("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 inf 0\nf 1//1 2//1 3//1\n").find("test.obj:4:"),
+        std::string::npos);
+}
+
+TEST(ObjLoader, MissingMtlWarnsAndUsesTheDefaultMaterial) {
+    Diagnostics diagnostics;
+    Scene scene = load_text("mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl x\nf 1 2 3\n",
+                            &diagnostics);
+    EXPECT_FALSE(diagnostics.warnings.empty());
+    EXPECT_EQ(scene.counts().triangles, 1u);
+}
+
+TEST(ObjLoader, EmptyFileLoadsNothing) { EXPECT_EQ(load_text("").counts().objects, 0u); }
+
+}  // namespace
+}  // namespace glint

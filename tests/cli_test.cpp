@@ -1,0 +1,194 @@
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "io/image_io.h"
+#include "test_support.h"
+
+// End-to-end tests of the glint binary: exit status, messages, output files.
+
+namespace glint {
+namespace {
+
+struct Result {
+    int status;
+    std::string output;  // stdout and stderr together
+};
+
+std::string quote(const std::string& s) {
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+Result run(const std::string& args) {
+    std::string command = quote(GLINT_EXE) + " " + args + " 2>&1";
+    FILE* pipe = popen(command.c_str(), "r");
+    std::string output;
+    char buffer[4096];
+    while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
+    int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::string cornell_obj() {
+    return (test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string();
+}
+const char* kCornellCamera = " --eye 278,273,-800 --look-at 278,273,0 --up 0,1,0 --fov 39.3077";
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+TEST(Cli, HelpAndVersion) {
+    EXPECT_EQ(run("--help").status, 0);
+    Result version = run("--version");
+    EXPECT_EQ(version.status, 0);
+    EXPECT_NE(version.output.find("glint"), std::string::npos);
+    Result render_help = run("render --help");
+    EXPECT_NE(render_help.output.find("--integrator"), std::string::npos);
+}
+
+TEST(Cli, DefaultSceneRenders) {
+    test::TempDir dir;
+    std::string out = (dir.path() / "default.png").string();
+    Result r = run("render --quiet -o " + quote(out) + " --width 64 --height 48");
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(r.output, "");  // --quiet means quiet
+    int w, h, n;
+    unsigned char* data = stbi_load(out.c_str(), &w, &h, &n, 3);
+    ASSERT_NE(data, nullptr);
+    EXPECT_EQ(w, 64);
+    EXPECT_EQ(h, 48);
+    stbi_image_free(data);
+}
+
+TEST(Cli, CornellBoxNormalsFromObjAndCameraFlags) {
+    GLINT_REQUIRE_SHARED();
+    test::TempDir dir;
+    std::string out = (dir.path() / "n.pfm").string();
+    Result r = run("render " + quote(cornell_obj()) + kCornellCamera +
+                   " --integrator normals --width 64 --height 64 --quiet -o " + quote(out));
+    ASSERT_EQ(r.status, 0) << r.output;
+    Image image = read_pfm(out);
+    // Every face's normal points into the room: the floor up, the back wall towards the camera,
+    // the wall at x = 0 (on the image's right, since the camera looks along +z) towards +x.
+    // The outermost pixels see past the open front of the box and stay black.
+    auto expect_normal = [&](int x, int y, Color expected, float tolerance) {
+        SCOPED_TRACE(std::to_string(x) + "," + std::to_string(y));
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(image.at(x, y)[c], expected[c], tolerance);
+    };
+    expect_normal(32, 60, Color(0, 1, 0), 1e-6f);   // floor, in front of the blocks
+    expect_normal(32, 5, Color(0, -1, 0), 1e-6f);   // ceiling
+    expect_normal(58, 32, Color(1, 0, 0), 1e-6f);   // the wall at x = 0
+    expect_normal(5, 32, Color(-1, 0, 0), 1e-2f);   // the other wall leans 3.2 mm over 549
+    expect_normal(20, 20, Color(0, 0, -1), 1e-6f);  // back wall
+    expect_normal(0, 0, Color(0.0f), 0.0f);         // past the box: no hit
+}
+
+TEST(Cli, DepthIntoLinearOutputIsInSceneUnits) {
+    GLINT_REQUIRE_SHARED();
+    test::TempDir dir;
+    std::string out = (dir.path() / "d.pfm").string();
+    Result r = run("render " + quote(cornell_obj()) + kCornellCamera +
+                   " --integrator depth --width 64 --height 64 --quiet -o " + quote(out));
+    ASSERT_EQ(r.status, 0) << r.output;
+    Image image = read_pfm(out);
+    // Pixel (20, 20) sees the back wall at z = 559.2, 1359.2 mm ahead of the eye.
+    float ndc_x = 2.0f * 20.5f / 64.0f - 1.0f, ndc_y = 1.0f - 2.0f * 20.5f / 64.0f;
+    float tan_half = 12.5f / 35.0f;
+    Vec3 d = glm::normalize(Vec3(-ndc_x * tan_half, ndc_y * tan_half, 1.0f));
+    EXPECT_NEAR(image.at(20, 20).x, 1359.2f / d.z, 0.05f);
+}
+
+TEST(Cli, OneAndTwoThreadsWriteIdenticalFiles) {
+    test::TempDir dir;
+    std::string one = (dir.path() / "1.exr").string(), two = (dir.path() / "2.exr").string();
+    ASSERT_EQ(
+        run("render --quiet --width 80 --height 60 --spp 3 --threads 1 -o " + quote(one)).status,
+        0);
+    ASSERT_EQ(
+        run("render --quiet --width 80 --height 60 --spp 3 --threads 2 -o " + quote(two)).status,
+        0);
+    EXPECT_EQ(read_bytes(one), read_bytes(two));
+}
+
+TEST(Cli, InfoPrintsCountsAndBounds) {
+    GLINT_REQUIRE_SHARED();
+    Result r = run("info " + quote(cornell_obj()));
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("objects:    8"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("triangles:  32"), std::string::npos);
+    EXPECT_NE(r.output.find("materials:  4"), std::string::npos);
+    EXPECT_NE(r.output.find("(0, 0, 0) .. (556, 548.8, 559.2)"), std::string::npos);
+}
+
+TEST(Cli, ProgressIsOneLinePerTenPercentWhenNotATerminal) {
+    Result r = run("render --width 64 --height 64 -o /dev/null.png");
+    // Writing fails (no such folder), but the render before it reports progress.
+    EXPECT_NE(r.output.find("render:  50%"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("render: 100%"), std::string::npos);
+}
+
+struct BadInput {
+    const char* args;
+    const char* message;
+};
+
+TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
+    test::TempDir dir;
+    std::string truncated =
+        dir.file("truncated.json", R"({"objects": [{"type": "sphere", "radius)");
+    std::string nan = dir.file("nan.json", R"({"objects": [{"type": "sphere", "radius": NaN}]})");
+    std::string wrong_type = dir.file("type.json", R"({"render": {"width": "wide"}})");
+    std::string bad_obj = dir.file("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+    std::string unreadable = dir.file("locked.json", "{}");
+    std::filesystem::permissions(unreadable, std::filesystem::perms::none);
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {"render " + quote((dir.path() / "missing.json").string()), "no such file"},
+        {"render " + quote(truncated), "truncated.json:1:"},
+        {"render " + quote(nan), "nan.json:1:"},
+        {"render " + quote(wrong_type), "type.json:/render/width: expected an integer"},
+        {"render " + quote(bad_obj), "bad.obj:3: vertex index 7"},
+        {"render --integrator bogus", "unknown integrator 'bogus'"},
+        {"render --width 0", "resolution"},
+        {"render --width 70000 --height 10", "outside"},
+        {"render --width 60000 --height 60000", "memory"},
+        {"render --spp 0", "samples per pixel"},
+        {"render --eye 1,2", "--eye"},
+        {"render --fov 200", "--fov"},
+        {"render -o out.bmp", "unknown image format"},
+        {"render scene.txt", "unknown scene format"},
+        {"render --no-such-flag", "no-such-flag"},
+        {"info", "scene"},
+    };
+    for (const auto& [args, message] : cases) {
+        SCOPED_TRACE(args);
+        Result r = run(args);
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find(message), std::string::npos) << r.output;
+    }
+    if (::geteuid() != 0) {  // root reads any file
+        Result r = run("render " + quote(unreadable));
+        EXPECT_EQ(r.status, 2);
+        EXPECT_NE(r.output.find("locked.json"), std::string::npos);
+    }
+}
+
+TEST(Cli, MissingTextureWarnsAndStillRenders) {
+    test::TempDir dir;
+    std::string scene = dir.file("tex.json", R"({"render": {"width": 16, "height": 16},
+        "materials": {"m": {"base_color_texture": "nowhere.png"}},
+        "objects": [{"type": "sphere", "material": "m"}]})");
+    Result r = run("render " + quote(scene) + " -o " + quote((dir.path() / "t.png").string()));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("warning:"), std::string::npos);
+    EXPECT_NE(r.output.find("nowhere.png"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,68 @@
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/diagnostics.h"
+#include "io/json_scene_loader.h"
+#include "scene/scene.h"
+
+namespace glint::test {
+
+// ../shared beside the repository, read-only in CI.
+inline std::filesystem::path shared_dir() { return GLINT_SHARED_DIR; }
+inline std::filesystem::path assets_dir() { return shared_dir() / "assets"; }
+
+#define GLINT_REQUIRE_SHARED()                                 \
+    if (!std::filesystem::exists(::glint::test::assets_dir())) \
+    GTEST_FAIL() << "missing " << ::glint::test::assets_dir()  \
+                 << " (../shared beside the repository)"
+
+// A fresh folder under the system temp dir, removed with the object.
+class TempDir {
+  public:
+    TempDir() {
+        path_ = std::filesystem::temp_directory_path() /
+                ("glint-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
+        std::filesystem::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    const std::filesystem::path& path() const { return path_; }
+    std::string file(const std::string& name, const std::string& contents) const {
+        std::ofstream(path_ / name, std::ios::binary) << contents;
+        return (path_ / name).string();
+    }
+
+  private:
+    static int& counter() {
+        static int n = 0;
+        return n;
+    }
+    std::filesystem::path path_;
+};
+
+inline Scene scene_from_json(const std::string& json) {
+    Scene scene;
+    Diagnostics diagnostics;
+    load_json_scene_from_string(json, "test.json", ".", scene, diagnostics);
+    return scene;
+}
+
+// The InputError message of f(), or "" when it does not throw.
+template <typename F>
+std::string input_error_of(F&& f) {
+    try {
+        f();
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace glint::test
