@@ -15,6 +15,7 @@ add_library(glint_lib STATIC
     io/file_reader.cpp
     io/glb_container.cpp
     io/gltf_accessor.cpp
+    io/gltf_camera_light.cpp
     io/gltf_loader.cpp
     io/gltf_validate.cpp
     io/image_io.cpp

@@ -123,7 +123,7 @@ TEST(Cli, InfoPrintsCountsAndBounds) {
     ASSERT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("objects:    8"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("triangles:  32"), std::string::npos);
-    EXPECT_NE(r.output.find("materials:  4"), std::string::npos);
+    EXPECT_NE(r.output.find("materials:  4 (1 emissive)"), std::string::npos);
     EXPECT_NE(r.output.find("(0, 0, 0) .. (556, 548.8, 559.2)"), std::string::npos);
 }
 

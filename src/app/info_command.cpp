@@ -22,7 +22,7 @@ int run_info(const InfoArgs& args) {
     fmt::print("planes:     {}\n", c.planes);
     fmt::print("boxes:      {}\n", c.boxes);
     fmt::print("lights:     {}\n", c.lights);
-    fmt::print("materials:  {}\n", c.materials);
+    fmt::print("materials:  {} ({} emissive)\n", c.materials, c.emissive_materials);
     fmt::print("textures:   {}\n", c.textures);
     Bounds3 b = scene.finite_bounds();
     if (b.empty())

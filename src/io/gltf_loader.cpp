@@ -15,6 +15,7 @@
 #include "io/file_reader.h"
 #include "io/glb_container.h"
 #include "io/gltf_accessor.h"
+#include "io/gltf_camera_light.h"
 #include "io/gltf_validate.h"
 #include "io/image_io.h"
 
@@ -42,6 +43,33 @@ bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::st
     image->image.assign(bytes, bytes + size);
     image->as_is = true;
     return true;
+}
+
+// glint's own file access for tinygltf: only regular files are read (tinygltf's default opens a
+// directory named by an empty URI and asks for 2^63 bytes), and paths are not shell-expanded.
+bool regular_file_exists(const std::string& path, void*) {
+    std::error_code ec;
+    return fs::is_regular_file(path, ec);
+}
+
+std::string path_as_is(const std::string& path, void*) { return path; }
+
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
+                       void*) {
+    try {
+        std::string bytes = read_file(path);
+        out->assign(bytes.begin(), bytes.end());
+        return true;
+    } catch (const InputError& e) {
+        if (err) *err += std::string(e.what()) + "\n";
+        return false;
+    }
+}
+
+bool refuse_to_write(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                     void*) {
+    if (err) *err += "glint never writes glTF files\n";
+    return false;
 }
 
 std::string trim(std::string s) {
@@ -73,8 +101,12 @@ class GltfImporter {
             material_of_.push_back(convert_material(i));
         // Every mesh is converted, placed or not, so that a bad one is reported either way.
         for (size_t i = 0; i < m_.meshes.size(); ++i) meshes_[int(i)] = convert_mesh(int(i));
-        for (size_t i = 0; i < m_.cameras.size(); ++i) check_camera(int(i));
-        for (size_t i = 0; i < m_.lights.size(); ++i) convert_light(int(i));
+        for (size_t i = 0; i < m_.cameras.size(); ++i)
+            validate_gltf_camera(m_.cameras[i], source_, "cameras[" + std::to_string(i) + "]");
+        for (size_t i = 0; i < m_.lights.size(); ++i)
+            lights_.push_back(convert_gltf_light(
+                m_.lights[i], source_,
+                "extensions.KHR_lights_punctual.lights[" + std::to_string(i) + "]"));
         std::vector<int> roots = root_nodes();
         for (int root : roots) visit(root, glm::dmat4(options_.world_from_file.matrix));
     }
@@ -444,29 +476,6 @@ class GltfImporter {
         return result;
     }
 
-    void check_camera(int index) {
-        const tinygltf::Camera& c = m_.cameras[size_t(index)];
-        std::string place = "cameras[" + std::to_string(index) + "]";
-        if (c.type == "orthographic") {
-            const auto& o = c.orthographic;
-            if (o.xmag == 0.0 || o.ymag == 0.0 || !std::isfinite(o.xmag) || !std::isfinite(o.ymag))
-                fail(place + ".orthographic", "xmag and ymag must be finite and non-zero");
-            if (!(o.zfar > o.znear && o.znear >= 0.0 && std::isfinite(o.zfar)))
-                fail(place + ".orthographic", "needs 0 <= znear < zfar");
-            return;
-        }
-        if (c.type != "perspective") fail(place + ".type", "unknown camera type '" + c.type + "'");
-        const auto& p = c.perspective;
-        if (!(p.yfov > 0.0 && p.yfov < glm::pi<double>()))
-            fail(place + ".perspective.yfov", "must be in (0, pi)");
-        if (!(p.znear > 0.0 && std::isfinite(p.znear)))
-            fail(place + ".perspective.znear", "must be positive");
-        if (p.zfar != 0.0 && !(p.zfar > p.znear))
-            fail(place + ".perspective.zfar", "must be greater than znear");
-        if (p.aspectRatio != 0.0 && !(p.aspectRatio > 0.0 && std::isfinite(p.aspectRatio)))
-            fail(place + ".perspective.aspectRatio", "must be positive");
-    }
-
     void add_camera(int index, const glm::dmat4& world) {
         const tinygltf::Camera& c = m_.cameras[size_t(index)];
         std::string place = "cameras[" + std::to_string(index) + "]";
@@ -476,23 +485,12 @@ class GltfImporter {
         }
         const auto& p = c.perspective;
         if (!options_.import_camera || scene_.has_camera) return;
-        // The node may scale; the view keeps only its position and orientation.
-        Camera camera;
-        glm::dvec3 x = glm::normalize(glm::dvec3(world[0])),
-                   y = glm::normalize(glm::dvec3(world[1]));
-        glm::dvec3 z = glm::normalize(glm::cross(x, y));
-        y = glm::cross(z, x);
-        camera.world_from_view =
-            Mat4(glm::dmat4(glm::dvec4(x, 0), glm::dvec4(y, 0), glm::dvec4(z, 0), world[3]));
+        Camera camera = gltf_camera(p, world);
         if (!is_finite(Vec3(camera.world_from_view[0])) ||
             !is_finite(Vec3(camera.world_from_view[1]))) {
             warn_once(place + ": camera node transform is degenerate; camera ignored");
             return;
         }
-        camera.vertical_fov_degrees = float(glm::degrees(p.yfov));
-        camera.aspect = float(p.aspectRatio);
-        camera.near_clip = float(p.znear);
-        camera.far_clip = p.zfar > 0.0 ? float(p.zfar) : float(p.znear) * 1e7f;
         scene_.camera = camera;
         scene_.has_camera = true;
     }
@@ -514,42 +512,6 @@ class GltfImporter {
             return;
         }
         scene_.lights.push_back(light);
-    }
-
-    // The light as the extension defines it, before a node places it.
-    void convert_light(int index) {
-        const tinygltf::Light& g = m_.lights[size_t(index)];
-        std::string light_place =
-            "extensions.KHR_lights_punctual.lights[" + std::to_string(index) + "]";
-        Light light;
-        if (g.type == "point")
-            light.type = LightType::kPoint;
-        else if (g.type == "spot")
-            light.type = LightType::kSpot;
-        else if (g.type == "directional")
-            light.type = LightType::kDirectional;
-        else
-            fail(light_place + ".type", "unknown light type '" + g.type + "'");
-        if (g.color.size() == 3) light.color = Color(g.color[0], g.color[1], g.color[2]);
-        if (!is_finite(light.color) || glm::any(glm::lessThan(light.color, Color(0.0f))))
-            fail(light_place + ".color", "must be three non-negative numbers");
-        if (!(g.intensity >= 0.0 && std::isfinite(g.intensity)))
-            fail(light_place + ".intensity", "must not be negative");
-        // DESIGN.md: C candela (or lux) import as I = C/π with inverse-square attenuation.
-        light.intensity = float(g.intensity / glm::pi<double>());
-        light.specular = light.color;
-        light.attenuation = Vec3(0, 0, 1);
-        light.range = float(g.range);
-        if (!(g.range >= 0.0 && std::isfinite(g.range)))
-            fail(light_place + ".range", "must not be negative");
-        if (light.type == LightType::kSpot) {
-            double inner = g.spot.innerConeAngle, outer = g.spot.outerConeAngle;
-            if (!(inner >= 0.0 && inner < outer && outer <= glm::half_pi<double>()))
-                fail(light_place + ".spot", "needs 0 <= innerConeAngle < outerConeAngle <= pi/2");
-            light.inner_cone = float(inner);
-            light.outer_cone = float(outer);
-        }
-        lights_.push_back(light);
     }
 
     const tinygltf::Model& m_;
@@ -575,6 +537,8 @@ void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& 
         throw InputError(source, "", "file is too large");
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(keep_encoded_image, nullptr);
+    parser.SetFsCallbacks(
+        {regular_file_exists, path_as_is, read_regular_file, refuse_to_write, nullptr});
     tinygltf::Model model;
     std::string err, warn;
     bool ok;

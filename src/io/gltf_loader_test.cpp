@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "core/error.h"
 #include "test_support.h"
 
 namespace glint {
@@ -184,6 +185,21 @@ TEST(GltfLoader, UnlitAndTextureTransformAreUnderstood) {
     doc.json["materials"][0]["extensions"]["KHR_materials_unlit"] = nlohmann::json::object();
     Scene scene = doc.load();
     EXPECT_TRUE(scene.materials[size_t(scene.instances[0].material)].unlit);
+}
+
+// Regression (tinygltf's issue 416, found again by the conformance corpus under ASan): an image
+// URI that decodes to nothing made tinygltf open the base folder as a file and allocate 2^63 bytes.
+TEST(GltfLoader, ImageUriNamingAFolderIsNotRead) {
+    test::TempDir dir;
+    std::string text = R"({"asset": {"version": "2.0"}, "images": [{"uri": "%!QAAAQAAA5"}, {"uri": ""}]})";
+    Scene scene;
+    Diagnostics diagnostics;
+    try {
+        load_gltf_from_memory(reinterpret_cast<const uint8_t*>(text.data()), text.size(), "t.gltf",
+                              dir.path().string(), ImportOptions{}, scene, diagnostics);
+    } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("t.gltf", 0), 0u) << e.what();
+    }
 }
 
 TEST(GltfLoader, GlbContainerErrorsNameTheByte) {

@@ -48,6 +48,7 @@ SceneCounts Scene::counts() const {
         }
     }
     c.lights = lights.size();
+    for (const Material& m : materials) c.emissive_materials += max_component(m.emission) > 0.0f;
     c.materials = materials.size() - 1;  // the built-in default does not count
     c.textures = textures.size();
     return c;

@@ -38,7 +38,8 @@ struct SceneCounts {
     size_t spheres = 0;
     size_t planes = 0;
     size_t boxes = 0;
-    size_t lights = 0;
+    size_t lights = 0;  // punctual lights; emissive surfaces are counted below
+    size_t emissive_materials = 0;
     size_t materials = 0;
     size_t textures = 0;
 };
