@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     glint::Diagnostics diagnostics;
     try {
         // No folder to find external files in: the input is all there is.
-        glint::load_gltf_from_memory(data, size, "fuzz.gltf", "/nonexistent", glint::ImportOptions{}, scene,
-                                     diagnostics);
+        glint::load_gltf_from_memory(data, size, "fuzz.gltf", "/nonexistent",
+                                     glint::ImportOptions{}, scene, diagnostics);
     } catch (const glint::InputError&) {
     }
     return 0;

@@ -11,8 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     glint::Scene scene;
     glint::Diagnostics diagnostics;
     try {
-        glint::load_json_scene_from_string(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json",
-                                           "/nonexistent", scene, diagnostics);
+        glint::load_json_scene_from_string(std::string(reinterpret_cast<const char*>(data), size),
+                                           "fuzz.json", "/nonexistent", scene, diagnostics);
     } catch (const glint::InputError&) {
     }
     return 0;

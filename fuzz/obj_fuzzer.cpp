@@ -11,8 +11,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     glint::Scene scene;
     glint::Diagnostics diagnostics;
     try {
-        glint::load_obj_from_string(std::string(reinterpret_cast<const char*>(data), size), "fuzz.obj",
-                                    "/nonexistent", glint::ImportOptions{}, scene, diagnostics);
+        glint::load_obj_from_string(std::string(reinterpret_cast<const char*>(data), size),
+                                    "fuzz.obj", "/nonexistent", glint::ImportOptions{}, scene,
+                                    diagnostics);
     } catch (const glint::InputError&) {
     }
     return 0;

@@ -20,7 +20,7 @@ seed() {  # seed NAME PATTERN...: copy matching assets into the corpus folder (n
     local dir="$work/corpus-$1"; shift
     mkdir -p "$dir"
     for pattern in "$@"; do
-        find "$assets" scenes -type f -name "$pattern" -size -1M -print0 |
+        find "$assets" scenes -type f -name "$pattern" -size -1024k -print0 |
             while IFS= read -r -d '' f; do cp "$f" "$dir/$(sha1sum "$f" | cut -c1-16)"; done
     done
 }
@@ -33,6 +33,6 @@ for target in "${targets[@]}"; do
         *) echo "unknown fuzz target '$target'" >&2; exit 2 ;;
     esac
     echo "== fuzzing $target for ${seconds}s"
-    "$work/${target}_fuzzer" "$work/corpus-$target" -max_total_time="$seconds" -timeout=10 \
+    "$work/fuzz/${target}_fuzzer" "$work/corpus-$target" -max_total_time="$seconds" -timeout=10 \
         -rss_limit_mb=4096 -max_len=1048576 -artifact_prefix="$work/artifacts/$target-" -print_final_stats=1
 done

@@ -9,7 +9,12 @@ add_library(glint_lib STATIC
     scene/camera.cpp
     scene/scene.cpp
     scene/triangulate.cpp
+    accel/accelerator.cpp
     accel/brute_force.cpp
+    accel/bvh.cpp
+    accel/bvh_accelerator.cpp
+    accel/embree_accelerator.cpp
+    accel/instance_intersect.cpp
     accel/surface.cpp
     film/tone_map.cpp
     io/file_reader.cpp
@@ -26,7 +31,10 @@ add_library(glint_lib STATIC
     io/scene_loader.cpp
     trace/camera_rays.cpp
     trace/integrator.cpp
+    trace/direct_lighting.cpp
     trace/renderer.cpp
+    trace/whitted.cpp
+    shading/area_lights.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp"
 )
 target_include_directories(glint_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -34,7 +42,7 @@ target_compile_definitions(glint_lib PUBLIC GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(glint_lib
     PUBLIC glm::glm fmt::fmt TBB::tbb
     PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
-            OpenEXR::OpenEXR PkgConfig::STB)
+            OpenEXR::OpenEXR PkgConfig::STB embree)
 
 add_executable(glint app/main.cpp app/render_command.cpp app/info_command.cpp)
 target_compile_definitions(glint PRIVATE GLINT_VERSION="${PROJECT_VERSION}")

@@ -148,7 +148,10 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
     std::string bad_obj = dir.file("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
     std::string unreadable = dir.file("locked.json", "{}");
     std::filesystem::permissions(unreadable, std::filesystem::perms::none);
+    std::filesystem::create_directories(dir.path() / "folder.json");
     const std::vector<std::pair<std::string, std::string>> cases = {
+        {"render " + quote((dir.path() / "folder.json").string()), "is a directory"},
+        {"render " + quote(wrong_type) + " --quiet", "type.json:/render/width"},
         {"render " + quote((dir.path() / "missing.json").string()), "no such file"},
         {"render " + quote(truncated), "truncated.json:1:"},
         {"render " + quote(nan), "nan.json:1:"},

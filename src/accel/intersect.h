@@ -10,10 +10,11 @@
 
 namespace glint {
 
-// Möller–Trumbore; `hit.uv` holds the barycentrics (u, v) of p1 and p2, hit when u ≥ 0, v ≥ 0,
-// u + v ≤ 1.
-GLINT_HD inline bool intersect_triangle(const Ray& ray, Vec3 p0, Vec3 p1, Vec3 p2, ShapeHit& hit) {
-    Vec3 e1 = p1 - p0, e2 = p2 - p0;
+// Möller–Trumbore on a triangle given as a corner and its two edges (e1 = p1 − p0, e2 = p2 − p0),
+// so accelerators can store the edges; `hit.uv` holds the barycentrics (u, v) of p1 and p2, hit
+// when u ≥ 0, v ≥ 0, u + v ≤ 1.
+GLINT_HD inline bool intersect_triangle_edges(const Ray& ray, Vec3 p0, Vec3 e1, Vec3 e2,
+                                              ShapeHit& hit) {
     Vec3 pvec = glm::cross(ray.direction, e2);
     float det = glm::dot(e1, pvec);
     if (det == 0.0f || !std::isfinite(det)) return false;
@@ -30,6 +31,10 @@ GLINT_HD inline bool intersect_triangle(const Ray& ray, Vec3 p0, Vec3 p1, Vec3 p
     hit.uv = Vec2(u, v);
     hit.geometric_normal = glm::cross(e1, e2);
     return true;
+}
+
+GLINT_HD inline bool intersect_triangle(const Ray& ray, Vec3 p0, Vec3 p1, Vec3 p2, ShapeHit& hit) {
+    return intersect_triangle_edges(ray, p0, p1 - p0, p2 - p0, hit);
 }
 
 GLINT_HD inline bool intersect_sphere(const Ray& ray, const Sphere& s, ShapeHit& hit) {

@@ -10,7 +10,8 @@ namespace glint {
 struct RenderArgs {
     std::string scene;  // empty: the built-in default scene
     std::string output = "render.png";
-    std::optional<int> width, height, spp, max_depth;
+    std::optional<int> width, height, spp, max_depth, light_samples;
+    std::string accelerator = "bvh";
     std::optional<std::string> integrator;
     std::optional<uint64_t> seed;
     int threads = 0;

@@ -54,6 +54,7 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.height) s.height = *args.height;
     if (args.spp) s.samples_per_pixel = *args.spp;
     if (args.max_depth) s.max_depth = *args.max_depth;
+    if (args.light_samples) s.light_samples = *args.light_samples;
     if (args.integrator) s.integrator = *args.integrator;
     if (args.seed) s.seed = *args.seed;
 }
@@ -69,7 +70,10 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--height", a.height, "Image height in pixels");
     cmd.add_option("--spp", a.spp, "Samples per pixel");
     cmd.add_option("--integrator", a.integrator, "Integrator: " + integrator_names());
-    cmd.add_option("--max-depth", a.max_depth, "Maximum path depth");
+    cmd.add_option("--max-depth", a.max_depth, "Maximum ray depth (reflections and refractions)");
+    cmd.add_option("--light-samples", a.light_samples, "Shadow rays per area light triangle");
+    cmd.add_option("--accel", a.accelerator, "Ray accelerator: bvh, embree, brute-force")
+        ->capture_default_str();
     cmd.add_option("--threads", a.threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--seed", a.seed, "Random seed");
     cmd.add_option("--exposure", a.exposure, "Exposure in stops, PNG only")->capture_default_str();
@@ -92,12 +96,19 @@ int run_render(const RenderArgs& args) {
     apply_setting_overrides(args, scene.settings);
     apply_camera_overrides(args, scene);
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
-    parse_integrator(scene.settings.integrator);
+    if (args.integrator)
+        parse_integrator(*args.integrator);
+    else
+        parse_integrator(scene.settings.integrator, args.scene, "/render/integrator");
     check_image_fits(scene.settings.width, scene.settings.height, scene.settings.samples_per_pixel);
+    if (scene.settings.max_depth < 0) throw InputError("", "--max-depth", "must not be negative");
+    if (scene.settings.light_samples < 1)
+        throw InputError("", "--light-samples", "must be at least 1");
+    AcceleratorKind accelerator = parse_accelerator(args.accelerator);
     ImageWriteOptions write_options{args.exposure, parse_tone_map(args.tone_map), args.exr_half};
 
     Progress progress("render", Progress::style_for(stderr, args.quiet));
-    Image image = render(scene, args.threads, &progress);
+    Image image = render(scene, args.threads, &progress, accelerator);
     write_image(args.output, image, write_options);
     if (!args.quiet) fmt::print(stderr, "wrote {}\n", args.output);
     return 0;

@@ -38,9 +38,11 @@ const std::set<std::string>& supported_extensions() {
 
 // tinygltf would decode every image with stb; glint keeps the encoded bytes and decodes only
 // the images it uses, reporting failures with the image's glTF path.
+// An image in a buffer view is not copied: tinygltf passes its bytes before anything checked
+// that the view lies inside its buffer (found by fuzzing), so glint reads it after validation.
 bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
                         const unsigned char* bytes, int size, void*) {
-    image->image.assign(bytes, bytes + size);
+    if (image->bufferView < 0 && bytes && size > 0) image->image.assign(bytes, bytes + size);
     image->as_is = true;
     return true;
 }

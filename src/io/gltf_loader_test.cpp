@@ -191,7 +191,8 @@ TEST(GltfLoader, UnlitAndTextureTransformAreUnderstood) {
 // URI that decodes to nothing made tinygltf open the base folder as a file and allocate 2^63 bytes.
 TEST(GltfLoader, ImageUriNamingAFolderIsNotRead) {
     test::TempDir dir;
-    std::string text = R"({"asset": {"version": "2.0"}, "images": [{"uri": "%!QAAAQAAA5"}, {"uri": ""}]})";
+    std::string text =
+        R"({"asset": {"version": "2.0"}, "images": [{"uri": "%!QAAAQAAA5"}, {"uri": ""}]})";
     Scene scene;
     Diagnostics diagnostics;
     try {

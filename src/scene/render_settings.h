@@ -13,6 +13,8 @@ struct RenderSettings {
     int samples_per_pixel = 1;
     std::string integrator = "normals";
     int max_depth = 8;
+    int light_samples =
+        16;  // shadow rays per emissive triangle per shading point (rounded to a square)
     uint64_t seed = 0;
     Color background{0.0f};  // linear RGB radiance of rays that leave the scene
 };

@@ -1,6 +1,7 @@
 #include "trace/integrator.h"
 
 #include "core/error.h"
+#include "trace/whitted.h"
 
 namespace glint {
 
@@ -14,6 +15,8 @@ struct NamedIntegrator {
 constexpr NamedIntegrator kIntegrators[] = {
     {"normals", IntegratorKind::kNormals},
     {"depth", IntegratorKind::kDepth},
+    {"raycast", IntegratorKind::kRaycast},
+    {"whitted", IntegratorKind::kWhitted},
 };
 
 }  // namespace
@@ -39,20 +42,27 @@ ImageContent integrator_content(IntegratorKind kind) {
             return ImageContent::kNormal;
         case IntegratorKind::kDepth:
             return ImageContent::kDepth;
+        case IntegratorKind::kRaycast:
+        case IntegratorKind::kWhitted:
+            return ImageContent::kRadiance;
     }
     return ImageContent::kRadiance;
 }
 
-Color integrate(IntegratorKind kind, const BruteForceIntersector& scene, const Ray& ray) {
-    Hit hit;
-    if (!scene.intersect(ray, hit)) return Color(0.0f);
+Color integrate(IntegratorKind kind, const RenderContext& context, const Ray& ray, Rng& rng) {
     switch (kind) {
+        case IntegratorKind::kRaycast:
+            return trace_raycast(context, ray, rng);
+        case IntegratorKind::kWhitted:
+            return trace_whitted(context, ray, 0, rng);
         case IntegratorKind::kNormals:
-            return hit.shading_normal;
         case IntegratorKind::kDepth:
-            return Color(hit.t * glm::length(ray.direction));
+            break;
     }
-    return Color(0.0f);
+    Hit hit;
+    if (!context.accelerator.intersect(ray, hit)) return Color(0.0f);
+    if (kind == IntegratorKind::kNormals) return hit.shading_normal;
+    return Color(hit.t * glm::length(ray.direction));
 }
 
 }  // namespace glint

@@ -2,9 +2,10 @@
 
 #include <string>
 
-#include "accel/brute_force.h"
 #include "core/ray.h"
+#include "core/rng.h"
 #include "film/image.h"
+#include "trace/render_context.h"
 
 namespace glint {
 
@@ -13,6 +14,8 @@ namespace glint {
 enum class IntegratorKind {
     kNormals,  // world-space shading normal of the first hit
     kDepth,    // distance from the eye to the first hit, in scene units; 0 where nothing is hit
+    kRaycast,  // first hit with direct lighting and shadows
+    kWhitted,  // recursive: mirror reflection, refraction with Fresnel, shadows
 };
 
 // Throws InputError (naming `place`, e.g. "--integrator") for a name glint does not know.
@@ -22,6 +25,6 @@ std::string integrator_names();  // for help texts and error messages
 ImageContent integrator_content(IntegratorKind kind);
 
 // The value one camera ray contributes to its pixel.
-Color integrate(IntegratorKind kind, const BruteForceIntersector& scene, const Ray& ray);
+Color integrate(IntegratorKind kind, const RenderContext& context, const Ray& ray, Rng& rng);
 
 }  // namespace glint

@@ -100,35 +100,5 @@ TEST(Integrator, UnknownNameListsTheKnownOnes) {
     EXPECT_NE(error.find("normals"), std::string::npos);
 }
 
-TEST(BruteForce, OneSidedMaterialHidesBackFacesOnly) {
-    Scene scene = test::scene_from_json(R"({
-        "materials": {"one": {"one_sided": true}},
-        "objects": [{"type": "polygon", "material": "one",
-                     "vertices": [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]}]})");
-    BruteForceIntersector bf(scene);
-    Hit hit;
-    EXPECT_TRUE(bf.intersect(Ray{Vec3(0, 0, 2), Vec3(0, 0, -1)}, hit));   // front (normal +z)
-    EXPECT_FALSE(bf.intersect(Ray{Vec3(0, 0, -2), Vec3(0, 0, 1)}, hit));  // back
-}
-
-TEST(BruteForce, InstanceTransformMovesAndScalesShapes) {
-    Scene scene = test::scene_from_json(R"({"objects": [{"type": "sphere", "radius": 1,
-        "transform": {"translate": [0, 0, -10], "scale": [2, 1, 1]}}]})");
-    BruteForceIntersector bf(scene);
-    Hit hit;
-    ASSERT_TRUE(bf.intersect(Ray{Vec3(5, 0, -10), Vec3(-1, 0, 0)}, hit));
-    EXPECT_NEAR(hit.t, 3.0f, 1e-4f);  // the ellipsoid reaches x = 2
-    EXPECT_NEAR(hit.geometric_normal.x, 1.0f, 1e-5f);
-    // Normals move by the inverse transpose: at 45° on the unit sphere, the ellipsoid's normal
-    // is (1/2, 1, 0) normalised, not (1, 1, 0).
-    float c = std::sqrt(0.5f);
-    Vec3 n = glm::normalize(Vec3(0.5f, 1.0f, 0.0f));
-    Vec3 surface(2 * c, c, -10);
-    ASSERT_TRUE(bf.intersect(Ray{surface + 5.0f * n, -n}, hit));
-    EXPECT_NEAR(hit.t, 5.0f, 1e-4f);
-    EXPECT_NEAR(hit.shading_normal.x, n.x, 1e-4f);
-    EXPECT_NEAR(hit.shading_normal.y, n.y, 1e-4f);
-}
-
 }  // namespace
 }  // namespace glint

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <numeric>
 
-#include "accel/brute_force.h"
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/rng.h"
@@ -53,11 +52,13 @@ Vec2 sample_offset(int index, int count, const uint32_t* row_permutation, Rng& r
 
 }  // namespace
 
-Image render(const Scene& scene, int threads, Progress* progress) {
+Image render(const Scene& scene, int threads, Progress* progress,
+             AcceleratorKind accelerator_kind) {
     const RenderSettings& settings = scene.settings;
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     IntegratorKind kind = parse_integrator(settings.integrator);
-    BruteForceIntersector intersector(scene);
+    std::unique_ptr<Accelerator> accelerator = make_accelerator(scene, accelerator_kind);
+    RenderContext context(scene, *accelerator);
     CameraRays camera(scene.camera, settings.width, settings.height);
     Image image(settings.width, settings.height, integrator_content(kind));
 
@@ -77,7 +78,7 @@ Image render(const Scene& scene, int threads, Progress* progress) {
                     for (int s = 0; s < spp; ++s) {
                         Vec2 film =
                             Vec2(float(x), float(y)) + sample_offset(s, spp, rows.data(), rng);
-                        sum += integrate(kind, intersector, camera.generate(film));
+                        sum += integrate(kind, context, camera.generate(film), rng);
                     }
                     image.at(x, y) = sum / float(spp);
                 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "accel/accelerator.h"
 #include "core/progress.h"
 #include "film/image.h"
 #include "scene/scene.h"
@@ -12,6 +13,7 @@ void check_image_fits(int width, int height, int samples_per_pixel);
 
 // Renders the scene with scene.settings on `threads` threads (0: all cores). The result depends
 // only on the scene and its settings (seed included), never on the thread count.
-Image render(const Scene& scene, int threads, Progress* progress);
+Image render(const Scene& scene, int threads, Progress* progress,
+             AcceleratorKind accelerator = AcceleratorKind::kBvh);
 
 }  // namespace glint

@@ -1,0 +1,78 @@
+#include "trace/direct_lighting.h"
+
+#include <algorithm>
+
+#include "core/offset.h"
+#include "shading/classic_shading.h"
+
+namespace glint {
+
+namespace {
+
+// Radiance reflected by a Lambertian reflectance `diffuse` at p from one emissive triangle:
+// (diffuse/π)·∫ Le·cosθ·cosθ'/r² dA, estimated with n×n stratified samples, each with a shadow ray.
+Color area_light_term(const RenderContext& ctx, const EmissiveTriangle& light, Vec3 p, Vec3 n,
+                      Vec3 geometric_normal, Color diffuse, int strata, Rng& rng) {
+    Color sum(0.0f);
+    for (int i = 0; i < strata; ++i)
+        for (int j = 0; j < strata; ++j) {
+            float u = (float(i) + rng.next_float()) / float(strata),
+                  v = (float(j) + rng.next_float()) / float(strata);
+            Vec3 q = triangle_point(light, u, v);
+            Vec3 d = q - p;
+            float r2 = glm::dot(d, d);
+            if (!(r2 > 0.0f)) continue;
+            Vec3 w = d / std::sqrt(r2);
+            float cos_surface = glm::dot(n, w);
+            float cos_light = -glm::dot(light.normal, w);
+            if (light.two_sided) cos_light = std::fabs(cos_light);
+            if (cos_surface <= 0.0f || cos_light <= 0.0f) continue;
+            // Both ends step off their surfaces; the ray's parameter runs from 0 to 1 between them.
+            Vec3 from = offset_ray_origin(p, geometric_normal, w);
+            Vec3 to = offset_ray_origin(q, light.normal, -w);
+            if (ctx.accelerator.occluded(Ray{from, to - from, 0.0f, 1.0f})) continue;
+            sum += light.radiance * (cos_surface * cos_light / r2);
+        }
+    return diffuse * sum * (light.area / (kPi * float(strata * strata)));
+}
+
+}  // namespace
+
+Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_eye,
+                              float diffuse_weight, Rng& rng) {
+    const Scene& scene = ctx.scene;
+    const Material& m = scene.materials[size_t(hit.material)];
+    Color texel = base_color_texel(m, scene.textures, hit.uv);
+    Color emission = (hit.front_face || m.two_sided_emission) ? m.emission : Color(0.0f);
+    if (m.unlit) return m.base_color * texel + emission;
+
+    // Light the side the viewer is on; a two-sided surface seen from behind shows its back.
+    Vec3 n = glm::dot(hit.shading_normal, to_eye) < 0.0f ? -hit.shading_normal : hit.shading_normal;
+    Vec3 ng = glm::dot(hit.geometric_normal, to_eye) < 0.0f ? -hit.geometric_normal
+                                                            : hit.geometric_normal;
+    ClassicSurface surface{m.ambient * texel * diffuse_weight, m.diffuse * texel * diffuse_weight,
+                           m.specular, m.shininess};
+    Color out = emission + surface.ambient * scene.ambient_light;
+    for (const Light& light : scene.lights) {
+        LightSample s = sample_light(light, hit.position);
+        if (max_component(s.intensity) <= 0.0f && max_component(s.ambient) <= 0.0f) continue;
+        Color term = classic_light_term(surface, n, to_eye, s);
+        if (glm::dot(n, s.to_light) > 0.0f) {
+            Vec3 origin = offset_ray_origin(hit.position, ng, s.to_light);
+            float reach = light.type == LightType::kDirectional
+                              ? kInfinity
+                              : glm::length(light.position - origin);
+            if (ctx.accelerator.occluded(Ray{origin, s.to_light, 0.0f, reach}))
+                term = surface.ambient * s.ambient;  // in shadow: the light's ambient part only
+        }
+        out += term;
+    }
+    if (max_component(surface.diffuse) > 0.0f) {
+        int strata = std::max(1, int(std::lround(std::sqrt(float(scene.settings.light_samples)))));
+        for (const EmissiveTriangle& light : ctx.emitters)
+            out += area_light_term(ctx, light, hit.position, n, ng, surface.diffuse, strata, rng);
+    }
+    return out;
+}
+
+}  // namespace glint

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <vector>
+
+#include "accel/accelerator.h"
+#include "scene/scene.h"
+#include "shading/area_lights.h"
+
+namespace glint {
+
+// What every integrator reads while rendering one frame; built once, shared by all threads.
+struct RenderContext {
+    const Scene& scene;
+    const Accelerator& accelerator;
+    std::vector<EmissiveTriangle> emitters;
+
+    RenderContext(const Scene& s, const Accelerator& a)
+        : scene(s), accelerator(a), emitters(collect_emissive_triangles(s)) {}
+};
+
+}  // namespace glint

@@ -1,0 +1,53 @@
+#include "trace/whitted.h"
+
+#include <algorithm>
+
+#include "core/offset.h"
+#include "shading/fresnel.h"
+#include "trace/direct_lighting.h"
+
+namespace glint {
+
+Color trace_raycast(const RenderContext& ctx, const Ray& ray, Rng& rng) {
+    Hit hit;
+    if (!ctx.accelerator.intersect(ray, hit)) return ctx.scene.settings.background;
+    return classic_direct_lighting(ctx, hit, -glm::normalize(ray.direction), 1.0f, rng);
+}
+
+Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rng) {
+    Hit hit;
+    if (!ctx.accelerator.intersect(ray, hit)) return ctx.scene.settings.background;
+    const Material& m = ctx.scene.materials[size_t(hit.material)];
+    Vec3 incident = glm::normalize(ray.direction);
+    float mirror = m.reflectivity, glass = m.transmission;
+    float local_weight = std::max(0.0f, 1.0f - mirror - glass);
+    Color out = classic_direct_lighting(ctx, hit, -incident, local_weight, rng);
+    bool emitter = max_component(m.emission) > 0.0f;
+    if (depth >= ctx.scene.settings.max_depth || emitter || (mirror <= 0.0f && glass <= 0.0f))
+        return out;
+
+    // Reflect and refract about the shading normal on the side the ray arrives from.
+    bool entering = glm::dot(incident, hit.shading_normal) < 0.0f;
+    Vec3 n = entering ? hit.shading_normal : -hit.shading_normal;
+    auto trace_secondary = [&](Vec3 direction) {
+        Ray next{offset_ray_origin(hit.position, hit.geometric_normal, direction), direction, 0.0f,
+                 kInfinity};
+        return trace_whitted(ctx, next, depth + 1, rng);
+    };
+    Vec3 reflected = reflect_direction(incident, n);
+    float reflect_weight = mirror;
+    if (glass > 0.0f) {
+        float eta = entering ? 1.0f / m.ior : m.ior;
+        float fresnel = fresnel_dielectric(-glm::dot(incident, n), eta);
+        Vec3 refracted;
+        if (fresnel < 1.0f && refract_direction(incident, n, eta, refracted))
+            out += (glass * (1.0f - fresnel)) * trace_secondary(refracted);
+        else
+            fresnel = 1.0f;  // total internal reflection
+        reflect_weight += glass * fresnel;
+    }
+    if (reflect_weight > 0.0f) out += reflect_weight * trace_secondary(reflected);
+    return out;
+}
+
+}  // namespace glint
