@@ -8,6 +8,7 @@ add_library(glint_lib STATIC
     core/transform.cpp
     scene/camera.cpp
     scene/scene.cpp
+    scene/procedural_mesh.cpp
     scene/triangulate.cpp
     accel/accelerator.cpp
     accel/brute_force.cpp

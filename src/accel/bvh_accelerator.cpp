@@ -20,8 +20,8 @@ BvhAccelerator::BvhAccelerator(const Scene& scene) : scene_(scene), meshes_(scen
         out.triangles.reserve(bounds.size());
         for (uint32_t t : out.bvh.order) {
             const uint32_t* idx = &mesh.indices[3 * size_t(t)];
-            Vec3 p0 = mesh.positions[idx[0]];
-            out.triangles.push_back({p0, mesh.positions[idx[1]] - p0, mesh.positions[idx[2]] - p0});
+            out.triangles.push_back(
+                {mesh.positions[idx[0]], mesh.positions[idx[1]], mesh.positions[idx[2]]});
         }
     });
 
@@ -54,13 +54,14 @@ bool BvhAccelerator::trace_instance(uint32_t index, const Ray& world_ray, ShapeH
     if (mesh.bvh.empty()) return false;
     const bool culls = instance_culls_back_faces_[index];
     bool found = false;
+    WatertightRay watertight(ray);
     traverse_bvh(mesh.bvh.nodes.data(), ray, ray.t_max,
                  [&](uint32_t first, uint32_t count, float& t_max) {
                      for (uint32_t i = first; i < first + count; ++i) {
                          const PackedTriangle& tri = mesh.triangles[i];
                          ShapeHit candidate;
-                         ray.t_max = t_max;
-                         if (!intersect_triangle_edges(ray, tri.p0, tri.e1, tri.e2, candidate))
+                         watertight.t_max = t_max;
+                         if (!intersect_triangle(watertight, tri.p0, tri.p1, tri.p2, candidate))
                              continue;
                          candidate.primitive = mesh.bvh.order[i];
                          if (culls && !visible_side(scene_, inst, ray, candidate)) continue;

@@ -8,8 +8,8 @@
 
 namespace glint {
 
-// glint's own two-level BVH: one per mesh over its triangles (stored in leaf order with
-// precomputed edges), one over the finite instances; infinite planes are tested on their own.
+// glint's own two-level BVH: one per mesh over its triangles (its corners stored in leaf order),
+// one over the finite instances; infinite planes are tested on their own.
 class BvhAccelerator : public Accelerator {
   public:
     explicit BvhAccelerator(const Scene& scene);
@@ -19,7 +19,7 @@ class BvhAccelerator : public Accelerator {
 
   private:
     struct PackedTriangle {
-        Vec3 p0, e1, e2;
+        Vec3 p0, p1, p2;
     };
     struct MeshBvh {
         Bvh bvh;

@@ -99,9 +99,11 @@ EmbreeAccelerator::EmbreeAccelerator(const Scene& scene)
     device_ = rtcNewDevice(nullptr);
     if (!device_) throw std::runtime_error("Embree: cannot create a device");
     top_ = rtcNewScene(device_);
+    rtcSetSceneFlags(top_, RTC_SCENE_FLAG_ROBUST);  // watertight, as glint's own test
     instance_data_.resize(scene.instances.size());
     for (const TriangleMesh& mesh : scene.meshes) {
         RTCScene mesh_scene = rtcNewScene(device_);
+        rtcSetSceneFlags(mesh_scene, RTC_SCENE_FLAG_ROBUST);
         if (mesh.triangle_count() > 0) {
             RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
             auto* vertices = static_cast<float*>(

@@ -10,31 +10,62 @@
 
 namespace glint {
 
-// Möller–Trumbore on a triangle given as a corner and its two edges (e1 = p1 − p0, e2 = p2 − p0),
-// so accelerators can store the edges; `hit.uv` holds the barycentrics (u, v) of p1 and p2, hit
-// when u ≥ 0, v ≥ 0, u + v ≤ 1.
-GLINT_HD inline bool intersect_triangle_edges(const Ray& ray, Vec3 p0, Vec3 e1, Vec3 e2,
-                                              ShapeHit& hit) {
-    Vec3 pvec = glm::cross(ray.direction, e2);
-    float det = glm::dot(e1, pvec);
+// Per-ray set-up of the watertight ray–triangle test (Woop, Benthin and Wald, JCGT 2013): the
+// ray's dominant axis becomes z and a shear makes the direction (0, 0, 1), so the edge tests of
+// neighbouring triangles use bit-identical values on a shared edge and no ray slips through.
+struct WatertightRay {
+    Vec3 origin;
+    int kx, ky, kz;
+    float shear_x, shear_y, shear_z;
+    float t_min, t_max;
+
+    GLINT_HD explicit WatertightRay(const Ray& ray)
+        : origin(ray.origin), t_min(ray.t_min), t_max(ray.t_max) {
+        Vec3 d = ray.direction;
+        kz = max_axis(glm::abs(d));
+        kx = kz == 2 ? 0 : kz + 1;
+        ky = kx == 2 ? 0 : kx + 1;
+        if (d[kz] < 0.0f) {
+            int tmp = kx;
+            kx = ky;
+            ky = tmp;
+        }
+        shear_x = d[kx] / d[kz];
+        shear_y = d[ky] / d[kz];
+        shear_z = 1.0f / d[kz];
+    }
+};
+
+// Hit when the ray meets the triangle at t in (t_min, t_max); `hit.uv` holds the barycentrics
+// (u, v) of p1 and p2, and the geometric normal is (p1 − p0) × (p2 − p0).
+GLINT_HD inline bool intersect_triangle(const WatertightRay& r, Vec3 p0, Vec3 p1, Vec3 p2,
+                                        ShapeHit& hit) {
+    Vec3 a = p0 - r.origin, b = p1 - r.origin, c = p2 - r.origin;
+    float ax = a[r.kx] - r.shear_x * a[r.kz], ay = a[r.ky] - r.shear_y * a[r.kz];
+    float bx = b[r.kx] - r.shear_x * b[r.kz], by = b[r.ky] - r.shear_y * b[r.kz];
+    float cx = c[r.kx] - r.shear_x * c[r.kz], cy = c[r.ky] - r.shear_y * c[r.kz];
+    float u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+    // An edge exactly through the ray: decide in double precision so the neighbour agrees.
+    if (u == 0.0f || v == 0.0f || w == 0.0f) {
+        u = float(double(cx) * double(by) - double(cy) * double(bx));
+        v = float(double(ax) * double(cy) - double(ay) * double(cx));
+        w = float(double(bx) * double(ay) - double(by) * double(ax));
+    }
+    if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
+    float det = u + v + w;
     if (det == 0.0f || !std::isfinite(det)) return false;
-    float inv_det = 1.0f / det;
-    Vec3 tvec = ray.origin - p0;
-    float u = glm::dot(tvec, pvec) * inv_det;
-    if (u < 0.0f || u > 1.0f) return false;
-    Vec3 qvec = glm::cross(tvec, e1);
-    float v = glm::dot(ray.direction, qvec) * inv_det;
-    if (v < 0.0f || u + v > 1.0f) return false;
-    float t = glm::dot(e2, qvec) * inv_det;
-    if (!(t > ray.t_min && t < ray.t_max)) return false;
+    float t_scaled =
+        u * (r.shear_z * a[r.kz]) + v * (r.shear_z * b[r.kz]) + w * (r.shear_z * c[r.kz]);
+    float t = t_scaled / det;
+    if (!(t > r.t_min && t < r.t_max)) return false;
     hit.t = t;
-    hit.uv = Vec2(u, v);
-    hit.geometric_normal = glm::cross(e1, e2);
+    hit.uv = Vec2(v / det, w / det);
+    hit.geometric_normal = glm::cross(p1 - p0, p2 - p0);
     return true;
 }
 
 GLINT_HD inline bool intersect_triangle(const Ray& ray, Vec3 p0, Vec3 p1, Vec3 p2, ShapeHit& hit) {
-    return intersect_triangle_edges(ray, p0, p1 - p0, p2 - p0, hit);
+    return intersect_triangle(WatertightRay(ray), p0, p1, p2, hit);
 }
 
 GLINT_HD inline bool intersect_sphere(const Ray& ray, const Sphere& s, ShapeHit& hit) {

@@ -2,11 +2,56 @@
 
 namespace glint {
 
+namespace {
+
+// The hit point recomputed from the surface itself in object space rather than as o + t·d, whose
+// error grows with t: the ray-offset rule assumes a point within a few ulps of the surface.
+Vec3 object_space_position(const Scene& scene, const Instance& inst, const Ray& object_ray,
+                           const ShapeHit& sh) {
+    Vec3 p = object_ray.at(sh.t);
+    switch (inst.kind) {
+        case ShapeKind::kMesh: {
+            const TriangleMesh& mesh = scene.meshes[inst.shape];
+            const uint32_t* idx = &mesh.indices[3 * size_t(sh.primitive)];
+            float b1 = sh.uv.x, b2 = sh.uv.y, b0 = 1.0f - b1 - b2;
+            return b0 * mesh.positions[idx[0]] + b1 * mesh.positions[idx[1]] +
+                   b2 * mesh.positions[idx[2]];
+        }
+        case ShapeKind::kSphere: {
+            const Sphere& s = scene.spheres[inst.shape];
+            Vec3 d = p - s.center;
+            float len = glm::length(d);
+            return len > 0.0f ? s.center + d * (s.radius / len) : p;
+        }
+        case ShapeKind::kPlane: {
+            const Plane& plane = scene.planes[inst.shape];
+            return p - glm::dot(p - plane.point, plane.normal) * plane.normal;
+        }
+        case ShapeKind::kPolygon: {
+            const Polygon& poly = scene.polygons[inst.shape];
+            Vec3 v0 = scene.polygon_vertices[poly.first_vertex];
+            return p - glm::dot(p - v0, poly.normal) * poly.normal;
+        }
+        case ShapeKind::kBox: {
+            const Box& box = scene.boxes[inst.shape];
+            int axis = max_axis(glm::abs(sh.geometric_normal));
+            p[axis] = sh.geometric_normal[axis] > 0.0f ? box.max[axis] : box.min[axis];
+            return p;
+        }
+    }
+    return p;
+}
+
+}  // namespace
+
 Hit make_world_hit(const Scene& scene, const Instance& inst, const Ray& world_ray,
                    const ShapeHit& sh) {
     Hit hit;
     hit.t = sh.t;
-    hit.position = world_ray.at(sh.t);
+    Ray object_ray{inst.world_from_object.inverse_point(world_ray.origin),
+                   inst.world_from_object.inverse_vector(world_ray.direction), world_ray.t_min,
+                   world_ray.t_max};
+    hit.position = inst.world_from_object.point(object_space_position(scene, inst, object_ray, sh));
     hit.primitive = sh.primitive;
     hit.uv = sh.uv;
     Vec3 object_shading_normal = sh.geometric_normal;
