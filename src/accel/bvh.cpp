@@ -13,7 +13,7 @@ namespace {
 constexpr int kBins = 16;
 constexpr int kMaxSahDepth = 40;  // deeper than this, split at the median: depth stays ≤ 64
 constexpr uint32_t kParallelSplit = 4096;  // below this many primitives a subtree builds serially
-constexpr uint32_t kMaxLeafCount = 65535;  // BvhNode::count is 16 bits
+constexpr uint32_t kMaxLeafCount = 1u << 16;  // a leaf this large means no split could separate them
 
 float surface_area(const Bounds3& b) {
     if (b.empty()) return 0.0f;
@@ -25,7 +25,6 @@ struct BuildNode {
     Bounds3 bounds;
     std::unique_ptr<BuildNode> children[2];
     uint32_t first = 0, count = 0;
-    int axis = 0;
 };
 
 class Builder {
@@ -47,7 +46,7 @@ class Builder {
         const uint32_t count = end - begin;
         uint32_t mid = count <= max_leaf_
                            ? begin
-                           : split(node->bounds, centroid_bounds, begin, end, depth, node->axis);
+                           : split(node->bounds, centroid_bounds, begin, end, depth);
         if (mid == begin || mid == end) {
             if (count <= kMaxLeafCount) {
                 node->first = begin;
@@ -69,8 +68,7 @@ class Builder {
     // Flattens depth first: a node's first child follows it, so only the second needs an index.
     void flatten(const BuildNode& node, std::vector<BvhNode>& out) const {
         size_t index = out.size();
-        out.push_back({node.bounds.min, node.first, node.bounds.max, uint16_t(node.count),
-                       uint16_t(node.axis)});
+        out.push_back({node.bounds.min, node.first, node.bounds.max, node.count});
         if (node.count > 0) return;
         flatten(*node.children[0], out);
         out[index].offset = uint32_t(out.size());
@@ -82,15 +80,15 @@ class Builder {
   private:
     // Binned SAH over all three axes; returns the partition point, or `begin` for "make a leaf".
     uint32_t split(const Bounds3& node_bounds, const Bounds3& centroid_bounds, uint32_t begin,
-                   uint32_t end, int depth, int& axis_out) {
+                   uint32_t end, int depth) {
         const uint32_t count = end - begin;
         Vec3 extent = centroid_bounds.extent();
         if (depth >= kMaxSahDepth) {
-            axis_out = max_axis(extent);
+            int axis = max_axis(extent);
             uint32_t mid = begin + count / 2;
             std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
                              [&](uint32_t a, uint32_t b) {
-                                 return centroids_[a][axis_out] < centroids_[b][axis_out];
+                                 return centroids_[a][axis] < centroids_[b][axis];
                              });
             return mid;
         }
@@ -140,7 +138,6 @@ class Builder {
         float split_cost = 1.0f + best_cost / surface_area(node_bounds);
         if (count <= kMaxLeafCount && leaf_cost <= split_cost && count <= 4 * max_leaf_)
             return begin;
-        axis_out = best_axis;
         float scale = float(kBins) / extent[best_axis];
         auto it = std::partition(order_.begin() + begin, order_.begin() + end, [&](uint32_t p) {
             int b =

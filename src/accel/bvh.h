@@ -14,8 +14,7 @@ struct BvhNode {
     Vec3 min;
     uint32_t offset;
     Vec3 max;
-    uint16_t count;  // 0 for inner nodes
-    uint16_t axis;   // inner nodes: the split axis, for front-to-back traversal
+    uint32_t count;  // 0 for inner nodes
 };
 static_assert(sizeof(BvhNode) == 32);
 
@@ -36,31 +35,43 @@ struct RayInverse {
 
     GLINT_HD explicit RayInverse(const Ray& ray) {
         inv_direction = 1.0f / ray.direction;
-        for (int a = 0; a < 3; ++a) negative[a] = ray.direction[a] < 0.0f;
+        // From the reciprocal, not the direction: −0 has a negative reciprocal (−∞).
+        for (int a = 0; a < 3; ++a) negative[a] = inv_direction[a] < 0.0f;
     }
 };
 
-// Slab test against a node's box; returns the entry distance or +∞ when missed within [t_min,
-// t_max].
-GLINT_HD inline float hit_node(const BvhNode& node, const Ray& ray, const RayInverse& inv,
-                               float t_max) {
-    Vec3 t0 = (node.min - ray.origin) * inv.inv_direction;
-    Vec3 t1 = (node.max - ray.origin) * inv.inv_direction;
-    Vec3 lo = glm::min(t0, t1), hi = glm::max(t0, t1);
-    // NaN from 0·∞ (a ray in a slab's plane) must not widen the interval: fmax/fmin drop NaN.
-    float enter = std::fmax(std::fmax(lo.x, lo.y), std::fmax(lo.z, ray.t_min));
+GLINT_HD inline float min_dropping_nan(float a, float b) { return a < b ? a : b; }  // NaN a gives b
+GLINT_HD inline float max_dropping_nan(float a, float b) { return a > b ? a : b; }
+
+// Slab test against a node's box; returns the entry distance or +∞ when missed within [t_min, t_max].
+// A NaN (0·∞ for a ray in a slab's plane) is dropped, which only widens the interval.
+GLINT_HD inline float hit_node(const BvhNode& node, const Ray& ray, const RayInverse& inv, float t_max) {
+    float enter = ray.t_min, exit = t_max;
+    for (int a = 0; a < 3; ++a) {
+        float t0 = (node.min[a] - ray.origin[a]) * inv.inv_direction[a];
+        float t1 = (node.max[a] - ray.origin[a]) * inv.inv_direction[a];
+        if (inv.negative[a]) {
+            float tmp = t0;
+            t0 = t1;
+            t1 = tmp;
+        }
+        enter = max_dropping_nan(t0, enter);
+        exit = min_dropping_nan(t1, exit);
+    }
     // A factor of 1 + 2γ₃ keeps the exit conservative against rounding (pbrt's bound).
-    float exit = std::fmin(std::fmin(hi.x, hi.y), std::fmin(hi.z, t_max)) * 1.0000004f;
-    return enter <= exit ? enter : kInfinity;
+    return enter <= exit * 1.0000004f ? enter : kInfinity;
 }
 
 // Visits the leaves a ray may hit, nearest child first. `leaf(first, count, t_max&)` tests the
 // primitives of a leaf and may shrink t_max; it returns true to stop (any-hit queries).
 template <typename LeafFn>
-GLINT_HD inline void traverse_bvh(const BvhNode* nodes, const Ray& ray, float t_max,
-                                  LeafFn&& leaf) {
+GLINT_HD inline void traverse_bvh(const BvhNode* nodes, const Ray& ray, float t_max, LeafFn&& leaf) {
     RayInverse inv(ray);
-    uint32_t stack[96];  // the builder keeps trees at most 64 levels deep
+    struct Entry {
+        uint32_t node;
+        float t_enter;
+    };
+    Entry stack[96];  // the builder keeps trees at most 64 levels deep
     int top = 0;
     uint32_t current = 0;
     if (hit_node(nodes[0], ray, inv, t_max) == kInfinity) return;
@@ -69,31 +80,29 @@ GLINT_HD inline void traverse_bvh(const BvhNode* nodes, const Ray& ray, float t_
         if (node.count > 0) {
             if (leaf(node.offset, node.count, t_max)) return;
         } else {
-            uint32_t near_child = current + 1, far_child = node.offset;
-            if (inv.negative[node.axis]) {
-                uint32_t tmp = near_child;
-                near_child = far_child;
-                far_child = tmp;
+            uint32_t first = current + 1, second = node.offset;
+            float t_first = hit_node(nodes[first], ray, inv, t_max);
+            float t_second = hit_node(nodes[second], ray, inv, t_max);
+            if (t_second < t_first) {
+                float t = t_first;
+                t_first = t_second;
+                t_second = t;
+                uint32_t n = first;
+                first = second;
+                second = n;
             }
-            float t_near = hit_node(nodes[near_child], ray, inv, t_max);
-            float t_far = hit_node(nodes[far_child], ray, inv, t_max);
-            if (t_near != kInfinity) {
-                if (t_far != kInfinity) stack[top++] = far_child;
-                current = near_child;
-                continue;
-            }
-            if (t_far != kInfinity) {
-                current = far_child;
+            if (t_first != kInfinity) {
+                if (t_second != kInfinity) stack[top++] = {second, t_second};
+                current = first;
                 continue;
             }
         }
-        if (top == 0) return;
-        current = stack[--top];
-        // The node was pushed before t_max shrank; skip it if it now lies behind the hit.
-        while (hit_node(nodes[current], ray, inv, t_max) == kInfinity) {
+        // Pop, skipping nodes that now lie behind the closest hit found since they were pushed.
+        do {
             if (top == 0) return;
-            current = stack[--top];
-        }
+            --top;
+        } while (stack[top].t_enter > t_max);
+        current = stack[top].node;
     }
 }
 
