@@ -141,5 +141,60 @@ TEST(Whitted, NoPixelIsNaNOrInfinite) {
     }
 }
 
+// No shadow acne and no light leaks at any scale: the same lit floor in micrometres, metres and
+// kilometres, and far from the origin, shades exactly as the closed form says (a self-shadowing
+// shadow ray would make pixels black), and a closed box keeps an outside light out.
+class ScaleInvariance : public ::testing::TestWithParam<std::pair<float, float>> {};
+
+TEST_P(ScaleInvariance, LitFloorHasNoAcneAndClosedBoxNoLeaks) {
+    auto [scale, offset] = GetParam();
+    Scene scene = test::scene_from_json(R"({
+        "render": {"width": 32, "height": 32, "integrator": "raycast"},
+        "camera": {"eye": [0, 3, 3], "look_at": [0, 0, 0], "fov": 40},
+        "lights": [{"type": "point", "position": [0.3, 2, 0.2], "intensity": 0.5, "attenuation": [1, 0, 0]}],
+        "objects": [{"type": "polygon", "vertices": [[-50, 0, -50], [-50, 0, 50], [50, 0, 50], [50, 0, -50]]}]})");
+    Transform place = Transform::translate(Vec3(offset)) * Transform::scale(Vec3(scale));
+    // A tilted floor, so that its points do not fall on exactly representable coordinates.
+    Transform tilt = Transform::rotate(13.0f, Vec3(1, 0, 0.4f));
+    scene.instances[0].world_from_object = place * tilt;
+    scene.lights[0].position = place.point(scene.lights[0].position);
+    Camera c = scene.camera;
+    scene.camera =
+        Camera::look_at(place.point(Vec3(0, 3, 3)), place.point(Vec3(0.0f)), Vec3(0, 1, 0), 40.0f);
+    scene.camera.near_clip = c.near_clip * scale;
+    scene.camera.far_clip = c.far_clip * scale;
+    Image image = render(scene, 0, nullptr);
+    CameraRays rays(scene.camera, 32, 32);
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            Ray r = rays.generate(Vec2(x + 0.5f, y + 0.5f));
+            Vec3 n = glm::normalize(tilt.normal(Vec3(0, 1, 0))), on_plane(offset);
+            float denominator = glm::dot(r.direction, n);
+            if (!(denominator < 0.0f)) continue;
+            Vec3 p = r.at(glm::dot(on_plane - r.origin, n) / denominator);
+            float cos_theta =
+                std::max(0.0f, glm::dot(n, glm::normalize(scene.lights[0].position - p)));
+            ASSERT_NEAR(image.at(x, y).x, 0.8f * 0.5f * cos_theta, 2e-3f) << x << "," << y;
+        }
+
+    // A closed box (one-sided walls facing in would leak; these are two-sided boxes) with the
+    // light outside: the floor inside stays black.
+    Scene boxed = test::scene_from_json(R"({
+        "render": {"width": 8, "height": 8, "integrator": "raycast"},
+        "lights": [{"type": "point", "position": [0, 5, 0], "intensity": 1, "attenuation": [1, 0, 0]}],
+        "objects": [{"type": "box", "min": [-1, 0, -1], "max": [1, 1, 1]}]})");
+    boxed.instances[0].world_from_object = place;
+    boxed.lights[0].position = place.point(boxed.lights[0].position);
+    boxed.camera = Camera::look_at(place.point(Vec3(0.2f, 0.5f, 0.3f)),
+                                   place.point(Vec3(0, 0, 0.1f)), Vec3(0, 1, 0), 60.0f);
+    boxed.camera.near_clip = 1e-3f * scale;
+    image = render(boxed, 0, nullptr);
+    for (const Color& pixel : image.pixels) ASSERT_EQ(pixel, Color(0.0f));
+}
+
+INSTANTIATE_TEST_SUITE_P(Scales, ScaleInvariance,
+                         ::testing::Values(std::make_pair(1e-3f, 0.0f), std::make_pair(1.0f, 0.0f),
+                                           std::make_pair(1e3f, 0.0f), std::make_pair(1.0f, 1e4f)));
+
 }  // namespace
 }  // namespace glint
