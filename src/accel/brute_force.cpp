@@ -31,9 +31,7 @@ bool BruteForceIntersector::intersect(const Ray& ray, Hit& hit) const {
         ShapeHit shape_hit;
         if (!intersect_instance(scene_, inst, to_object_space(inst, world_ray), shape_hit))
             continue;
-        hit = make_world_hit(scene_, inst, world_ray, shape_hit);
-        hit.material = instance_material(scene_, inst, shape_hit.primitive);
-        hit.instance = i;
+        hit = make_world_hit(scene_, i, world_ray, shape_hit);
         world_ray.t_max = hit.t;
         found = true;
     }

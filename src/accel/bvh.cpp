@@ -13,7 +13,8 @@ namespace {
 constexpr int kBins = 16;
 constexpr int kMaxSahDepth = 40;  // deeper than this, split at the median: depth stays ≤ 64
 constexpr uint32_t kParallelSplit = 4096;  // below this many primitives a subtree builds serially
-constexpr uint32_t kMaxLeafCount = 1u << 16;  // a leaf this large means no split could separate them
+constexpr uint32_t kMaxLeafCount = 1u
+                                   << 16;  // a leaf this large means no split could separate them
 
 float surface_area(const Bounds3& b) {
     if (b.empty()) return 0.0f;
@@ -44,9 +45,8 @@ class Builder {
             centroid_bounds.grow(centroids_[order_[i]]);
         }
         const uint32_t count = end - begin;
-        uint32_t mid = count <= max_leaf_
-                           ? begin
-                           : split(node->bounds, centroid_bounds, begin, end, depth);
+        uint32_t mid =
+            count <= max_leaf_ ? begin : split(node->bounds, centroid_bounds, begin, end, depth);
         if (mid == begin || mid == end) {
             if (count <= kMaxLeafCount) {
                 node->first = begin;
@@ -86,10 +86,9 @@ class Builder {
         if (depth >= kMaxSahDepth) {
             int axis = max_axis(extent);
             uint32_t mid = begin + count / 2;
-            std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                             [&](uint32_t a, uint32_t b) {
-                                 return centroids_[a][axis] < centroids_[b][axis];
-                             });
+            std::nth_element(
+                order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                [&](uint32_t a, uint32_t b) { return centroids_[a][axis] < centroids_[b][axis]; });
             return mid;
         }
         float best_cost = kInfinity;

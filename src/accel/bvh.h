@@ -43,9 +43,10 @@ struct RayInverse {
 GLINT_HD inline float min_dropping_nan(float a, float b) { return a < b ? a : b; }  // NaN a gives b
 GLINT_HD inline float max_dropping_nan(float a, float b) { return a > b ? a : b; }
 
-// Slab test against a node's box; returns the entry distance or +∞ when missed within [t_min, t_max].
-// A NaN (0·∞ for a ray in a slab's plane) is dropped, which only widens the interval.
-GLINT_HD inline float hit_node(const BvhNode& node, const Ray& ray, const RayInverse& inv, float t_max) {
+// Slab test against a node's box; returns the entry distance or +∞ when missed within [t_min,
+// t_max]. A NaN (0·∞ for a ray in a slab's plane) is dropped, which only widens the interval.
+GLINT_HD inline float hit_node(const BvhNode& node, const Ray& ray, const RayInverse& inv,
+                               float t_max) {
     float enter = ray.t_min, exit = t_max;
     for (int a = 0; a < 3; ++a) {
         float t0 = (node.min[a] - ray.origin[a]) * inv.inv_direction[a];
@@ -65,7 +66,8 @@ GLINT_HD inline float hit_node(const BvhNode& node, const Ray& ray, const RayInv
 // Visits the leaves a ray may hit, nearest child first. `leaf(first, count, t_max&)` tests the
 // primitives of a leaf and may shrink t_max; it returns true to stop (any-hit queries).
 template <typename LeafFn>
-GLINT_HD inline void traverse_bvh(const BvhNode* nodes, const Ray& ray, float t_max, LeafFn&& leaf) {
+GLINT_HD inline void traverse_bvh(const BvhNode* nodes, const Ray& ray, float t_max,
+                                  LeafFn&& leaf) {
     RayInverse inv(ray);
     struct Entry {
         uint32_t node;

@@ -12,9 +12,7 @@ BvhAccelerator::BvhAccelerator(const Scene& scene) : scene_(scene), meshes_(scen
     tbb::parallel_for(size_t(0), scene.meshes.size(), [&](size_t m) {
         const TriangleMesh& mesh = scene.meshes[m];
         std::vector<Bounds3> bounds(mesh.triangle_count());
-        for (size_t t = 0; t < bounds.size(); ++t)
-            for (int k = 0; k < 3; ++k)
-                bounds[t].grow(mesh.positions[mesh.indices[3 * t + size_t(k)]]);
+        for (size_t t = 0; t < bounds.size(); ++t) bounds[t] = mesh.triangle_bounds(t);
         MeshBvh& out = meshes_[m];
         out.bvh = Bvh::build(bounds);
         out.triangles.reserve(bounds.size());
@@ -111,10 +109,7 @@ bool BvhAccelerator::intersect(const Ray& ray, Hit& hit) const {
     ShapeHit shape_hit;
     uint32_t index = 0;
     if (!trace<false>(ray, shape_hit, index)) return false;
-    const Instance& inst = scene_.instances[index];
-    hit = make_world_hit(scene_, inst, ray, shape_hit);
-    hit.material = instance_material(scene_, inst, shape_hit.primitive);
-    hit.instance = index;
+    hit = make_world_hit(scene_, index, ray, shape_hit);
     return true;
 }
 

@@ -88,8 +88,7 @@ TEST(Bvh, AgreesWithBruteForceAndEmbreeOnRandomRays) {
 TEST(Bvh, EveryPrimitiveIsInExactlyOneLeafAndBoundsNest) {
     TriangleMesh mesh = make_bumpy_torus(60, 30);
     std::vector<Bounds3> bounds(mesh.triangle_count());
-    for (size_t t = 0; t < bounds.size(); ++t)
-        for (int k = 0; k < 3; ++k) bounds[t].grow(mesh.positions[mesh.indices[3 * t + size_t(k)]]);
+    for (size_t t = 0; t < bounds.size(); ++t) bounds[t] = mesh.triangle_bounds(t);
     Bvh bvh = Bvh::build(bounds);
     std::vector<int> seen(bounds.size(), 0);
     // Walk the flattened tree, checking that every child lies inside its parent.
@@ -134,8 +133,7 @@ TEST(Bvh, DegenerateInputsStayShallow) {
 TEST(Bvh, BuildIsIndependentOfThreadCount) {
     TriangleMesh mesh = make_bumpy_torus(200, 100);
     std::vector<Bounds3> bounds(mesh.triangle_count());
-    for (size_t t = 0; t < bounds.size(); ++t)
-        for (int k = 0; k < 3; ++k) bounds[t].grow(mesh.positions[mesh.indices[3 * t + size_t(k)]]);
+    for (size_t t = 0; t < bounds.size(); ++t) bounds[t] = mesh.triangle_bounds(t);
     Bvh a = Bvh::build(bounds);
     Bvh b;
     {

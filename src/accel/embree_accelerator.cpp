@@ -187,9 +187,7 @@ bool EmbreeAccelerator::intersect(const Ray& ray, Hit& hit) const {
         intersect_analytic(scene_, inst, object_ray, shape_hit);
     }
     shape_hit.t = rayhit.ray.tfar;
-    hit = make_world_hit(scene_, inst, ray, shape_hit);
-    hit.material = instance_material(scene_, inst, shape_hit.primitive);
-    hit.instance = index;
+    hit = make_world_hit(scene_, index, ray, shape_hit);
     return true;
 }
 

@@ -1,5 +1,7 @@
 #include "accel/surface.h"
 
+#include "accel/instance_intersect.h"
+
 namespace glint {
 
 namespace {

@@ -7,10 +7,10 @@
 
 namespace glint {
 
-// Completes an object-space shape hit into a world-space Hit: position, unit normals (vertex
-// normals interpolated for meshes that have them), texture coordinates and the facing. The
-// material, instance and primitive are the caller's to set. Shared by every accelerator.
-Hit make_world_hit(const Scene& scene, const Instance& instance, const Ray& world_ray,
+// Completes an object-space hit on scene.instances[instance] into a world-space Hit: position,
+// unit normals (vertex normals interpolated for meshes that have them), texture coordinates,
+// facing and material. Shared by every accelerator, so that they report hits alike.
+Hit make_world_hit(const Scene& scene, uint32_t instance, const Ray& world_ray,
                    const ShapeHit& shape_hit);
 
 }  // namespace glint

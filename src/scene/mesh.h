@@ -21,6 +21,12 @@ struct TriangleMesh {
 
     size_t triangle_count() const { return indices.size() / 3; }
 
+    Bounds3 triangle_bounds(size_t triangle) const {
+        Bounds3 b;
+        for (size_t k = 0; k < 3; ++k) b.grow(positions[indices[3 * triangle + k]]);
+        return b;
+    }
+
     Bounds3 bounds() const {
         Bounds3 b;
         for (Vec3 p : positions) b.grow(p);
