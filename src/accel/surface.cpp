@@ -46,9 +46,12 @@ Vec3 object_space_position(const Scene& scene, const Instance& inst, const Ray& 
 
 }  // namespace
 
-Hit make_world_hit(const Scene& scene, const Instance& inst, const Ray& world_ray,
+Hit make_world_hit(const Scene& scene, uint32_t instance, const Ray& world_ray,
                    const ShapeHit& sh) {
+    const Instance& inst = scene.instances[instance];
     Hit hit;
+    hit.instance = instance;
+    hit.material = instance_material(scene, inst, sh.primitive);
     hit.t = sh.t;
     Ray object_ray{inst.world_from_object.inverse_point(world_ray.origin),
                    inst.world_from_object.inverse_vector(world_ray.direction), world_ray.t_min,
