@@ -32,6 +32,9 @@ add_library(glint_lib STATIC
     io/scene_loader.cpp
     trace/camera_rays.cpp
     trace/integrator.cpp
+    raster/raster_renderer.cpp
+    raster/scene_geometry.cpp
+    raster/triangle_setup.cpp
     trace/direct_lighting.cpp
     trace/renderer.cpp
     trace/whitted.cpp

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "io/image_io.h"
 #include "io/scene_loader.h"
+#include "raster/raster_renderer.h"
 #include "trace/integrator.h"
 #include "trace/renderer.h"
 
@@ -56,6 +57,7 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.max_depth) s.max_depth = *args.max_depth;
     if (args.light_samples) s.light_samples = *args.light_samples;
     if (args.integrator) s.integrator = *args.integrator;
+    if (args.shading) s.shading = *args.shading;
     if (args.seed) s.seed = *args.seed;
 }
 
@@ -70,6 +72,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--height", a.height, "Image height in pixels");
     cmd.add_option("--spp", a.spp, "Samples per pixel");
     cmd.add_option("--integrator", a.integrator, "Integrator: " + integrator_names());
+    cmd.add_option("--shading", a.shading,
+                   "Rasterizer shader: phong, gouraud, unlit, ambient, normals, depth, uv");
     cmd.add_option("--max-depth", a.max_depth, "Maximum ray depth (reflections and refractions)");
     cmd.add_option("--light-samples", a.light_samples, "Shadow rays per area light triangle");
     cmd.add_option("--accel", a.accelerator, "Ray accelerator: bvh, embree, brute-force")
@@ -105,6 +109,10 @@ int run_render(const RenderArgs& args) {
     if (scene.settings.light_samples < 1)
         throw InputError("", "--light-samples", "must be at least 1");
     AcceleratorKind accelerator = parse_accelerator(args.accelerator);
+    if (args.shading)
+        parse_raster_shading(*args.shading);
+    else
+        parse_raster_shading(scene.settings.shading, args.scene, "/render/shading");
     ImageWriteOptions write_options{args.exposure, parse_tone_map(args.tone_map), args.exr_half};
 
     Progress progress("render", Progress::style_for(stderr, args.quiet));

@@ -41,8 +41,8 @@ class JsonSceneReader {
     }
 
     void read_render(const JsonValue& v) {
-        v.only_keys({"width", "height", "spp", "integrator", "max_depth", "light_samples", "seed",
-                     "background"});
+        v.only_keys({"width", "height", "spp", "integrator", "shading", "max_depth",
+                     "light_samples", "seed", "background"});
         RenderSettings& s = scene_.settings;
         if (auto w = v.find("width")) s.width = int(w->as_integer(1, 1 << 16));
         if (auto h = v.find("height")) s.height = int(h->as_integer(1, 1 << 16));
@@ -51,6 +51,7 @@ class JsonSceneReader {
         if (auto n = v.find("light_samples")) s.light_samples = int(n->as_integer(1, 4096));
         if (auto seed = v.find("seed")) s.seed = uint64_t(seed->as_integer(0, INT64_MAX));
         if (auto i = v.find("integrator")) s.integrator = i->as_string();
+        if (auto sh = v.find("shading")) s.shading = sh->as_string();
         s.background = v.get_color("background", s.background);
     }
 

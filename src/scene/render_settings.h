@@ -12,6 +12,8 @@ struct RenderSettings {
     int height = 480;
     int samples_per_pixel = 1;
     std::string integrator = "normals";
+    std::string shading =
+        "phong";  // the rasterizer's shader: phong, gouraud, unlit, ambient, normals, depth, uv
     int max_depth = 8;
     int light_samples =
         16;  // shadow rays per emissive triangle per shading point (rounded to a square)

@@ -13,10 +13,9 @@ struct NamedIntegrator {
 };
 
 constexpr NamedIntegrator kIntegrators[] = {
-    {"normals", IntegratorKind::kNormals},
-    {"depth", IntegratorKind::kDepth},
-    {"raycast", IntegratorKind::kRaycast},
-    {"whitted", IntegratorKind::kWhitted},
+    {"normals", IntegratorKind::kNormals}, {"depth", IntegratorKind::kDepth},
+    {"raycast", IntegratorKind::kRaycast}, {"whitted", IntegratorKind::kWhitted},
+    {"raster", IntegratorKind::kRaster},
 };
 
 }  // namespace
@@ -44,6 +43,7 @@ ImageContent integrator_content(IntegratorKind kind) {
             return ImageContent::kDepth;
         case IntegratorKind::kRaycast:
         case IntegratorKind::kWhitted:
+        case IntegratorKind::kRaster:
             return ImageContent::kRadiance;
     }
     return ImageContent::kRadiance;
@@ -55,6 +55,8 @@ Color integrate(IntegratorKind kind, const RenderContext& context, const Ray& ra
             return trace_raycast(context, ray, rng);
         case IntegratorKind::kWhitted:
             return trace_whitted(context, ray, 0, rng);
+        case IntegratorKind::kRaster:
+            return Color(0.0f);  // drawn by render_raster, never per ray
         case IntegratorKind::kNormals:
         case IntegratorKind::kDepth:
             break;

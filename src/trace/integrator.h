@@ -16,6 +16,7 @@ enum class IntegratorKind {
     kDepth,    // distance from the eye to the first hit, in scene units; 0 where nothing is hit
     kRaycast,  // first hit with direct lighting and shadows
     kWhitted,  // recursive: mirror reflection, refraction with Fresnel, shadows
+    kRaster,   // not a ray integrator: the scene drawn by the software rasterizer
 };
 
 // Throws InputError (naming `place`, e.g. "--integrator") for a name glint does not know.

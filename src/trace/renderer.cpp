@@ -1,6 +1,9 @@
 #include "trace/renderer.h"
 
+#include <tbb/global_control.h>
 #include <unistd.h>
+
+#include <optional>
 
 #include <algorithm>
 #include <numeric>
@@ -8,6 +11,7 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/rng.h"
+#include "raster/raster_renderer.h"
 #include "trace/camera_rays.h"
 #include "trace/integrator.h"
 
@@ -57,6 +61,14 @@ Image render(const Scene& scene, int threads, Progress* progress,
     const RenderSettings& settings = scene.settings;
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     IntegratorKind kind = parse_integrator(settings.integrator);
+    if (kind == IntegratorKind::kRaster) {
+        std::optional<tbb::global_control> limit;
+        if (threads > 0)
+            limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
+        Image image = render_raster(scene, parse_raster_shading(settings.shading));
+        if (progress) progress->finish();
+        return image;
+    }
     std::unique_ptr<Accelerator> accelerator = make_accelerator(scene, accelerator_kind);
     RenderContext context(scene, *accelerator);
     CameraRays camera(scene.camera, settings.width, settings.height);

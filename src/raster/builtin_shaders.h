@@ -1,0 +1,139 @@
+#pragma once
+
+#include "raster/shader.h"
+#include "scene/scene.h"
+#include "shading/classic_shading.h"
+
+namespace glint {
+
+// Uniforms every built-in shader shares: one instance's transforms, its material and the scene
+// (lights, global ambient, textures).
+struct ShaderUniforms {
+    Mat4 clip_from_object;
+    Mat4 world_from_object;
+    Mat3 world_normal_from_object;  // inverse transpose of world_from_object's 3×3 part
+    Mat4 view_from_world;
+    Vec3 eye;  // world space
+    const Material* material;
+    const Scene* scene;
+
+    Vec3 world_position(const VertexInput& in) const {
+        return Vec3(world_from_object * Vec4(in.position, 1.0f));
+    }
+    Vec3 world_normal(const VertexInput& in) const {
+        return glm::normalize(world_normal_from_object * in.normal);
+    }
+    Vec4 clip_position(const VertexInput& in) const {
+        return clip_from_object * Vec4(in.position, 1.0f);
+    }
+    ClassicSurface surface(Vec2 uv) const {
+        Color texel = base_color_texel(*material, scene->textures, uv);
+        return {material->ambient * texel, material->diffuse * texel, material->specular,
+                material->shininess};
+    }
+};
+
+// The fixed-function lighting equation at one point, without shadows (rasterizers have none):
+// emission + global ambient·ambient + Σ attenuation·(light ambient·ambient + N·L·diffuse +
+// specular).
+inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Vec2 uv) {
+    const Material& m = *u.material;
+    ClassicSurface s = u.surface(uv);
+    if (m.unlit) return m.base_color * base_color_texel(m, u.scene->textures, uv) + m.emission;
+    Vec3 to_eye = glm::normalize(u.eye - p);
+    if (glm::dot(n, to_eye) < 0.0f) n = -n;  // two-sided lighting: the side the viewer sees
+    Color out = m.emission + s.ambient * u.scene->ambient_light;
+    for (const Light& light : u.scene->lights)
+        out += classic_light_term(s, n, to_eye, sample_light(light, p));
+    return out;
+}
+
+// Emission and base colour (texture included), no lighting.
+struct UnlitShader {
+    static constexpr int kVaryings = 2;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
+    }
+    Color pixel(const Varyings& v) const {
+        return u.material->base_color *
+                   base_color_texel(*u.material, u.scene->textures, Vec2(v.v[0], v.v[1])) +
+               u.material->emission;
+    }
+};
+
+// Emission plus the global ambient term only.
+struct AmbientShader {
+    static constexpr int kVaryings = 2;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
+    }
+    Color pixel(const Varyings& v) const {
+        return u.material->emission +
+               u.surface(Vec2(v.v[0], v.v[1])).ambient * u.scene->ambient_light;
+    }
+};
+
+// Lighting per vertex, as the lecture's vertex shader and OpenGL 2.1's fixed function do it:
+// the colour is clamped to [0, 1] at each vertex and interpolated perspective-correctly.
+struct GouraudShader {
+    static constexpr int kVaryings = 3;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        Color c = glm::clamp(classic_lighting(u, u.world_position(in), u.world_normal(in), in.uv),
+                             0.0f, 1.0f);
+        return {u.clip_position(in), {{c.x, c.y, c.z}}};
+    }
+    Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], v.v[2]); }
+};
+
+// The same equation per pixel, from interpolated world position, normal and uv.
+struct PhongShader {
+    static constexpr int kVaryings = 8;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        Vec3 p = u.world_position(in), n = u.world_normal(in);
+        return {u.clip_position(in), {{p.x, p.y, p.z, n.x, n.y, n.z, in.uv.x, in.uv.y}}};
+    }
+    Color pixel(const Varyings& v) const {
+        Vec3 n(v.v[3], v.v[4], v.v[5]);
+        float len = glm::length(n);
+        return classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), len > 0.0f ? n / len : n,
+                                Vec2(v.v[6], v.v[7]));
+    }
+};
+
+// Debug views: the world-space normal, the distance from the eye, the texture coordinates.
+struct NormalsShader {
+    static constexpr int kVaryings = 3;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        Vec3 n = u.world_normal(in);
+        return {u.clip_position(in), {{n.x, n.y, n.z}}};
+    }
+    Color pixel(const Varyings& v) const { return glm::normalize(Vec3(v.v[0], v.v[1], v.v[2])); }
+};
+
+struct DepthShader {
+    static constexpr int kVaryings = 3;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        Vec3 p = u.world_position(in);
+        return {u.clip_position(in), {{p.x, p.y, p.z}}};
+    }
+    Color pixel(const Varyings& v) const {
+        return Color(glm::length(Vec3(v.v[0], v.v[1], v.v[2]) - u.eye));
+    }
+};
+
+struct UvShader {
+    static constexpr int kVaryings = 2;
+    ShaderUniforms u;
+    ClipVertex vertex(const VertexInput& in) const {
+        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
+    }
+    Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], 0.0f); }
+};
+
+}  // namespace glint

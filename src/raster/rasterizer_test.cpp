@@ -1,0 +1,234 @@
+#include "raster/rasterizer.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstring>
+
+#include "core/rng.h"
+
+#include "raster/raster_renderer.h"
+#include "test_support.h"
+#include "trace/camera_rays.h"
+#include "trace/renderer.h"
+
+namespace glint {
+namespace {
+
+// Passes clip-space positions straight through and counts the fragments it shades.
+struct CountingShader {
+    static constexpr int kVaryings = 1;
+    std::atomic<int64_t>* fragments;
+    ClipVertex vertex(const VertexInput& in) const {
+        return {Vec4(in.position, 1.0f), {{in.uv.x}}};
+    }
+    Color pixel(const Varyings& v) const {
+        ++*fragments;
+        return Color(v.v[0]);
+    }
+};
+
+// A grid of triangles over the screen, every edge shared; each triangle slightly nearer than the
+// previous one, so every fragment passes the depth test and a pixel drawn twice is counted twice.
+void expect_every_pixel_once(int width, int height, int nx, int ny, float margin, float jitter) {
+    std::vector<Vec2> grid;
+    Rng rng(3, 3);
+    for (int j = 0; j <= ny; ++j)
+        for (int i = 0; i <= nx; ++i) {
+            bool border = i == 0 || j == 0 || i == nx || j == ny;
+            Vec2 offset = border ? Vec2(0.0f)
+                                 : Vec2(rng.next_float() - 0.5f, rng.next_float() - 0.5f) * jitter;
+            grid.push_back(Vec2(-margin + 2.0f * margin * float(i) / float(nx),
+                                -margin + 2.0f * margin * float(j) / float(ny)) +
+                           offset);
+        }
+    std::vector<VertexInput> vertices;
+    std::vector<uint32_t> indices;
+    float depth = 0.9f;
+    auto add = [&](Vec2 a, Vec2 b, Vec2 c) {
+        for (Vec2 p : {a, b, c}) {
+            indices.push_back(uint32_t(vertices.size()));
+            vertices.push_back({Vec3(p, depth), Vec3(0, 0, 1), Vec2(1.0f)});
+        }
+        depth -= 1e-4f;
+    };
+    for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+            Vec2 a = grid[size_t(j * (nx + 1) + i)], b = grid[size_t(j * (nx + 1) + i + 1)];
+            Vec2 c = grid[size_t((j + 1) * (nx + 1) + i)],
+                 d = grid[size_t((j + 1) * (nx + 1) + i + 1)];
+            add(a, b, d);
+            add(a, d, c);
+        }
+    FrameBuffer target(width, height, Color(0.0f));
+    std::atomic<int64_t> fragments{0};
+    Rasterizer(target).draw(CountingShader{&fragments}, DrawMesh{&vertices, &indices},
+                            CullMode::kNone);
+    EXPECT_EQ(fragments.load(), int64_t(width) * height);             // no double hits
+    for (const Color& c : target.color.pixels) ASSERT_EQ(c.x, 1.0f);  // no cracks
+}
+
+TEST(Rasterizer, SharedEdgesWriteEveryPixelExactlyOnce) {
+    // Cells of 4 × 4 pixels: every diagonal edge runs through pixel centres, the hard case that
+    // only the top-left rule decides.
+    expect_every_pixel_once(96, 64, 24, 16, 1.0f, 0.0f);
+    // Jittered vertices, past the screen's edges.
+    expect_every_pixel_once(97, 61, 23, 23, 1.1f, 0.04f);
+}
+
+// The raster depth shader and the ray tracer's depth integrator see the same distances, also
+// for a floor that reaches behind the camera (its triangles are clipped at the near plane).
+TEST(RasterScene, NearPlaneClippingAndDepthMatchTheRayTracer) {
+    Scene scene = test::scene_from_json(R"({
+        "render": {"width": 64, "height": 48},
+        "camera": {"eye": [0, 1, 0], "look_at": [0, 0.2, -3], "fov": 70, "near": 0.05, "far": 100},
+        "objects": [{"type": "polygon", "vertices": [[-20, 0, 20], [20, 0, 20], [20, 0, -20], [-20, 0, -20]]},
+                    {"type": "sphere", "center": [0.5, 0.5, -3], "radius": 0.5}]})");
+    scene.settings.integrator = "depth";
+    Image traced = render(scene, 1, nullptr);
+    scene.settings.integrator = "raster";
+    scene.settings.shading = "depth";
+    Image drawn = render(scene, 1, nullptr);
+    int compared = 0;
+    for (size_t i = 0; i < traced.pixels.size(); ++i) {
+        float a = traced.pixels[i].x, b = drawn.pixels[i].x;
+        if (a == 0.0f) {
+            EXPECT_EQ(b, 0.0f);
+            continue;
+        }
+        // The sphere is tessellated for the rasterizer: its depth differs by up to the chord sag.
+        EXPECT_NEAR(a, b, 0.01f * a) << i;
+        ++compared;
+    }
+    EXPECT_GT(compared, 1500);
+}
+
+TEST(RasterScene, TextureCoordinatesArePerspectiveCorrectAtAGrazingAngle) {
+    // A long floor quad with uv = its (x, z) mapped to [0, 1]², seen nearly edge-on: the
+    // interpolated uv at each pixel must equal the uv of the point the pixel's ray hits.
+    Scene scene = test::scene_from_json(R"({
+        "render": {"width": 64, "height": 32, "integrator": "raster", "shading": "uv"},
+        "camera": {"eye": [0.5, 0.3, 1.2], "look_at": [0.5, 0, -6], "fov": 30, "near": 0.01, "far": 100}})");
+    TriangleMesh floor;
+    floor.positions = {Vec3(-20, 0, 0), Vec3(20, 0, 0), Vec3(20, 0, -40), Vec3(-20, 0, -40)};
+    floor.uvs = {Vec2(0, 0), Vec2(1, 0), Vec2(1, 1), Vec2(0, 1)};
+    floor.indices = {0, 1, 2, 0, 2, 3};
+    scene.meshes.push_back(floor);
+    Instance inst;
+    scene.instances.push_back(inst);
+    Image image = render(scene, 1, nullptr);
+    CameraRays rays(scene.camera, 64, 32);
+    int checked = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 64; ++x) {
+            Ray r = rays.generate(Vec2(x + 0.5f, y + 0.5f));
+            if (r.direction.y >= 0.0f) continue;
+            Vec3 p = r.at(-r.origin.y / r.direction.y);
+            if (std::fabs(p.x) > 19.9f || p.z > -0.01f || p.z < -39.0f) continue;
+            EXPECT_NEAR(image.at(x, y).x, (p.x + 20.0f) / 40.0f, 2e-3f) << x << "," << y;
+            EXPECT_NEAR(image.at(x, y).y, -p.z / 40.0f, 2e-3f) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 300);
+}
+
+const char* kLitQuad = R"({
+    "render": {"width": 48, "height": 48, "integrator": "raster"},
+    "camera": {"eye": [0, 2.5, 0.001], "look_at": [0, 0, 0], "fov": 60, "near": 0.1, "far": 10},
+    "ambient": [0.05, 0.05, 0.05],
+    "materials": {"m": {"base_color": [0.7, 0.5, 0.3], "specular": [0.4, 0.4, 0.4], "shininess": 20}},
+    "lights": [{"type": "point", "position": [0.2, 0.3, -0.1], "intensity": 0.4, "attenuation": [0.5, 0.2, 1]}],
+    "objects": [{"type": "polygon", "material": "m", "vertices": [[-1, 0, 1], [1, 0, 1], [1, 0, -1], [-1, 0, -1]]}]})";
+
+TEST(RasterScene, PerPixelLightingOfAFlatQuadMatchesTheClosedForm) {
+    Scene scene = test::scene_from_json(kLitQuad);
+    scene.settings.shading = "phong";
+    Image image = render(scene, 1, nullptr);
+    CameraRays rays(scene.camera, 48, 48);
+    const Vec3 light(0.2f, 0.3f, -0.1f), eye(0, 2.5f, 0.001f), n(0, 1, 0);
+    int checked = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x) {
+            Ray r = rays.generate(Vec2(x + 0.5f, y + 0.5f));
+            Vec3 p = r.at(-r.origin.y / r.direction.y);
+            if (std::fabs(p.x) > 0.98f || std::fabs(p.z) > 0.98f) continue;
+            // Evaluated independently, in double precision.
+            glm::dvec3 to_light = glm::dvec3(light) - glm::dvec3(p);
+            double d = glm::length(to_light);
+            glm::dvec3 l = to_light / d, v = glm::normalize(glm::dvec3(eye) - glm::dvec3(p));
+            double att = 1.0 / (0.5 + 0.2 * d + d * d);
+            double spec = std::pow(std::max(0.0, glm::normalize(l + v).y), 20.0);
+            glm::dvec3 base(0.7, 0.5, 0.3);
+            glm::dvec3 expected = base * 0.05 + att * 0.4 * (base * l.y + 0.4 * spec);
+            for (int c = 0; c < 3; ++c)
+                ASSERT_NEAR(image.at(x, y)[c], expected[c], 2e-4) << x << "," << y;
+            ++checked;
+        }
+    EXPECT_GT(checked, 800);
+}
+
+TEST(RasterScene, GouraudMatchesPerPixelAtVerticesAndDiffersInsideNearALight) {
+    Scene scene = test::scene_from_json(kLitQuad);
+    scene.settings.shading = "phong";
+    Image phong = render(scene, 1, nullptr);
+    scene.settings.shading = "gouraud";
+    Image gouraud = render(scene, 1, nullptr);
+    // Pixel nearest the quad's corner (−1, 0, 1) seen from above, and the centre under the light.
+    CameraRays rays(scene.camera, 48, 48);
+    auto pixel_of = [&](Vec3 world) {
+        Mat4 clip = scene.camera.clip_from_view(1.0f) * scene.camera.view_from_world();
+        Vec4 c = clip * Vec4(world, 1.0f);
+        return glm::ivec2(int((c.x / c.w * 0.5f + 0.5f) * 48), int((0.5f - c.y / c.w * 0.5f) * 48));
+    };
+    glm::ivec2 corner = pixel_of(Vec3(-0.99f, 0, 0.99f)), centre = pixel_of(Vec3(0.2f, 0, -0.1f));
+    EXPECT_NEAR(gouraud.at(corner.x, corner.y).x, phong.at(corner.x, corner.y).x, 0.01f);
+    // Four vertices far from a close light cannot reproduce its bright spot.
+    EXPECT_GT(phong.at(centre.x, centre.y).x, gouraud.at(centre.x, centre.y).x + 0.05f);
+}
+
+TEST(RasterScene, PerPixelRasterAgreesWithRaycastOnADiffuseScene) {
+    Scene scene = test::scene_from_json(R"({
+        "render": {"width": 80, "height": 60},
+        "camera": {"eye": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 45, "near": 0.1, "far": 50},
+        "lights": [{"type": "point", "position": [1, 3, 3], "intensity": 6}],
+        "objects": [{"type": "polygon", "vertices": [[-2, 0, 2], [2, 0, 2], [2, 0, -2], [-2, 0, -2]],
+                     "material": {"base_color": [0.6, 0.6, 0.6]}},
+                    {"type": "box", "min": [-0.3, 0, -0.3], "max": [0.3, 0.6, 0.3], "material": {"base_color": [0.2, 0.5, 0.8]}}]})");
+    scene.settings.integrator = "raycast";
+    Image traced = render(scene, 1, nullptr);
+    scene.settings.integrator = "raster";
+    scene.settings.shading = "phong";
+    Image drawn = render(scene, 1, nullptr);
+    size_t agree = 0, lit = 0;
+    for (size_t i = 0; i < traced.pixels.size(); ++i) {
+        // The box shadows the floor behind it in the ray tracer only; compare where both are lit.
+        bool shadowed = traced.pixels[i].x == 0.0f && drawn.pixels[i].x > 0.0f;
+        if (shadowed) continue;
+        ++lit;
+        bool same = true;
+        for (int c = 0; c < 3; ++c)
+            same = same && std::fabs(std::min(1.0f, traced.pixels[i][c]) -
+                                     std::min(1.0f, drawn.pixels[i][c])) <= 1.0f / 255.0f;
+        agree += same;
+    }
+    EXPECT_GE(double(agree), 0.995 * double(lit));
+}
+
+TEST(RasterScene, OutputIsIdenticalForOneAndTwoThreads) {
+    Diagnostics diagnostics;
+    Scene scene = test::scene_from_json(kLitQuad);
+    scene.settings.width = 200;
+    scene.settings.height = 150;
+    Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
+    EXPECT_EQ(0,
+              std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)));
+}
+
+TEST(RasterScene, UnknownShadingIsAnError) {
+    EXPECT_NE(
+        test::input_error_of([] { parse_raster_shading("toon"); }).find("unknown shading 'toon'"),
+        std::string::npos);
+}
+
+}  // namespace
+}  // namespace glint

@@ -1,0 +1,134 @@
+#include "raster/scene_geometry.h"
+
+#include <functional>
+#include <map>
+
+#include "accel/intersect.h"
+#include "scene/triangulate.h"
+
+namespace glint {
+
+namespace {
+
+void add_grid(RasterBatch& out, int nu, int nv,
+              const std::function<VertexInput(float, float)>& at) {
+    uint32_t base = uint32_t(out.vertices.size());
+    for (int j = 0; j <= nv; ++j)
+        for (int i = 0; i <= nu; ++i)
+            out.vertices.push_back(at(float(i) / float(nu), float(j) / float(nv)));
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            uint32_t a = base + uint32_t(j * (nu + 1) + i), b = a + 1, c = a + uint32_t(nu + 1),
+                     d = c + 1;
+            out.indices.insert(out.indices.end(), {a, b, d, a, d, c});
+        }
+}
+
+std::vector<RasterBatch> mesh_batches(const Scene& scene, const Instance& inst) {
+    const TriangleMesh& mesh = scene.meshes[inst.shape];
+    std::map<int32_t, RasterBatch> batches;
+    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        int32_t material = inst.material;
+        if (!inst.override_face_materials && !mesh.face_materials.empty() &&
+            mesh.face_materials[t] >= 0)
+            material = mesh.face_materials[t];
+        RasterBatch& batch = batches[material];
+        batch.material = material;
+        const uint32_t* idx = &mesh.indices[3 * t];
+        Vec3 face = glm::cross(mesh.positions[idx[1]] - mesh.positions[idx[0]],
+                               mesh.positions[idx[2]] - mesh.positions[idx[0]]);
+        float len = glm::length(face);
+        face = len > 0.0f ? face / len : Vec3(0, 0, 1);
+        // Corners are copied per triangle: simple, and right for faceted meshes.
+        for (int k = 0; k < 3; ++k) {
+            uint32_t i = idx[k];
+            Vec3 n = mesh.normals.empty() ? face : mesh.normals[i];
+            float nl = glm::length(n);
+            batch.indices.push_back(uint32_t(batch.vertices.size()));
+            batch.vertices.push_back({mesh.positions[i], nl > 0.0f ? n / nl : face,
+                                      mesh.uvs.empty() ? Vec2(0.0f) : mesh.uvs[i]});
+        }
+    }
+    std::vector<RasterBatch> out;
+    for (auto& [material, batch] : batches) out.push_back(std::move(batch));
+    return out;
+}
+
+}  // namespace
+
+std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance& inst,
+                                             Vec3 eye_world, float extent) {
+    if (inst.kind == ShapeKind::kMesh) return mesh_batches(scene, inst);
+    RasterBatch batch;
+    batch.material = inst.material;
+    switch (inst.kind) {
+        case ShapeKind::kSphere: {
+            const Sphere s = scene.spheres[inst.shape];
+            add_grid(batch, 64, 32, [&](float u, float v) {
+                // The ray tracer's parameterisation: u around from +x towards −z, v from the south
+                // pole.
+                float phi = 2.0f * kPi * u, theta = kPi * v;
+                Vec3 n(std::sin(theta) * std::cos(phi), -std::cos(theta),
+                       -std::sin(theta) * std::sin(phi));
+                return VertexInput{s.center + s.radius * n, n, Vec2(u, v)};
+            });
+            // ∂p/∂u × ∂p/∂v points outwards: the grid is counter-clockwise seen from outside.
+            break;
+        }
+        case ShapeKind::kPlane: {
+            const Plane& p = scene.planes[inst.shape];
+            Vec3 eye = inst.world_from_object.inverse_point(eye_world);
+            Vec3 center = eye - glm::dot(eye - p.point, p.normal) * p.normal;
+            Vec3 t, b;
+            tangent_frame(p.normal, t, b);
+            add_grid(batch, 64, 64, [&](float u, float v) {
+                Vec3 q = center + (2.0f * u - 1.0f) * extent * t + (2.0f * v - 1.0f) * extent * b;
+                Vec3 local = q - p.point;
+                return VertexInput{q, p.normal, Vec2(glm::dot(local, t), glm::dot(local, b))};
+            });
+            // t × b = n: the grid (u along t, v along b) winds counter-clockwise about the normal.
+            break;
+        }
+        case ShapeKind::kPolygon: {
+            const Polygon& poly = scene.polygons[inst.shape];
+            std::vector<Vec3> v(
+                scene.polygon_vertices.begin() + poly.first_vertex,
+                scene.polygon_vertices.begin() + poly.first_vertex + poly.vertex_count);
+            Vec3 t, b;
+            tangent_frame(poly.normal, t, b);
+            for (Vec3 q : v)
+                batch.vertices.push_back(
+                    {q, poly.normal, Vec2(glm::dot(q - v[0], t), glm::dot(q - v[0], b))});
+            batch.indices = triangulate_polygon(v, poly.normal);
+            break;
+        }
+        case ShapeKind::kBox: {
+            const Box& box = scene.boxes[inst.shape];
+            for (int axis = 0; axis < 3; ++axis)
+                for (int side = 0; side < 2; ++side) {
+                    Vec3 n(0.0f);
+                    n[axis] = side ? 1.0f : -1.0f;
+                    int ua = (axis + 1) % 3, va = (axis + 2) % 3;
+                    add_grid(batch, 1, 1, [&](float u, float v) {
+                        Vec3 q;
+                        q[axis] = side ? box.max[axis] : box.min[axis];
+                        q[ua] = box.min[ua] + u * (box.max[ua] - box.min[ua]);
+                        q[va] = box.min[va] + v * (box.max[va] - box.min[va]);
+                        return VertexInput{q, n, Vec2(u, v)};
+                    });
+                    // e_ua × e_va = e_axis: counter-clockwise about +axis; flip the −axis face.
+                    if (!side) {
+                        size_t first = batch.indices.size() - 6;
+                        for (size_t i = first; i < batch.indices.size(); i += 3)
+                            std::swap(batch.indices[i + 1], batch.indices[i + 2]);
+                    }
+                }
+            break;
+        }
+        case ShapeKind::kMesh:
+            break;
+    }
+    return {batch};
+}
+
+}  // namespace glint

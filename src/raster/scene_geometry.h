@@ -1,0 +1,25 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/shader.h"
+#include "scene/scene.h"
+
+namespace glint {
+
+// One draw call's worth of triangles: object-space vertices and indices, and their material.
+struct RasterBatch {
+    int32_t material = 0;
+    std::vector<VertexInput> vertices;
+    std::vector<uint32_t> indices;
+};
+
+// The triangles the rasterizer draws for one instance, one batch per material. Meshes keep their
+// vertex normals (faceted where they have none); spheres become 64 × 32 latitude–longitude
+// meshes with the ray tracer's uv convention; polygons are triangulated; boxes get six faces;
+// an infinite plane becomes a 64 × 64 grid reaching `extent` from the point nearest the eye.
+std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance& instance,
+                                             Vec3 eye_world, float extent);
+
+}  // namespace glint

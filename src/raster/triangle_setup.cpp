@@ -1,0 +1,129 @@
+#include "raster/triangle_setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint {
+
+namespace {
+
+constexpr int kMaxPolygon = 3 + 6;  // each of the six planes adds at most one vertex
+constexpr float kGuardBand = 4.0f;  // clip x and y at ±4w: screen coordinates stay small
+
+// Signed distance of a clip-space point to plane k (inside when ≥ 0).
+float plane_distance(const Vec4& p, int k) {
+    switch (k) {
+        case 0:
+            return p.z + p.w;  // near: z ≥ −w
+        case 1:
+            return p.w - p.z;  // far: z ≤ w
+        case 2:
+            return p.x + kGuardBand * p.w;  // left guard band
+        case 3:
+            return kGuardBand * p.w - p.x;  // right
+        case 4:
+            return p.y + kGuardBand * p.w;  // bottom
+        default:
+            return kGuardBand * p.w - p.y;  // top
+    }
+}
+
+ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t, int varying_count) {
+    ClipVertex out;
+    out.position = a.position + t * (b.position - a.position);
+    for (int i = 0; i < varying_count; ++i)
+        out.varyings.v[i] = a.varyings.v[i] + t * (b.varyings.v[i] - a.varyings.v[i]);
+    return out;
+}
+
+int clip_polygon(ClipVertex* polygon, int count, int varying_count) {
+    ClipVertex buffer[kMaxPolygon];
+    for (int k = 0; k < 6 && count > 0; ++k) {
+        int out = 0;
+        for (int i = 0; i < count; ++i) {
+            const ClipVertex& a = polygon[i];
+            const ClipVertex& b = polygon[(i + 1) % count];
+            float da = plane_distance(a.position, k), db = plane_distance(b.position, k);
+            if (da >= 0.0f) buffer[out++] = a;
+            if ((da >= 0.0f) != (db >= 0.0f))
+                buffer[out++] = lerp(a, b, da / (da - db), varying_count);
+        }
+        count = out;
+        std::copy(buffer, buffer + count, polygon);
+    }
+    return count;
+}
+
+int64_t orient(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t px, int64_t py) {
+    return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+}
+
+// With y pointing down and the interior where the edge function is positive, a top edge is
+// horizontal with the interior below (b.x > a.x), a left edge goes up (b.y < a.y).
+bool is_top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
+    return (ay == by && bx > ax) || by < ay;
+}
+
+bool setup(const ClipVertex* v[3], int varying_count, int width, int height, CullMode cull,
+           ScreenTriangle& t) {
+    float sx[3], sy[3];
+    for (int k = 0; k < 3; ++k) {
+        const Vec4& p = v[k]->position;
+        float inv_w = 1.0f / p.w;
+        // Viewport: NDC x right, y up → pixels with y down; pixel (i, j) covers [i, i+1) × [j,
+        // j+1).
+        sx[k] = (p.x * inv_w * 0.5f + 0.5f) * float(width);
+        sy[k] = (0.5f - p.y * inv_w * 0.5f) * float(height);
+        t.x[k] = int64_t(std::llround(double(sx[k]) * double(kSubpixel)));
+        t.y[k] = int64_t(std::llround(double(sy[k]) * double(kSubpixel)));
+        t.z[k] = p.z * inv_w * 0.5f + 0.5f;
+        t.inv_w[k] = inv_w;
+        for (int i = 0; i < varying_count; ++i)
+            t.varyings_over_w[k].v[i] = v[k]->varyings.v[i] * inv_w;
+    }
+    int64_t area = orient(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]);
+    if (area == 0) return false;
+    // Counter-clockwise in NDC (the front face) is negative here, because screen y points down.
+    if (area > 0 && cull == CullMode::kBack) return false;
+    if (area < 0) {
+        std::swap(t.x[1], t.x[2]);
+        std::swap(t.y[1], t.y[2]);
+        std::swap(t.z[1], t.z[2]);
+        std::swap(t.inv_w[1], t.inv_w[2]);
+        std::swap(t.varyings_over_w[1], t.varyings_over_w[2]);
+        area = -area;
+    }
+    t.area = area;
+    for (int e = 0; e < 3; ++e) {
+        int a = (e + 1) % 3, b = (e + 2) % 3;  // edge e is opposite corner e
+        t.bias[e] = is_top_left(t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
+    }
+    int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
+    int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
+    // Pixels whose centre (i + ½) may lie inside.
+    t.min_x = int(std::max<int64_t>(0, (lo_x - kSubpixel / 2 + kSubpixel - 1) >> kSubpixelBits));
+    t.min_y = int(std::max<int64_t>(0, (lo_y - kSubpixel / 2 + kSubpixel - 1) >> kSubpixelBits));
+    t.max_x = int(std::min<int64_t>(width - 1, (hi_x - kSubpixel / 2) >> kSubpixelBits));
+    t.max_y = int(std::min<int64_t>(height - 1, (hi_y - kSubpixel / 2) >> kSubpixelBits));
+    return t.min_x <= t.max_x && t.min_y <= t.max_y;
+}
+
+}  // namespace
+
+int setup_triangles(const ClipVertex corners[3], int varying_count, int width, int height,
+                    CullMode cull, ScreenTriangle out[kMaxSetupTriangles]) {
+    ClipVertex polygon[kMaxPolygon] = {corners[0], corners[1], corners[2]};
+    bool inside = true;
+    for (int k = 0; k < 6 && inside; ++k)
+        for (int i = 0; i < 3; ++i)
+            inside = inside && plane_distance(corners[i].position, k) >= 0.0f;
+    int count = inside ? 3 : clip_polygon(polygon, 3, varying_count);
+    int written = 0;
+    for (int i = 1; i + 1 < count && written < kMaxSetupTriangles; ++i) {
+        const ClipVertex* fan[3] = {&polygon[0], &polygon[i], &polygon[i + 1]};
+        if (setup(fan, varying_count, width, height, cull, out[written])) ++written;
+    }
+    return written;
+}
+
+}  // namespace glint
