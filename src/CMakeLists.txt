@@ -25,6 +25,7 @@ add_library(glint_lib STATIC
     io/gltf_loader.cpp
     io/gltf_validate.cpp
     io/image_io.cpp
+    io/json_fog.cpp
     io/json_scene_loader.cpp
     io/json_value.cpp
     io/obj_line_index.cpp

@@ -12,12 +12,14 @@ struct RenderArgs {
     std::string output = "render.png";
     std::optional<int> width, height, spp, max_depth, light_samples;
     std::string accelerator = "bvh";
-    std::optional<std::string> integrator, shading;
+    std::optional<std::string> integrator, shading, fog_evaluation;
     std::optional<uint64_t> seed;
     int threads = 0;
     float exposure = 0.0f;
     std::string tone_map = "clamp";
     bool exr_half = false;
+    bool png_linear = false;
+    bool dither = false;
     std::optional<std::string> eye, look_at, up;
     std::optional<float> fov;
     bool quiet = false;

@@ -5,6 +5,7 @@
 #include "app/commands.h"
 #include "core/error.h"
 #include "io/image_io.h"
+#include "io/json_fog.h"
 #include "io/scene_loader.h"
 #include "raster/raster_renderer.h"
 #include "trace/integrator.h"
@@ -74,6 +75,11 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--integrator", a.integrator, "Integrator: " + integrator_names());
     cmd.add_option("--shading", a.shading,
                    "Rasterizer shader: phong, gouraud, unlit, ambient, normals, depth, uv");
+    cmd.add_option("--fog-eval", a.fog_evaluation,
+                   "Where the rasterizer evaluates fog: vertex, coordinate, pixel");
+    cmd.add_flag("--png-linear", a.png_linear,
+                 "PNG holds clamped linear values, no exposure, tone map or sRGB");
+    cmd.add_flag("--dither", a.dither, "Dither before 8-bit PNG output against banding");
     cmd.add_option("--max-depth", a.max_depth, "Maximum ray depth (reflections and refractions)");
     cmd.add_option("--light-samples", a.light_samples, "Shadow rays per area light triangle");
     cmd.add_option("--accel", a.accelerator, "Ray accelerator: bvh, embree, brute-force")
@@ -99,6 +105,8 @@ int run_render(const RenderArgs& args) {
         for (const std::string& w : diagnostics.warnings) fmt::print(stderr, "warning: {}\n", w);
     apply_setting_overrides(args, scene.settings);
     apply_camera_overrides(args, scene);
+    if (args.fog_evaluation)
+        scene.fog.evaluation = parse_fog_evaluation(*args.fog_evaluation, "", "--fog-eval");
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
     if (args.integrator)
         parse_integrator(*args.integrator);
@@ -113,7 +121,8 @@ int run_render(const RenderArgs& args) {
         parse_raster_shading(*args.shading);
     else
         parse_raster_shading(scene.settings.shading, args.scene, "/render/shading");
-    ImageWriteOptions write_options{args.exposure, parse_tone_map(args.tone_map), args.exr_half};
+    ImageWriteOptions write_options{args.exposure, parse_tone_map(args.tone_map), args.exr_half,
+                                    args.png_linear, args.dither};
 
     Progress progress("render", Progress::style_for(stderr, args.quiet));
     Image image = render(scene, args.threads, &progress, accelerator);

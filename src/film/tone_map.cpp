@@ -37,14 +37,33 @@ float tone_map_channel(float v, ToneMap tone_map) {
     return v;
 }
 
-uint8_t quantize(float v) {
-    if (!(v > 0.0f)) return 0;  // also NaN
-    return uint8_t(std::min(255.0f, v * 255.0f + 0.5f));
+// floor(v·255 + ½ + offset), clamped; offset is the dither's, in levels.
+uint8_t quantize(float v, float offset = 0.0f) {
+    float level = v * 255.0f + 0.5f + offset;
+    if (!(level > 0.0f)) return 0;  // also NaN
+    return uint8_t(std::min(255.0f, level));
+}
+
+float dither_offset(bool dither, size_t pixel, int width) {
+    if (!dither) return 0.0f;
+    static const int kBayer[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
+    int x = int(pixel % size_t(width)), y = int(pixel / size_t(width));
+    return (float(kBayer[y & 3][x & 3]) + 0.5f) / 16.0f - 0.5f;
 }
 
 }  // namespace
 
-std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap tone_map) {
+std::vector<uint8_t> to_linear_rgb8(const Image& image, bool dither) {
+    std::vector<uint8_t> out(image.pixels.size() * 3);
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+        for (int ch = 0; ch < 3; ++ch)
+            out[3 * i + ch] = quantize(std::clamp(image.pixels[i][ch], 0.0f, 1.0f),
+                                       dither_offset(dither, i, image.width));
+    return out;
+}
+
+std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap tone_map,
+                                     bool dither) {
     std::vector<uint8_t> out(image.pixels.size() * 3);
     float depth_scale = 1.0f;
     if (image.content == ImageContent::kDepth) {
@@ -71,7 +90,7 @@ std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap
                     v = v * depth_scale;
                     break;
             }
-            out[3 * i + ch] = quantize(v);
+            out[3 * i + ch] = quantize(v, dither_offset(dither, i, image.width));
         }
     }
     return out;

@@ -29,7 +29,10 @@ std::string lower_extension(const std::string& path) {
 }
 
 void write_png(const std::string& path, const Image& image, const ImageWriteOptions& options) {
-    std::vector<uint8_t> rgb = to_display_rgb8(image, options.exposure, options.tone_map);
+    std::vector<uint8_t> rgb =
+        options.png_linear
+            ? to_linear_rgb8(image, options.dither)
+            : to_display_rgb8(image, options.exposure, options.tone_map, options.dither);
     if (!stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
         throw InputError(path, "", "cannot write PNG file");
 }

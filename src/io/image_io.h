@@ -13,6 +13,8 @@ struct ImageWriteOptions {
     float exposure = 0.0f;               // stops; PNG only
     ToneMap tone_map = ToneMap::kClamp;  // PNG only
     bool exr_half = false;               // EXR channels as half instead of float
+    bool png_linear = false;  // PNG: clamped linear values, floor(v·255 + ½), nothing else
+    bool dither = false;      // PNG: ordered dither before quantising, against banding
 };
 
 // Writes PNG (8-bit sRGB), EXR (linear) or PFM (linear float), chosen by the file extension.

@@ -6,6 +6,7 @@
 #include "io/file_reader.h"
 #include "io/gltf_loader.h"
 #include "io/image_io.h"
+#include "io/json_fog.h"
 #include "io/json_value.h"
 #include "io/obj_loader.h"
 
@@ -21,10 +22,11 @@ class JsonSceneReader {
         : base_dir_(base_dir), scene_(scene), diagnostics_(diagnostics) {}
 
     void read(const JsonValue& root) {
-        root.only_keys({"render", "camera", "ambient", "materials", "lights", "objects"});
+        root.only_keys({"render", "camera", "ambient", "fog", "materials", "lights", "objects"});
         if (auto v = root.find("render")) read_render(*v);
         if (auto v = root.find("materials")) read_materials(*v);
         scene_.ambient_light = root.get_color("ambient", scene_.ambient_light);
+        if (auto v = root.find("fog")) scene_.fog = read_fog(*v);
         if (auto v = root.find("lights"))
             for (size_t i = 0; i < v->size(); ++i) read_light(v->at(i));
         // The scene's own camera comes before the objects so that a glTF file's camera, which

@@ -54,7 +54,35 @@ std::vector<RasterBatch> mesh_batches(const Scene& scene, const Instance& inst) 
     return out;
 }
 
+VertexInput midpoint(const VertexInput& a, const VertexInput& b) {
+    Vec3 n = a.normal + b.normal;
+    float len = glm::length(n);
+    return {0.5f * (a.position + b.position), len > 0.0f ? n / len : a.normal,
+            0.5f * (a.uv + b.uv)};
+}
+
 }  // namespace
+
+void subdivide(RasterBatch& batch, int levels) {
+    for (int level = 0; level < levels; ++level) {
+        RasterBatch finer;
+        finer.material = batch.material;
+        for (size_t t = 0; t + 2 < batch.indices.size(); t += 3) {
+            const VertexInput& a = batch.vertices[batch.indices[t]];
+            const VertexInput& b = batch.vertices[batch.indices[t + 1]];
+            const VertexInput& c = batch.vertices[batch.indices[t + 2]];
+            VertexInput ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+            const VertexInput* children[4][3] = {
+                {&a, &ab, &ca}, {&ab, &b, &bc}, {&ca, &bc, &c}, {&ab, &bc, &ca}};
+            for (const auto& child : children)
+                for (const VertexInput* v : child) {
+                    finer.indices.push_back(uint32_t(finer.vertices.size()));
+                    finer.vertices.push_back(*v);
+                }
+        }
+        batch = std::move(finer);
+    }
+}
 
 std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance& inst,
                                              Vec3 eye_world, float extent) {

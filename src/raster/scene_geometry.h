@@ -19,6 +19,10 @@ struct RasterBatch {
 // vertex normals (faceted where they have none); spheres become 64 × 32 latitude–longitude
 // meshes with the ray tracer's uv convention; polygons are triangulated; boxes get six faces;
 // an infinite plane becomes a 64 × 64 grid reaching `extent` from the point nearest the eye.
+// Splits every triangle into 4^levels by its edge midpoints (positions, normals and uvs
+// interpolated), so that per-vertex effects such as vertex fog converge to per-pixel ones.
+void subdivide(RasterBatch& batch, int levels);
+
 std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance& instance,
                                              Vec3 eye_world, float extent);
 

@@ -7,6 +7,7 @@
 #include "core/bounds.h"
 #include "core/transform.h"
 #include "scene/camera.h"
+#include "scene/fog_settings.h"
 #include "scene/light.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
@@ -59,6 +60,7 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<Light> lights;
     Color ambient_light{0.0f};  // the classic global ambient colour
+    FogSettings fog;
 
     Camera camera;
     bool has_camera = false;

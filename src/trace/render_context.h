@@ -5,6 +5,7 @@
 #include "accel/accelerator.h"
 #include "scene/scene.h"
 #include "shading/area_lights.h"
+#include "shading/fog_context.h"
 
 namespace glint {
 
@@ -13,9 +14,13 @@ struct RenderContext {
     const Scene& scene;
     const Accelerator& accelerator;
     std::vector<EmissiveTriangle> emitters;
+    SceneFog fog;
 
     RenderContext(const Scene& s, const Accelerator& a)
-        : scene(s), accelerator(a), emitters(collect_emissive_triangles(s)) {}
+        : scene(s),
+          accelerator(a),
+          emitters(collect_emissive_triangles(s)),
+          fog(s, float(s.settings.width) / float(s.settings.height)) {}
 };
 
 }  // namespace glint

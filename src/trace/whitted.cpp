@@ -8,15 +8,31 @@
 
 namespace glint {
 
+namespace {
+
+// The same fog as the rasterizer's, along this ray's segment (DESIGN.md: "fog, once").
+Color fogged(const RenderContext& ctx, Color c, const Ray& ray, const Hit* hit, bool from_eye) {
+    if (!ctx.fog.enabled()) return c;
+    Vec3 direction = glm::normalize(ray.direction);
+    if (!hit) return ctx.fog.on_background(c, ray.origin, direction);
+    return ctx.fog.on_segment(c, hit->position, ray.origin, direction,
+                              hit->t * glm::length(ray.direction), from_eye);
+}
+
+}  // namespace
+
 Color trace_raycast(const RenderContext& ctx, const Ray& ray, Rng& rng) {
     Hit hit;
-    if (!ctx.accelerator.intersect(ray, hit)) return ctx.scene.settings.background;
-    return classic_direct_lighting(ctx, hit, -glm::normalize(ray.direction), 1.0f, rng);
+    if (!ctx.accelerator.intersect(ray, hit))
+        return fogged(ctx, ctx.scene.settings.background, ray, nullptr, true);
+    return fogged(ctx, classic_direct_lighting(ctx, hit, -glm::normalize(ray.direction), 1.0f, rng),
+                  ray, &hit, true);
 }
 
 Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rng) {
     Hit hit;
-    if (!ctx.accelerator.intersect(ray, hit)) return ctx.scene.settings.background;
+    if (!ctx.accelerator.intersect(ray, hit))
+        return fogged(ctx, ctx.scene.settings.background, ray, nullptr, depth == 0);
     const Material& m = ctx.scene.materials[size_t(hit.material)];
     Vec3 incident = glm::normalize(ray.direction);
     float mirror = m.reflectivity, glass = m.transmission;
@@ -24,7 +40,7 @@ Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rn
     Color out = classic_direct_lighting(ctx, hit, -incident, local_weight, rng);
     bool emitter = max_component(m.emission) > 0.0f;
     if (depth >= ctx.scene.settings.max_depth || emitter || (mirror <= 0.0f && glass <= 0.0f))
-        return out;
+        return fogged(ctx, out, ray, &hit, depth == 0);
 
     // Reflect and refract about the shading normal on the side the ray arrives from.
     bool entering = glm::dot(incident, hit.shading_normal) < 0.0f;
@@ -47,7 +63,7 @@ Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rn
         reflect_weight += glass * fresnel;
     }
     if (reflect_weight > 0.0f) out += reflect_weight * trace_secondary(reflected);
-    return out;
+    return fogged(ctx, out, ray, &hit, depth == 0);
 }
 
 }  // namespace glint

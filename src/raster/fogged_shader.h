@@ -1,0 +1,54 @@
+#pragma once
+
+#include "raster/builtin_shaders.h"
+#include "shading/fog_context.h"
+
+namespace glint {
+
+// Adds the scene's fog to any built-in shader, evaluated where FogSettings::evaluation says:
+// the factor per vertex (interpolated), the distance per vertex (interpolated, factor per
+// pixel), or both per pixel from the interpolated world position. Height fog is integrated per
+// pixel along the eye segment in every mode.
+template <Shader S>
+struct FoggedShader {
+    static constexpr int kVaryings =
+        S::kVaryings + 4;  // + world position, + fog factor or distance
+    static_assert(kVaryings <= kMaxVaryings);
+    S inner;
+    const SceneFog* fog;
+
+    ClipVertex vertex(const VertexInput& in) const {
+        ClipVertex out = inner.vertex(in);
+        Vec3 p = inner.u.world_position(in);
+        out.varyings.v[S::kVaryings + 0] = p.x;
+        out.varyings.v[S::kVaryings + 1] = p.y;
+        out.varyings.v[S::kVaryings + 2] = p.z;
+        const FogSettings& settings = *fog->context.settings;
+        float d = fog_distance(settings, fog->view, p);
+        out.varyings.v[S::kVaryings + 3] =
+            settings.evaluation == FogEvaluation::kVertex ? fog_factor(settings, d) : d;
+        return out;
+    }
+
+    Color pixel(const Varyings& v) const {
+        Color c = inner.pixel(v);
+        const FogSettings& settings = *fog->context.settings;
+        Vec3 p(v.v[S::kVaryings + 0], v.v[S::kVaryings + 1], v.v[S::kVaryings + 2]);
+        if (settings.mode != FogMode::kNone) {
+            float carried = v.v[S::kVaryings + 3];
+            float f = settings.evaluation == FogEvaluation::kVertex
+                          ? glm::clamp(carried, 0.0f, 1.0f)
+                      : settings.evaluation == FogEvaluation::kCoordinate
+                          ? fog_factor(settings, carried)
+                          : fog_factor(settings, fog_distance(settings, fog->view, p));
+            c = blend_fog(c, f, settings.color);
+        }
+        Vec3 to_point = p - fog->view.eye;
+        float length = glm::length(to_point);
+        return length > 0.0f
+                   ? apply_height_fog(fog->context, c, fog->view.eye, to_point / length, length)
+                   : c;
+    }
+};
+
+}  // namespace glint

@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include "film/tone_map.h"
+#include "test_support.h"
+#include "trace/camera_rays.h"
+#include "trace/renderer.h"
+
+// The rasterizer's fog against the GL equations, against itself per vertex and per pixel, and
+// against the ray tracer's.
+
+namespace glint {
+namespace {
+
+// A lit ground quad seen at an angle, under one attenuated point light with GL-style material
+// terms; each test gives the fog.
+Scene grid_scene(const std::string& fog_json) {
+    std::string json = R"({
+        "render": {"width": 96, "height": 64, "integrator": "raster", "shading": "phong"},
+        "camera": {"eye": [0, 2, 6], "look_at": [0, 0, -4], "fov": 50, "near": 0.1, "far": 100},
+        "ambient": [0.1, 0.1, 0.1],
+        "materials": {"ground": {"base_color": [0.8, 0.7, 0.6], "ambient": [0.5, 0.5, 0.5],
+                                 "specular": [0.3, 0.3, 0.3], "shininess": 16}},
+        "lights": [{"type": "point", "position": [1, 3, 0], "intensity": 1.5, "attenuation": [1, 0.1, 0.02],
+                    "ambient": [0.05, 0.05, 0.05]}],
+        "fog": )" + fog_json +
+                       R"(,
+        "objects": [{"type": "polygon", "material": "ground",
+                     "vertices": [[-30, 0, 10], [30, 0, 10], [30, 0, -50], [-30, 0, -50]]}]})";
+    return test::scene_from_json(json);
+}
+
+// The GL fixed-function colour of the ground at p, seen from eye, in double precision, fogged.
+glm::dvec3 gl_reference(Vec3 p_float, const FogSettings& fog) {
+    glm::dvec3 p(p_float), eye(0, 2, 6), light(1, 3, 0), n(0, 1, 0);
+    glm::dvec3 diffuse(0.8, 0.7, 0.6), ambient(0.5), specular(0.3);
+    double d = glm::length(light - p);
+    glm::dvec3 l = (light - p) / d, v = glm::normalize(eye - p);
+    double att = 1.0 / (1.0 + 0.1 * d + 0.02 * d * d);
+    double n_dot_l = std::max(0.0, glm::dot(n, l));
+    glm::dvec3 c = ambient * 0.1 + att * (ambient * 0.05 + diffuse * (1.5 * n_dot_l));
+    if (n_dot_l > 0.0)
+        c += att * specular * 1.5 * std::pow(std::max(0.0, glm::normalize(l + v).y), 16.0);
+    double range = glm::length(p - eye), f = 1.0;
+    switch (fog.mode) {
+        case FogMode::kLinear:
+            f = (fog.end - range) / (fog.end - fog.start);
+            break;
+        case FogMode::kExp:
+            f = std::exp(-range * fog.density);
+            break;
+        case FogMode::kExp2:
+            f = std::exp(-std::pow(range * fog.density, 2.0));
+            break;
+        case FogMode::kNone:
+            break;
+    }
+    f = std::clamp(f, 0.0, 1.0);
+    return f * c + (1.0 - f) * glm::dvec3(fog.color);
+}
+
+TEST(RasterFog, MatchesTheGlEquationsInEightBits) {
+    for (const char* fog_json :
+         {R"({"mode": "linear", "start": 2, "end": 40, "color": [0.6, 0.65, 0.7]})",
+          R"({"mode": "exp", "density": 0.08, "color": [0.6, 0.65, 0.7]})",
+          R"({"mode": "exp2", "density": 0.06, "color": [0.6, 0.65, 0.7]})"}) {
+        SCOPED_TRACE(fog_json);
+        Scene scene = grid_scene(fog_json);
+        Image image = render(scene, 0, nullptr);
+        std::vector<uint8_t> bytes = to_linear_rgb8(image);
+        CameraRays rays(scene.camera, 96, 64);
+        size_t pixels = 0, within_one_level = 0;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 96; ++x) {
+                Ray r = rays.generate(Vec2(x + 0.5f, y + 0.5f));
+                if (r.direction.y >= 0.0f) continue;
+                Vec3 p = r.at(-r.origin.y / r.direction.y);
+                if (p.z < -49.0f || std::fabs(p.x) > 29.0f) continue;
+                glm::dvec3 expected = glm::clamp(gl_reference(p, scene.fog), 0.0, 1.0);
+                bool ok = true;
+                for (int c = 0; c < 3; ++c) {
+                    int want = int(std::floor(expected[c] * 255.0 + 0.5));
+                    ok = ok && std::abs(int(bytes[3 * (size_t(y) * 96 + size_t(x)) + size_t(c)]) -
+                                        want) <= 1;
+                }
+                ++pixels;
+                within_one_level += ok;
+            }
+        EXPECT_GT(pixels, 2000u);
+        EXPECT_GE(double(within_one_level), 0.999 * double(pixels));
+    }
+}
+
+double mean_difference(const Image& a, const Image& b) {
+    double sum = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+        sum += glm::length(glm::dvec3(a.pixels[i] - b.pixels[i]));
+    return sum / double(a.pixels.size());
+}
+
+TEST(RasterFog, VertexFogWithTessellationConvergesToPixelFog) {
+    // Exp² fog over a ground quad of two huge triangles: per-vertex fog is far off, and each level
+    // of tessellation brings it closer to the per-pixel result.
+    Scene scene = grid_scene(R"({"mode": "exp2", "density": 0.05, "color": [1, 1, 1]})");
+    Image pixel = render(scene, 0, nullptr);
+    double previous = 1e9;
+    for (int level : {0, 2, 4}) {
+        scene.fog.evaluation = FogEvaluation::kVertex;
+        scene.fog.vertex_tessellation = level;
+        double difference = mean_difference(render(scene, 0, nullptr), pixel);
+        EXPECT_LT(difference, previous) << level;
+        previous = difference;
+    }
+    EXPECT_LT(previous, 0.01);
+}
+
+TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {
+    Scene scene =
+        grid_scene(R"({"mode": "exp", "density": 0.05, "color": [0.5, 0.6, 0.7], "background": true,
+        "height": {"density": 0.1, "falloff": 0.8, "height": 0.5, "inscattering": [0.7, 0.7, 0.8]}})");
+    scene.settings.background = Color(0.1f, 0.2f, 0.4f);
+    Image drawn = render(scene, 0, nullptr);
+    scene.settings.integrator = "raycast";
+    Image traced = render(scene, 0, nullptr);
+    size_t agree = 0;
+    for (size_t i = 0; i < drawn.pixels.size(); ++i) {
+        bool same = true;
+        for (int c = 0; c < 3; ++c)
+            same = same && std::fabs(drawn.pixels[i][c] - traced.pixels[i][c]) <= 1.0f / 255.0f;
+        agree += same;
+    }
+    EXPECT_GE(double(agree), 0.995 * double(drawn.pixels.size()));
+}
+
+}  // namespace
+}  // namespace glint
