@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/parallel.h"
@@ -31,8 +32,10 @@ class Rasterizer {
     void draw(const S& shader, const DrawMesh& mesh, CullMode cull);
 
   private:
+    // `varyings_over_w`: the three corners' varyings divided by w, kVaryings floats each.
     template <Shader S>
-    void rasterize(const S& shader, const ScreenTriangle& t, const Tile& tile);
+    void rasterize(const S& shader, const TriangleEdges& t, const float* varyings_over_w,
+                   const Tile& tile);
 
     FrameBuffer& target_;
     int tile_size_;
@@ -43,42 +46,63 @@ void Rasterizer::draw(const S& shader, const DrawMesh& mesh, CullMode cull) {
     static_assert(S::kVaryings <= kMaxVaryings);
     const auto& vertices = *mesh.vertices;
     const auto& indices = *mesh.indices;
-    std::vector<ClipVertex> clip(vertices.size());
+    // Default-initialised: every element is written by the vertex stage, so no zeroing pass.
+    std::unique_ptr<ClipVertex[]> clip(new ClipVertex[vertices.size()]);
     tbb::parallel_for(size_t(0), vertices.size(),
                       [&](size_t i) { clip[i] = shader.vertex(vertices[i]); });
 
-    std::vector<ScreenTriangle> triangles;
-    triangles.reserve(indices.size() / 3);
-    for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-        const ClipVertex corners[3] = {clip[indices[t]], clip[indices[t + 1]],
-                                       clip[indices[t + 2]]};
-        ScreenTriangle out[kMaxSetupTriangles];
-        int n =
-            setup_triangles(corners, S::kVaryings, target_.width(), target_.height(), cull, out);
-        triangles.insert(triangles.end(), out, out + n);
-    }
-    if (triangles.empty()) return;
-
+    // Set up in parallel chunks, kept in submission order; each triangle keeps only the
+    // varyings its shader uses (3 × kVaryings floats), not the full Varyings.
+    constexpr size_t kChunk = 4096;
+    const size_t triangle_count = indices.size() / 3,
+                 chunks = (triangle_count + kChunk - 1) / kChunk;
+    std::vector<std::vector<TriangleEdges>> chunk_edges(chunks);
+    std::vector<std::vector<float>> chunk_varyings(chunks);
+    tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+        chunk_edges[c].reserve(kChunk);
+        chunk_varyings[c].reserve(kChunk * 3 * S::kVaryings);
+        for (size_t t = c * kChunk; t < std::min(triangle_count, (c + 1) * kChunk); ++t) {
+            const ClipVertex corners[3] = {clip[indices[3 * t]], clip[indices[3 * t + 1]],
+                                           clip[indices[3 * t + 2]]};
+            ScreenTriangle out[kMaxSetupTriangles];
+            int n = setup_triangles(corners, S::kVaryings, target_.width(), target_.height(), cull,
+                                    out);
+            for (int i = 0; i < n; ++i) {
+                chunk_edges[c].push_back(out[i].edges);
+                for (int k = 0; k < 3; ++k)
+                    chunk_varyings[c].insert(chunk_varyings[c].end(), out[i].varyings_over_w[k].v,
+                                             out[i].varyings_over_w[k].v + S::kVaryings);
+            }
+        }
+    });
+    // Bins refer to triangles by (chunk, index), so the chunks are never copied together.
+    struct TriangleRef {
+        uint32_t chunk, index;
+    };
     const int tiles_x = (target_.width() + tile_size_ - 1) / tile_size_;
     const int tiles_y = (target_.height() + tile_size_ - 1) / tile_size_;
-    std::vector<std::vector<uint32_t>> bins(size_t(tiles_x) * size_t(tiles_y));
-    for (uint32_t i = 0; i < triangles.size(); ++i) {
-        const ScreenTriangle& t = triangles[i];
-        for (int ty = t.min_y / tile_size_; ty <= t.max_y / tile_size_; ++ty)
-            for (int tx = t.min_x / tile_size_; tx <= t.max_x / tile_size_; ++tx)
-                bins[size_t(ty) * tiles_x + tx].push_back(i);
-    }
+    std::vector<std::vector<TriangleRef>> bins(size_t(tiles_x) * size_t(tiles_y));
+    for (uint32_t c = 0; c < chunks; ++c)
+        for (uint32_t i = 0; i < chunk_edges[c].size(); ++i) {
+            const TriangleEdges& t = chunk_edges[c][i];
+            for (int ty = t.min_y / tile_size_; ty <= t.max_y / tile_size_; ++ty)
+                for (int tx = t.min_x / tile_size_; tx <= t.max_x / tile_size_; ++tx)
+                    bins[size_t(ty) * size_t(tiles_x) + size_t(tx)].push_back({c, i});
+        }
     tbb::parallel_for(size_t(0), bins.size(), [&](size_t b) {
         int tx = int(b % size_t(tiles_x)), ty = int(b / size_t(tiles_x));
         Tile tile{tx * tile_size_, ty * tile_size_,
                   std::min((tx + 1) * tile_size_, target_.width()),
                   std::min((ty + 1) * tile_size_, target_.height())};
-        for (uint32_t i : bins[b]) rasterize(shader, triangles[i], tile);
+        for (const TriangleRef& r : bins[b])
+            rasterize(shader, chunk_edges[r.chunk][r.index],
+                      &chunk_varyings[r.chunk][size_t(r.index) * 3 * S::kVaryings], tile);
     });
 }
 
 template <Shader S>
-void Rasterizer::rasterize(const S& shader, const ScreenTriangle& t, const Tile& tile) {
+void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float* varyings_over_w,
+                           const Tile& tile) {
     const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
     const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
     if (x0 > x1 || y0 > y1) return;
@@ -107,12 +131,12 @@ void Rasterizer::rasterize(const S& shader, const ScreenTriangle& t, const Tile&
                 if (z < depth && z >= 0.0f) {
                     float one_over_w = b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2];
                     float to_perspective = 1.0f / one_over_w;
+                    const float* v0 = varyings_over_w;
+                    const float* v1 = v0 + S::kVaryings;
+                    const float* v2 = v1 + S::kVaryings;
                     Varyings varyings;
                     for (int i = 0; i < S::kVaryings; ++i)
-                        varyings.v[i] =
-                            (b0 * t.varyings_over_w[0].v[i] + b1 * t.varyings_over_w[1].v[i] +
-                             b2 * t.varyings_over_w[2].v[i]) *
-                            to_perspective;
+                        varyings.v[i] = (b0 * v0[i] + b1 * v1[i] + b2 * v2[i]) * to_perspective;
                     depth = z;
                     target_.color.at(x, y) = shader.pixel(varyings);
                 }

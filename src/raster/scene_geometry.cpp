@@ -27,6 +27,10 @@ void add_grid(RasterBatch& out, int nu, int nv,
 std::vector<RasterBatch> mesh_batches(const Scene& scene, const Instance& inst) {
     const TriangleMesh& mesh = scene.meshes[inst.shape];
     std::map<int32_t, RasterBatch> batches;
+    if (mesh.face_materials.empty() || inst.override_face_materials) {  // one batch: size it once
+        batches[inst.material].vertices.reserve(3 * mesh.triangle_count());
+        batches[inst.material].indices.reserve(3 * mesh.triangle_count());
+    }
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
         int32_t material = inst.material;
         if (!inst.override_face_materials && !mesh.face_materials.empty() &&

@@ -17,14 +17,18 @@ inline constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 // A triangle ready to rasterize: snapped screen corners ordered so that its area is positive,
 // depth in [0, 1] (affine in screen space), 1/w and varyings/w (for perspective-correct
 // interpolation), its clamped pixel bounds, and the top-left bias of each edge.
-struct ScreenTriangle {
+struct TriangleEdges {
     int64_t x[3], y[3];
     float z[3];
     float inv_w[3];
-    Varyings varyings_over_w[3];
     int min_x, min_y, max_x, max_y;  // inclusive pixel bounds inside the viewport
     int64_t bias[3];                 // 0 for top-left edges, −1 otherwise
     int64_t area;                    // twice the area, in subpixel² units
+};
+
+struct ScreenTriangle {
+    TriangleEdges edges;
+    Varyings varyings_over_w[3];
 };
 
 // Clips a clip-space triangle against the near and far planes and a guard band around the

@@ -1,0 +1,119 @@
+// Software rasterizer throughput: frame time and million triangles per second at 1920×1080 on
+// the 1M-triangle bumpy torus (bench/README.md) with per-pixel lighting and exponential fog, and
+// fill rate (million pixels per second) for 16 overlapping full-screen quads, on 1 and 2
+// threads. Medians of --runs runs.
+//   raster_bench [--runs N] [--width W] [--height H] [--torus NU NV]
+#include <fmt/core.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "raster/raster_renderer.h"
+#include "scene/procedural_mesh.h"
+
+namespace {
+
+using namespace glint;
+using Clock = std::chrono::steady_clock;
+
+double median_seconds(const Scene& scene, int runs) {
+    std::vector<double> times;
+    for (int run = 0; run < runs; ++run) {
+        auto start = Clock::now();
+        Image image = render_raster(scene, RasterShading::kPhong);
+        times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    }
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
+}
+
+Scene torus_scene(int width, int height, int nu, int nv) {
+    Scene scene;
+    scene.settings.width = width;
+    scene.settings.height = height;
+    scene.meshes.push_back(make_bumpy_torus(nu, nv));
+    Material m;
+    m.set_base_color(Color(0.7f, 0.5f, 0.3f));
+    m.specular = Color(0.3f);
+    m.shininess = 32.0f;
+    Instance inst;
+    inst.material = scene.add_material(m);
+    scene.instances.push_back(inst);
+    scene.camera = Camera::look_at(Vec3(0, 1.6f, 1.9f), Vec3(0.0f), Vec3(0, 1, 0), 50.0f);
+    scene.camera.near_clip = 0.1f;
+    scene.camera.far_clip = 20.0f;
+    Light light;
+    light.position = Vec3(1, 3, 2);
+    light.intensity = 8.0f;
+    scene.lights.push_back(light);
+    scene.ambient_light = Color(0.05f);
+    scene.fog.mode = FogMode::kExp;
+    scene.fog.density = 0.2f;
+    scene.fog.color = Color(0.6f, 0.65f, 0.7f);
+    return scene;
+}
+
+// 16 full-screen quads, back to front, so every one of them passes the depth test everywhere.
+Scene fill_scene(int width, int height) {
+    Scene scene;
+    scene.settings.width = width;
+    scene.settings.height = height;
+    scene.camera = Camera::look_at(Vec3(0.0f), Vec3(0, 0, -1), Vec3(0, 1, 0), 90.0f);
+    scene.camera.near_clip = 0.1f;
+    scene.camera.far_clip = 100.0f;
+    Light light;
+    light.position = Vec3(0, 0, 1);
+    scene.lights.push_back(light);
+    for (int i = 0; i < 16; ++i) {
+        float z = -20.0f + float(i);
+        float half = -z * 2.0f;  // wider than the 90° view at that depth
+        Instance inst;
+        inst.kind = ShapeKind::kPolygon;
+        inst.shape = scene.add_polygon({Vec3(-half, -half, z), Vec3(half, -half, z),
+                                        Vec3(half, half, z), Vec3(-half, half, z)});
+        scene.instances.push_back(inst);
+    }
+    return scene;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    int runs = 5, width = 1920, height = 1080, nu = 1000, nv = 500;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        if (a == "--runs" && i + 1 < argc)
+            runs = std::max(1, std::atoi(argv[++i]));
+        else if (a == "--width" && i + 1 < argc)
+            width = std::atoi(argv[++i]);
+        else if (a == "--height" && i + 1 < argc)
+            height = std::atoi(argv[++i]);
+        else if (a == "--torus" && i + 2 < argc)
+            nu = std::atoi(argv[++i]), nv = std::atoi(argv[++i]);
+        else {
+            fmt::print(stderr,
+                       "usage: raster_bench [--runs N] [--width W] [--height H] [--torus NU NV]\n");
+            return 2;
+        }
+    }
+    Scene torus = torus_scene(width, height, nu, nv), quads = fill_scene(width, height);
+    const double triangles = 2.0 * nu * nv, pixels = 16.0 * width * height;
+    fmt::print("# glint rasterizer, {}x{}, medians of {} runs\n\n", width, height, runs);
+    fmt::print("| measure | 1 thread | 2 threads |\n|---|---|---|\n");
+    double frame[2], fill[2];
+    for (int t = 0; t < 2; ++t) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(t + 1));
+        frame[t] = median_seconds(torus, runs);
+        fill[t] = median_seconds(quads, runs);
+    }
+    fmt::print("| torus frame time, per-pixel lighting + exp fog (ms) | {:.1f} | {:.1f} |\n",
+               frame[0] * 1e3, frame[1] * 1e3);
+    fmt::print("| torus triangles (M/s) | {:.2f} | {:.2f} |\n", triangles / frame[0] * 1e-6,
+               triangles / frame[1] * 1e-6);
+    fmt::print("| fill rate, 16 full-screen quads (Mpixels/s) | {:.1f} | {:.1f} |\n",
+               pixels / fill[0] * 1e-6, pixels / fill[1] * 1e-6);
+    return 0;
+}
