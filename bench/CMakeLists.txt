@@ -4,3 +4,8 @@ target_compile_definitions(ray_bench PRIVATE GLINT_SHARED_DIR="${PROJECT_SOURCE_
 
 add_executable(raster_bench raster_bench.cpp)
 target_link_libraries(raster_bench PRIVATE glint_lib)
+
+# The rasterizer's anchor: Mesa's llvmpipe through OSMesa (Debian's libosmesa6-dev).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_executable(llvmpipe_bench llvmpipe_bench.cpp)
+target_link_libraries(llvmpipe_bench PRIVATE glint_lib PkgConfig::OSMESA)
