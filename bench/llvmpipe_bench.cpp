@@ -77,7 +77,8 @@ int main(int argc, char** argv) {
     int runs = 5;
     const int width = 1920, height = 1080;
     for (int i = 1; i < argc; ++i)
-        if (std::string(argv[i]) == "--runs" && i + 1 < argc) runs = std::max(1, std::atoi(argv[++i]));
+        if (std::string(argv[i]) == "--runs" && i + 1 < argc)
+            runs = std::max(1, std::atoi(argv[++i]));
 
     OSMesaContext context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
     std::vector<unsigned char> buffer(size_t(width) * height * 4);
@@ -90,10 +91,12 @@ int main(int argc, char** argv) {
     std::vector<float> vertices;
     vertices.reserve(mesh.indices.size() * 6);
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-        glint::Vec3 a = mesh.positions[mesh.indices[3 * t]], b = mesh.positions[mesh.indices[3 * t + 1]],
+        glint::Vec3 a = mesh.positions[mesh.indices[3 * t]],
+                    b = mesh.positions[mesh.indices[3 * t + 1]],
                     c = mesh.positions[mesh.indices[3 * t + 2]];
         glint::Vec3 n = glm::normalize(glm::cross(b - a, c - a));
-        for (glint::Vec3 p : {a, b, c}) vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
+        for (glint::Vec3 p : {a, b, c})
+            vertices.insert(vertices.end(), {p.x, p.y, p.z, n.x, n.y, n.z});
     }
     GLuint program = glCreateProgram();
     glAttachShader(program, compile(GL_VERTEX_SHADER, kVertexShader));
@@ -102,21 +105,26 @@ int main(int argc, char** argv) {
     glBindAttribLocation(program, 1, "normal");
     glLinkProgram(program);
     glUseProgram(program);
-    glint::Camera camera = glint::Camera::look_at(glint::Vec3(0, 1.6f, 1.9f), glint::Vec3(0.0f), glint::Vec3(0, 1, 0), 50.0f);
+    glint::Camera camera = glint::Camera::look_at(glint::Vec3(0, 1.6f, 1.9f), glint::Vec3(0.0f),
+                                                  glint::Vec3(0, 1, 0), 50.0f);
     camera.near_clip = 0.1f;
     camera.far_clip = 20.0f;
-    glint::Mat4 clip_from_world = camera.clip_from_view(float(width) / float(height)) * camera.view_from_world();
-    glUniformMatrix4fv(glGetUniformLocation(program, "clip_from_world"), 1, GL_FALSE, &clip_from_world[0][0]);
+    glint::Mat4 clip_from_world =
+        camera.clip_from_view(float(width) / float(height)) * camera.view_from_world();
+    glUniformMatrix4fv(glGetUniformLocation(program, "clip_from_world"), 1, GL_FALSE,
+                       &clip_from_world[0][0]);
     glUniform3f(glGetUniformLocation(program, "eye"), 0.0f, 1.6f, 1.9f);
     glUniform3f(glGetUniformLocation(program, "light_position"), 1.0f, 3.0f, 2.0f);
     GLuint vbo;
     glGenBuffers(1, &vbo);
     glBindBuffer(GL_ARRAY_BUFFER, vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
+                 GL_STATIC_DRAW);
     glEnableVertexAttribArray(0);
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
+                          reinterpret_cast<void*>(3 * sizeof(float)));
     glEnable(GL_DEPTH_TEST);
     glViewport(0, 0, width, height);
 
@@ -127,7 +135,9 @@ int main(int argc, char** argv) {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(vertices.size() / 6));
         glFinish();
-        if (run > 0) times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        if (run > 0)
+            times.push_back(
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     std::sort(times.begin(), times.end());
     double t = times[times.size() / 2];

@@ -40,6 +40,7 @@ add_library(glint_lib STATIC
     trace/renderer.cpp
     trace/whitted.cpp
     shading/area_lights.cpp
+    shading/mip_texture.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp"
 )
 target_include_directories(glint_lib PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

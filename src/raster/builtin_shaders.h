@@ -3,6 +3,7 @@
 #include "raster/shader.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
+#include "shading/mip_texture.h"
 
 namespace glint {
 
@@ -16,6 +17,7 @@ struct ShaderUniforms {
     Vec3 eye;  // world space
     const Material* material;
     const Scene* scene;
+    const std::vector<MipTexture>* mips;  // scene->textures with their mipmaps
 
     Vec3 world_position(const VertexInput& in) const {
         return Vec3(world_from_object * Vec4(in.position, 1.0f));
@@ -26,20 +28,28 @@ struct ShaderUniforms {
     Vec4 clip_position(const VertexInput& in) const {
         return clip_from_object * Vec4(in.position, 1.0f);
     }
-    ClassicSurface surface(Vec2 uv) const {
-        Color texel = base_color_texel(*material, scene->textures, uv);
-        return {material->ambient * texel, material->diffuse * texel, material->specular,
-                material->shininess};
+    // The base-colour texel at uv, trilinearly filtered for the uv derivatives per pixel (zero
+    // derivatives: the full-resolution level, bilinear).
+    Color texel(Vec2 uv, Vec2 duv_dx = Vec2(0.0f), Vec2 duv_dy = Vec2(0.0f)) const {
+        if (material->base_color_texture < 0) return Color(1.0f);
+        const Mat3& m = material->base_color_uv_transform;
+        Vec2 st(m * Vec3(uv, 1.0f)), st_dx(m * Vec3(duv_dx, 0.0f)), st_dy(m * Vec3(duv_dy, 0.0f));
+        const MipTexture& t = (*mips)[size_t(material->base_color_texture)];
+        return Color(t.sample(st, mip_lod(st_dx, st_dy, t.levels[0].width, t.levels[0].height)));
+    }
+    ClassicSurface surface(Color texel_color) const {
+        return {material->ambient * texel_color, material->diffuse * texel_color,
+                material->specular, material->shininess};
     }
 };
 
 // The fixed-function lighting equation at one point, without shadows (rasterizers have none):
 // emission + global ambient·ambient + Σ attenuation·(light ambient·ambient + N·L·diffuse +
 // specular).
-inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Vec2 uv) {
+inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color texel) {
     const Material& m = *u.material;
-    ClassicSurface s = u.surface(uv);
-    if (m.unlit) return m.base_color * base_color_texel(m, u.scene->textures, uv) + m.emission;
+    ClassicSurface s = u.surface(texel);
+    if (m.unlit) return m.base_color * texel + m.emission;
     Vec3 to_eye = glm::normalize(u.eye - p);
     if (glm::dot(n, to_eye) < 0.0f) n = -n;  // two-sided lighting: the side the viewer sees
     Color out = m.emission + s.ambient * u.scene->ambient_light;
@@ -55,10 +65,9 @@ struct UnlitShader {
     ClipVertex vertex(const VertexInput& in) const {
         return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
     }
-    Color pixel(const Varyings& v) const {
-        return u.material->base_color *
-                   base_color_texel(*u.material, u.scene->textures, Vec2(v.v[0], v.v[1])) +
-               u.material->emission;
+    Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
+        Color texel = u.texel(Vec2(v.v[0], v.v[1]), Vec2(dx.v[0], dx.v[1]), Vec2(dy.v[0], dy.v[1]));
+        return u.material->base_color * texel + u.material->emission;
     }
 };
 
@@ -69,9 +78,9 @@ struct AmbientShader {
     ClipVertex vertex(const VertexInput& in) const {
         return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
     }
-    Color pixel(const Varyings& v) const {
-        return u.material->emission +
-               u.surface(Vec2(v.v[0], v.v[1])).ambient * u.scene->ambient_light;
+    Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
+        Color texel = u.texel(Vec2(v.v[0], v.v[1]), Vec2(dx.v[0], dx.v[1]), Vec2(dy.v[0], dy.v[1]));
+        return u.material->emission + u.surface(texel).ambient * u.scene->ambient_light;
     }
 };
 
@@ -81,14 +90,16 @@ struct GouraudShader {
     static constexpr int kVaryings = 3;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const {
-        Color c = glm::clamp(classic_lighting(u, u.world_position(in), u.world_normal(in), in.uv),
-                             0.0f, 1.0f);
+        Color c = glm::clamp(
+            classic_lighting(u, u.world_position(in), u.world_normal(in), u.texel(in.uv)), 0.0f,
+            1.0f);
         return {u.clip_position(in), {{c.x, c.y, c.z}}};
     }
     Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], v.v[2]); }
 };
 
-// The same equation per pixel, from interpolated world position, normal and uv.
+// The same equation per pixel, from interpolated world position, normal and uv; the texture is
+// filtered trilinearly with the uv derivatives.
 struct PhongShader {
     static constexpr int kVaryings = 8;
     ShaderUniforms u;
@@ -96,11 +107,11 @@ struct PhongShader {
         Vec3 p = u.world_position(in), n = u.world_normal(in);
         return {u.clip_position(in), {{p.x, p.y, p.z, n.x, n.y, n.z, in.uv.x, in.uv.y}}};
     }
-    Color pixel(const Varyings& v) const {
+    Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
         Vec3 n(v.v[3], v.v[4], v.v[5]);
         float len = glm::length(n);
-        return classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), len > 0.0f ? n / len : n,
-                                Vec2(v.v[6], v.v[7]));
+        Color texel = u.texel(Vec2(v.v[6], v.v[7]), Vec2(dx.v[6], dx.v[7]), Vec2(dy.v[6], dy.v[7]));
+        return classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), len > 0.0f ? n / len : n, texel);
     }
 };
 

@@ -30,8 +30,16 @@ struct FoggedShader {
         return out;
     }
 
-    Color pixel(const Varyings& v) const {
-        Color c = inner.pixel(v);
+    Color pixel(const Varyings& v) const requires(!ShaderWithDerivatives<S>) {
+        return fog_pixel(inner.pixel(v), v);
+    }
+    Color pixel(const Varyings& v, const Varyings& dx,
+                const Varyings& dy) const requires ShaderWithDerivatives<S> {
+        return fog_pixel(inner.pixel(v, dx, dy), v);
+    }
+
+  private:
+    Color fog_pixel(Color c, const Varyings& v) const {
         const FogSettings& settings = *fog->context.settings;
         Vec3 p(v.v[S::kVaryings + 0], v.v[S::kVaryings + 1], v.v[S::kVaryings + 2]);
         if (settings.mode != FogMode::kNone) {

@@ -73,6 +73,9 @@ Image render_raster(const Scene& scene, RasterShading shading) {
     Mat4 clip_from_world = camera.clip_from_view(aspect) * view_from_world;
     SceneFog scene_fog(scene, aspect);
     const SceneFog* fog = lit && scene_fog.enabled() ? &scene_fog : nullptr;
+    std::vector<MipTexture> mips;
+    mips.reserve(scene.textures.size());
+    for (const Texture& t : scene.textures) mips.emplace_back(t);
     const bool vertex_fog =
         fog && scene.fog.mode != FogMode::kNone && scene.fog.evaluation != FogEvaluation::kPixel;
 
@@ -86,7 +89,8 @@ Image render_raster(const Scene& scene, RasterShading shading) {
                              view_from_world,
                              camera.eye(),
                              &material,
-                             &scene};
+                             &scene,
+                             &mips};
             // A mirroring transform turns counter-clockwise into clockwise: re-wind so that the
             // front face stays the one the normal points to.
             if (t.flips_handedness())

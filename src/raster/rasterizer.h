@@ -129,16 +129,37 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                 float z = b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2];  // affine in screen space
                 float& depth = target_.depth[size_t(y) * size_t(width) + size_t(x)];
                 if (z < depth && z >= 0.0f) {
-                    float one_over_w = b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2];
-                    float to_perspective = 1.0f / one_over_w;
                     const float* v0 = varyings_over_w;
                     const float* v1 = v0 + S::kVaryings;
                     const float* v2 = v1 + S::kVaryings;
+                    // Perspective-correct: interpolate v/w and 1/w linearly in screen space.
+                    auto interpolate = [&](float c0, float c1, Varyings& out) {
+                        float c2 = 1.0f - c0 - c1;
+                        float to_perspective =
+                            1.0f / (c0 * t.inv_w[0] + c1 * t.inv_w[1] + c2 * t.inv_w[2]);
+                        for (int i = 0; i < S::kVaryings; ++i)
+                            out.v[i] = (c0 * v0[i] + c1 * v1[i] + c2 * v2[i]) * to_perspective;
+                    };
                     Varyings varyings;
-                    for (int i = 0; i < S::kVaryings; ++i)
-                        varyings.v[i] = (b0 * v0[i] + b1 * v1[i] + b2 * v2[i]) * to_perspective;
+                    interpolate(b0, b1, varyings);
+                    Color color;
+                    if constexpr (ShaderWithDerivatives<S>) {
+                        // The varyings one pixel to the right and one below, from the same planes.
+                        Varyings right, below, ddx, ddy;
+                        interpolate(b0 + float(step_x[0]) * inv_area,
+                                    b1 + float(step_x[1]) * inv_area, right);
+                        interpolate(b0 + float(step_y[0]) * inv_area,
+                                    b1 + float(step_y[1]) * inv_area, below);
+                        for (int i = 0; i < S::kVaryings; ++i) {
+                            ddx.v[i] = right.v[i] - varyings.v[i];
+                            ddy.v[i] = below.v[i] - varyings.v[i];
+                        }
+                        color = shader.pixel(varyings, ddx, ddy);
+                    } else {
+                        color = shader.pixel(varyings);
+                    }
                     depth = z;
-                    target_.color.at(x, y) = shader.pixel(varyings);
+                    target_.color.at(x, y) = color;
                 }
             }
             for (int e = 0; e < 3; ++e) w[e] += step_x[e];

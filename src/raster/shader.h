@@ -24,16 +24,26 @@ struct ClipVertex {
     Varyings varyings;
 };
 
+// A pixel function that also takes the varyings' screen-space derivatives (the change to the
+// next pixel in x and in y), as texture filtering needs; the rasterizer then computes them.
+template <typename S>
+concept ShaderWithDerivatives = requires(const S& shader, const Varyings& v) {
+    { shader.pixel(v, v, v) } -> std::same_as<Color>;
+};
+
 // A programmable shader, the role an HLSL/GLSL effect plays: any type with a vertex function
 // (object-space vertex → clip position and varyings) and a pixel function (interpolated varyings
-// → linear colour), and the number of varyings it uses. Uniforms (matrices, material, lights)
-// are the shader object's own members. The pipeline is a template over the shader type, so a
-// shader's functions are called directly, without virtual dispatch.
+// → linear colour, optionally with their derivatives), and the number of varyings it uses.
+// Uniforms (matrices, material, lights) are the shader object's own members. The pipeline is a
+// template over the shader type, so a shader's functions are called directly, without virtual
+// dispatch.
 template <typename S>
 concept Shader = requires(const S& shader, const VertexInput& in, const Varyings& varyings) {
     { S::kVaryings } -> std::convertible_to<int>;
     { shader.vertex(in) } -> std::same_as<ClipVertex>;
+}
+&&(ShaderWithDerivatives<S> || requires(const S& shader, const Varyings& varyings) {
     { shader.pixel(varyings) } -> std::same_as<Color>;
-};
+});
 
 }  // namespace glint
