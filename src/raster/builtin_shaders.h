@@ -28,6 +28,10 @@ struct ShaderUniforms {
     Vec4 clip_position(const VertexInput& in) const {
         return clip_from_object * Vec4(in.position, 1.0f);
     }
+    // The vertex function of the shaders whose only varyings are the texture coordinates.
+    ClipVertex uv_vertex(const VertexInput& in) const {
+        return {clip_position(in), {{in.uv.x, in.uv.y}}};
+    }
     // The base-colour texel at uv, trilinearly filtered for the uv derivatives per pixel (zero
     // derivatives: the full-resolution level, bilinear).
     Color texel(Vec2 uv, Vec2 duv_dx = Vec2(0.0f), Vec2 duv_dy = Vec2(0.0f)) const {
@@ -62,9 +66,7 @@ inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color tex
 struct UnlitShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
-    ClipVertex vertex(const VertexInput& in) const {
-        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
-    }
+    ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
     Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
         Color texel = u.texel(Vec2(v.v[0], v.v[1]), Vec2(dx.v[0], dx.v[1]), Vec2(dy.v[0], dy.v[1]));
         return u.material->base_color * texel + u.material->emission;
@@ -75,9 +77,7 @@ struct UnlitShader {
 struct AmbientShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
-    ClipVertex vertex(const VertexInput& in) const {
-        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
-    }
+    ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
     Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
         Color texel = u.texel(Vec2(v.v[0], v.v[1]), Vec2(dx.v[0], dx.v[1]), Vec2(dy.v[0], dy.v[1]));
         return u.material->emission + u.surface(texel).ambient * u.scene->ambient_light;
@@ -141,9 +141,7 @@ struct DepthShader {
 struct UvShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
-    ClipVertex vertex(const VertexInput& in) const {
-        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
-    }
+    ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
     Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], 0.0f); }
 };
 
