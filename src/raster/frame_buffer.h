@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "film/image.h"
@@ -13,7 +14,11 @@ struct FrameBuffer {
 
     FrameBuffer(int width, int height, Color background)
         : color(width, height), depth(size_t(width) * size_t(height), 1.0f) {
-        for (Color& c : color.pixels) c = background;
+        clear(background);
+    }
+    void clear(Color background) {
+        std::fill(color.pixels.begin(), color.pixels.end(), background);
+        std::fill(depth.begin(), depth.end(), 1.0f);
     }
     int width() const { return color.width; }
     int height() const { return color.height; }

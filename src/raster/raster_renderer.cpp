@@ -3,8 +3,6 @@
 #include "core/error.h"
 #include "raster/builtin_shaders.h"
 #include "raster/fogged_shader.h"
-#include "raster/rasterizer.h"
-#include "raster/scene_geometry.h"
 
 namespace glint {
 
@@ -59,76 +57,103 @@ void fog_background(FrameBuffer& target, const SceneFog& fog) {
 
 }  // namespace
 
-Image render_raster(const Scene& scene, RasterShading shading) {
-    const RenderSettings& settings = scene.settings;
+RasterRenderer::RasterRenderer(const Scene& scene)
+    : scene_(scene),
+      target_(scene.settings.width, scene.settings.height, Color(0.0f)),
+      rasterizer_(target_) {
+    mips_.reserve(scene.textures.size());
+    for (const Texture& t : scene.textures) mips_.emplace_back(t);
+    for (const Instance& inst : scene.instances) {
+        PreparedInstance& prepared = instances_.emplace_back(PreparedInstance{&inst, {}});
+        if (inst.kind == ShapeKind::kPlane) continue;
+        prepared.batches = tessellate_instance(scene, inst, Vec3(0.0f), 0.0f);
+        for (RasterBatch& batch : prepared.batches) prepare(inst, batch);
+    }
+}
+
+void RasterRenderer::prepare(const Instance& instance, RasterBatch& batch) const {
+    // A mirroring transform turns counter-clockwise into clockwise: re-wind so that the front
+    // face stays the one the normal points to.
+    if (instance.world_from_object.flips_handedness())
+        for (size_t i = 0; i < batch.indices.size(); i += 3)
+            std::swap(batch.indices[i + 1], batch.indices[i + 2]);
+    const FogSettings& fog = scene_.fog;
+    if (fog.mode != FogMode::kNone && fog.evaluation != FogEvaluation::kPixel)
+        subdivide(batch, fog.vertex_tessellation);
+}
+
+const Image& RasterRenderer::render(const Camera& camera, RasterShading shading) {
+    const RenderSettings& settings = scene_.settings;
     const bool lit = shading == RasterShading::kPhong || shading == RasterShading::kGouraud ||
                      shading == RasterShading::kUnlit || shading == RasterShading::kAmbient;
-    FrameBuffer target(settings.width, settings.height, lit ? settings.background : Color(0.0f));
-    if (shading == RasterShading::kNormals) target.color.content = ImageContent::kNormal;
-    if (shading == RasterShading::kDepth) target.color.content = ImageContent::kDepth;
-    Rasterizer rasterizer(target);
-    const Camera& camera = scene.camera;
+    target_.clear(lit ? settings.background : Color(0.0f));
+    target_.color.content = shading == RasterShading::kNormals ? ImageContent::kNormal
+                            : shading == RasterShading::kDepth ? ImageContent::kDepth
+                                                               : ImageContent::kRadiance;
     const float aspect = float(settings.width) / float(settings.height);
-    Mat4 view_from_world = camera.view_from_world();
-    Mat4 clip_from_world = camera.clip_from_view(aspect) * view_from_world;
-    SceneFog scene_fog(scene, aspect);
+    SceneFog scene_fog(scene_, camera, aspect);
     const SceneFog* fog = lit && scene_fog.enabled() ? &scene_fog : nullptr;
-    std::vector<MipTexture> mips;
-    mips.reserve(scene.textures.size());
-    for (const Texture& t : scene.textures) mips.emplace_back(t);
-    const bool vertex_fog =
-        fog && scene.fog.mode != FogMode::kNone && scene.fog.evaluation != FogEvaluation::kPixel;
-
-    for (const Instance& inst : scene.instances) {
-        const Transform& t = inst.world_from_object;
-        for (RasterBatch& batch : tessellate_instance(scene, inst, camera.eye(), camera.far_clip)) {
-            const Material& material = scene.materials[size_t(batch.material)];
-            ShaderUniforms u{clip_from_world * t.matrix,
-                             t.matrix,
-                             Mat3(glm::transpose(t.inverse)),
-                             view_from_world,
-                             camera.eye(),
-                             &material,
-                             &scene,
-                             &mips};
-            // A mirroring transform turns counter-clockwise into clockwise: re-wind so that the
-            // front face stays the one the normal points to.
-            if (t.flips_handedness())
-                for (size_t i = 0; i < batch.indices.size(); i += 3)
-                    std::swap(batch.indices[i + 1], batch.indices[i + 2]);
-            if (vertex_fog) subdivide(batch, scene.fog.vertex_tessellation);
-            CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
-            RasterShading mode = shading;
-            if (material.unlit &&
-                (mode == RasterShading::kPhong || mode == RasterShading::kGouraud))
-                mode = RasterShading::kUnlit;
-            switch (mode) {
-                case RasterShading::kPhong:
-                    draw_with<PhongShader>(rasterizer, u, batch, cull, fog);
-                    break;
-                case RasterShading::kGouraud:
-                    draw_with<GouraudShader>(rasterizer, u, batch, cull, fog);
-                    break;
-                case RasterShading::kUnlit:
-                    draw_with<UnlitShader>(rasterizer, u, batch, cull, fog);
-                    break;
-                case RasterShading::kAmbient:
-                    draw_with<AmbientShader>(rasterizer, u, batch, cull, fog);
-                    break;
-                case RasterShading::kNormals:
-                    draw_with<NormalsShader>(rasterizer, u, batch, cull, nullptr);
-                    break;
-                case RasterShading::kDepth:
-                    draw_with<DepthShader>(rasterizer, u, batch, cull, nullptr);
-                    break;
-                case RasterShading::kUv:
-                    draw_with<UvShader>(rasterizer, u, batch, cull, nullptr);
-                    break;
-            }
+    for (PreparedInstance& prepared : instances_) {
+        if (prepared.instance->kind != ShapeKind::kPlane) {
+            for (RasterBatch& batch : prepared.batches)
+                draw_batch(*prepared.instance, batch, camera, shading, fog);
+            continue;
+        }
+        for (RasterBatch& batch :
+             tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
+            prepare(*prepared.instance, batch);
+            draw_batch(*prepared.instance, batch, camera, shading, fog);
         }
     }
-    if (fog) fog_background(target, scene_fog);
-    return std::move(target.color);
+    if (fog) fog_background(target_, scene_fog);
+    return target_.color;
+}
+
+void RasterRenderer::draw_batch(const Instance& instance, RasterBatch& batch, const Camera& camera,
+                                RasterShading shading, const SceneFog* fog) {
+    const float aspect = float(scene_.settings.width) / float(scene_.settings.height);
+    const Transform& t = instance.world_from_object;
+    const Mat4 view_from_world = camera.view_from_world();
+    const Material& material = scene_.materials[size_t(batch.material)];
+    ShaderUniforms u{camera.clip_from_view(aspect) * view_from_world * t.matrix,
+                     t.matrix,
+                     Mat3(glm::transpose(t.inverse)),
+                     view_from_world,
+                     camera.eye(),
+                     &material,
+                     &scene_,
+                     &mips_};
+    CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
+    if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
+        shading = RasterShading::kUnlit;
+    switch (shading) {
+        case RasterShading::kPhong:
+            draw_with<PhongShader>(rasterizer_, u, batch, cull, fog);
+            break;
+        case RasterShading::kGouraud:
+            draw_with<GouraudShader>(rasterizer_, u, batch, cull, fog);
+            break;
+        case RasterShading::kUnlit:
+            draw_with<UnlitShader>(rasterizer_, u, batch, cull, fog);
+            break;
+        case RasterShading::kAmbient:
+            draw_with<AmbientShader>(rasterizer_, u, batch, cull, fog);
+            break;
+        case RasterShading::kNormals:
+            draw_with<NormalsShader>(rasterizer_, u, batch, cull, nullptr);
+            break;
+        case RasterShading::kDepth:
+            draw_with<DepthShader>(rasterizer_, u, batch, cull, nullptr);
+            break;
+        case RasterShading::kUv:
+            draw_with<UvShader>(rasterizer_, u, batch, cull, nullptr);
+            break;
+    }
+}
+
+Image render_raster(const Scene& scene, RasterShading shading) {
+    RasterRenderer renderer(scene);
+    return renderer.render(scene.camera, shading);
 }
 
 }  // namespace glint

@@ -1,9 +1,16 @@
 #pragma once
 
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "film/image.h"
+#include "raster/frame_buffer.h"
+#include "raster/rasterizer.h"
+#include "raster/scene_geometry.h"
 #include "scene/scene.h"
+#include "shading/fog_context.h"
+#include "shading/mip_texture.h"
 
 namespace glint {
 
@@ -14,9 +21,37 @@ enum class RasterShading { kPhong, kGouraud, kUnlit, kAmbient, kNormals, kDepth,
 RasterShading parse_raster_shading(const std::string& name, const std::string& file = "",
                                    const std::string& place = "--shading");
 
-// Draws every instance of the scene with the software rasterizer: one draw call per instance
-// and material, unlit materials with the unlit shader, one-sided materials back-face culled.
-// No shadows, reflections or area-light illumination (emissive surfaces show their emission).
+// Draws every instance of a scene with the software rasterizer: one draw call per instance and
+// material, unlit materials with the unlit shader, one-sided materials back-face culled. No
+// shadows, reflections or area-light illumination (emissive surfaces show their emission).
+// What does not depend on the camera — the shapes' triangles (mirrored instances re-wound,
+// subdivided for vertex fog) and the textures' mipmaps — is built once, so a real-time loop
+// pays per frame only for drawing; infinite planes, tessellated around the eye, are the one
+// exception. The scene must outlive the renderer.
+class RasterRenderer {
+  public:
+    explicit RasterRenderer(const Scene& scene);
+
+    // A frame of the scene seen from `camera`; valid until the next call.
+    const Image& render(const Camera& camera, RasterShading shading);
+
+  private:
+    struct PreparedInstance {
+        const Instance* instance;
+        std::vector<RasterBatch> batches;  // empty for planes
+    };
+    void draw_batch(const Instance& instance, RasterBatch& batch, const Camera& camera,
+                    RasterShading shading, const SceneFog* fog);
+    void prepare(const Instance& instance, RasterBatch& batch) const;
+
+    const Scene& scene_;
+    std::vector<MipTexture> mips_;
+    std::vector<PreparedInstance> instances_;
+    FrameBuffer target_;
+    Rasterizer rasterizer_;
+};
+
+// One frame from the scene's own camera.
 Image render_raster(const Scene& scene, RasterShading shading);
 
 }  // namespace glint

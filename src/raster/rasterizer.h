@@ -23,10 +23,12 @@ struct DrawMesh {
 // The software pipeline: vertex stage, clipping, setup, binning into screen tiles, and tiles
 // rasterized and shaded in parallel (each tile draws its triangles in submission order, so the
 // image does not depend on the thread count). Depth test: less, with a float depth buffer.
+// The set-up buffers and tile bins are kept between draws, so that a frame of many draws, and
+// the frames after the first, allocate nothing.
 class Rasterizer {
   public:
     explicit Rasterizer(FrameBuffer& target, int tile_size = 32)
-        : target_(target), tile_size_(tile_size) {}
+        : target_(&target), tile_size_(tile_size) {}
 
     template <Shader S>
     void draw(const S& shader, const DrawMesh& mesh, CullMode cull);
@@ -37,66 +39,114 @@ class Rasterizer {
     void rasterize(const S& shader, const TriangleEdges& t, const float* varyings_over_w,
                    const Tile& tile);
 
-    FrameBuffer& target_;
+    // Bins refer to triangles by (chunk, index), so the chunks are never copied together.
+    struct TriangleRef {
+        uint32_t chunk, index;
+    };
+    FrameBuffer* target_;
     int tile_size_;
+    std::vector<std::vector<TriangleEdges>> chunk_edges_;
+    std::vector<std::vector<float>> chunk_varyings_;
+    std::vector<std::vector<TriangleRef>> bins_;
+};
+
+// Runs the vertex function at most once per index while the vertex stays in a small
+// direct-mapped cache, as GPUs' post-transform caches do: shared vertices of meshes drawn in
+// order are transformed about once, and meshes whose corners are all distinct pay only a tag
+// check. Which vertices hit does not change any result.
+template <Shader S>
+class PostTransformCache {
+  public:
+    PostTransformCache(const S& shader, const std::vector<VertexInput>& vertices)
+        : shader_(shader), vertices_(vertices) {
+        for (Entry& e : entries_) e.index = kEmpty;
+    }
+    // The triangle's three corners. Corners whose indices differ but share an entry would
+    // evict each other before set-up reads them; those are copied to `spill`.
+    void corners(const uint32_t index[3], const ClipVertex* out[3], ClipVertex spill[3]) {
+        bool collide = false;
+        for (int a = 0; a < 3; ++a)
+            for (int b = a + 1; b < 3; ++b)
+                collide = collide || (index[a] != index[b] && index[a] % kSize == index[b] % kSize);
+        for (int k = 0; k < 3; ++k) {
+            out[k] = get(index[k]);
+            if (collide) {
+                spill[k] = *out[k];
+                out[k] = &spill[k];
+            }
+        }
+    }
+
+  private:
+    static constexpr uint32_t kSize = 256, kEmpty = ~uint32_t(0);
+    const ClipVertex* get(uint32_t index) {
+        Entry& e = entries_[index % kSize];
+        if (e.index != index) {
+            e.vertex = shader_.vertex(vertices_[index]);
+            e.index = index;
+        }
+        return &e.vertex;
+    }
+    struct Entry {
+        uint32_t index;
+        ClipVertex vertex;
+    };
+    const S& shader_;
+    const std::vector<VertexInput>& vertices_;
+    Entry entries_[kSize];
 };
 
 template <Shader S>
 void Rasterizer::draw(const S& shader, const DrawMesh& mesh, CullMode cull) {
     static_assert(S::kVaryings <= kMaxVaryings);
-    const auto& vertices = *mesh.vertices;
     const auto& indices = *mesh.indices;
-    // Default-initialised: every element is written by the vertex stage, so no zeroing pass.
-    std::unique_ptr<ClipVertex[]> clip(new ClipVertex[vertices.size()]);
-    tbb::parallel_for(size_t(0), vertices.size(),
-                      [&](size_t i) { clip[i] = shader.vertex(vertices[i]); });
-
-    // Set up in parallel chunks, kept in submission order; each triangle keeps only the
-    // varyings its shader uses (3 × kVaryings floats), not the full Varyings.
+    // Vertex stage and set-up in parallel chunks, kept in submission order; each triangle keeps
+    // only the varyings its shader uses (3 × kVaryings floats).
     constexpr size_t kChunk = 4096;
     const size_t triangle_count = indices.size() / 3,
                  chunks = (triangle_count + kChunk - 1) / kChunk;
-    std::vector<std::vector<TriangleEdges>> chunk_edges(chunks);
-    std::vector<std::vector<float>> chunk_varyings(chunks);
+    if (chunk_edges_.size() < chunks) {
+        chunk_edges_.resize(chunks);
+        chunk_varyings_.resize(chunks);
+    }
+    const int width = target_->width(), height = target_->height();
     tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-        chunk_edges[c].reserve(kChunk);
-        chunk_varyings[c].reserve(kChunk * 3 * S::kVaryings);
+        std::vector<TriangleEdges>& edges = chunk_edges_[c];
+        std::vector<float>& varyings = chunk_varyings_[c];
+        edges.clear();
+        varyings.clear();
+        PostTransformCache<S> cache(shader, *mesh.vertices);
         for (size_t t = c * kChunk; t < std::min(triangle_count, (c + 1) * kChunk); ++t) {
-            const ClipVertex corners[3] = {clip[indices[3 * t]], clip[indices[3 * t + 1]],
-                                           clip[indices[3 * t + 2]]};
+            const ClipVertex* corners[3];
+            ClipVertex spill[3];
+            cache.corners(&indices[3 * t], corners, spill);
             ScreenTriangle out[kMaxSetupTriangles];
-            int n = setup_triangles(corners, S::kVaryings, target_.width(), target_.height(), cull,
-                                    out);
+            int n = setup_triangles(corners, S::kVaryings, width, height, cull, out);
             for (int i = 0; i < n; ++i) {
-                chunk_edges[c].push_back(out[i].edges);
-                for (int k = 0; k < 3; ++k)
-                    chunk_varyings[c].insert(chunk_varyings[c].end(), out[i].varyings_over_w[k].v,
-                                             out[i].varyings_over_w[k].v + S::kVaryings);
+                edges.push_back(out[i].edges);
+                varyings.insert(varyings.end(), out[i].varyings_over_w,
+                                out[i].varyings_over_w + 3 * S::kVaryings);
             }
         }
     });
-    // Bins refer to triangles by (chunk, index), so the chunks are never copied together.
-    struct TriangleRef {
-        uint32_t chunk, index;
-    };
-    const int tiles_x = (target_.width() + tile_size_ - 1) / tile_size_;
-    const int tiles_y = (target_.height() + tile_size_ - 1) / tile_size_;
-    std::vector<std::vector<TriangleRef>> bins(size_t(tiles_x) * size_t(tiles_y));
+    const int tiles_x = (width + tile_size_ - 1) / tile_size_;
+    const int tiles_y = (height + tile_size_ - 1) / tile_size_;
+    bins_.resize(size_t(tiles_x) * size_t(tiles_y));
+    for (auto& bin : bins_) bin.clear();
     for (uint32_t c = 0; c < chunks; ++c)
-        for (uint32_t i = 0; i < chunk_edges[c].size(); ++i) {
-            const TriangleEdges& t = chunk_edges[c][i];
+        for (uint32_t i = 0; i < chunk_edges_[c].size(); ++i) {
+            const TriangleEdges& t = chunk_edges_[c][i];
             for (int ty = t.min_y / tile_size_; ty <= t.max_y / tile_size_; ++ty)
                 for (int tx = t.min_x / tile_size_; tx <= t.max_x / tile_size_; ++tx)
-                    bins[size_t(ty) * size_t(tiles_x) + size_t(tx)].push_back({c, i});
+                    bins_[size_t(ty) * size_t(tiles_x) + size_t(tx)].push_back({c, i});
         }
-    tbb::parallel_for(size_t(0), bins.size(), [&](size_t b) {
+    tbb::parallel_for(size_t(0), bins_.size(), [&](size_t b) {
         int tx = int(b % size_t(tiles_x)), ty = int(b / size_t(tiles_x));
-        Tile tile{tx * tile_size_, ty * tile_size_,
-                  std::min((tx + 1) * tile_size_, target_.width()),
-                  std::min((ty + 1) * tile_size_, target_.height())};
-        for (const TriangleRef& r : bins[b])
-            rasterize(shader, chunk_edges[r.chunk][r.index],
-                      &chunk_varyings[r.chunk][size_t(r.index) * 3 * S::kVaryings], tile);
+        Tile tile{tx * tile_size_, ty * tile_size_, std::min((tx + 1) * tile_size_, width),
+                  std::min((ty + 1) * tile_size_, height)};
+        for (const TriangleRef& r : bins_[b])
+            rasterize(shader, chunk_edges_[r.chunk][r.index],
+                      &chunk_varyings_[r.chunk][size_t(r.index) * 3 * S::kVaryings], tile);
     });
 }
 
@@ -117,7 +167,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
         row[e] = (t.x[b] - t.x[a]) * (py - t.y[a]) - (t.y[b] - t.y[a]) * (px - t.x[a]) + t.bias[e];
     }
     const float inv_area = 1.0f / float(t.area);
-    const int width = target_.width();
+    const int width = target_->width();
     for (int y = y0; y <= y1; ++y) {
         int64_t w[3] = {row[0], row[1], row[2]};
         for (int x = x0; x <= x1; ++x) {
@@ -127,7 +177,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                       b1 = float(w[1] - t.bias[1]) * inv_area;
                 float b2 = 1.0f - b0 - b1;
                 float z = b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2];  // affine in screen space
-                float& depth = target_.depth[size_t(y) * size_t(width) + size_t(x)];
+                float& depth = target_->depth[size_t(y) * size_t(width) + size_t(x)];
                 if (z < depth && z >= 0.0f) {
                     const float* v0 = varyings_over_w;
                     const float* v1 = v0 + S::kVaryings;
@@ -159,7 +209,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                         color = shader.pixel(varyings);
                     }
                     depth = z;
-                    target_.color.at(x, y) = color;
+                    target_->color.at(x, y) = color;
                 }
             }
             for (int e = 0; e < 3; ++e) w[e] += step_x[e];

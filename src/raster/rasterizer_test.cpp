@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstring>
 
@@ -74,6 +75,41 @@ TEST(Rasterizer, SharedEdgesWriteEveryPixelExactlyOnce) {
     expect_every_pixel_once(96, 64, 24, 16, 1.0f, 0.0f);
     // Jittered vertices, past the screen's edges.
     expect_every_pixel_once(97, 61, 23, 23, 1.1f, 0.04f);
+}
+
+// Varies per vertex so that a corner read from the wrong cache entry changes the image.
+struct PositionShader {
+    static constexpr int kVaryings = 2;
+    ClipVertex vertex(const VertexInput& in) const {
+        return {Vec4(in.position, 1.0f), {{in.uv.x, in.uv.y}}};
+    }
+    Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], 0.0f); }
+};
+
+Image draw_triangles(const std::vector<VertexInput>& vertices,
+                     const std::vector<uint32_t>& indices) {
+    FrameBuffer target(32, 32, Color(0.0f));
+    Rasterizer(target).draw(PositionShader{}, DrawMesh{&vertices, &indices}, CullMode::kNone);
+    return target.color;
+}
+
+TEST(Rasterizer, CornersSharingAPostTransformCacheEntryKeepTheirOwnVertices) {
+    const VertexInput a{Vec3(-0.9f, -0.9f, 0.5f), Vec3(0, 0, 1), Vec2(1, 0)},
+        b{Vec3(0.9f, -0.9f, 0.5f), Vec3(0, 0, 1), Vec2(0, 1)},
+        c{Vec3(0.0f, 0.9f, 0.5f), Vec3(0, 0, 1), Vec2(0.5f, 0.5f)};
+    Image packed = draw_triangles({a, b, c}, {0, 1, 2, 2, 1, 0});
+    // The same triangle with its corners 256 and 512 vertices apart: the indices collide in a
+    // direct-mapped cache of any power-of-two size up to 256.
+    std::vector<VertexInput> spread(513, VertexInput{Vec3(0.0f), Vec3(0, 0, 1), Vec2(0.0f)});
+    spread[0] = a;
+    spread[256] = b;
+    spread[512] = c;
+    Image collided = draw_triangles(spread, {0, 256, 512, 512, 256, 0});
+    ASSERT_GT(std::count_if(packed.pixels.begin(), packed.pixels.end(),
+                            [](const Color& p) { return p.x > 0.0f; }),
+              200);
+    EXPECT_EQ(0, std::memcmp(packed.pixels.data(), collided.pixels.data(),
+                             packed.pixels.size() * sizeof(Color)));
 }
 
 // The raster depth shader and the ray tracer's depth integrator see the same distances, also
@@ -222,6 +258,21 @@ TEST(RasterScene, OutputIsIdenticalForOneAndTwoThreads) {
     Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
     EXPECT_EQ(0,
               std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)));
+}
+
+// A renderer kept between frames (its buffers and prepared geometry reused) draws each frame as
+// a fresh one would, whatever it drew before.
+TEST(RasterScene, FramesOfAKeptRendererEqualFreshRenders) {
+    Scene scene = test::scene_from_json(kLitQuad);
+    Camera elsewhere = Camera::look_at(Vec3(2, 1, 2), Vec3(0.0f), Vec3(0, 1, 0), 50.0f);
+    RasterRenderer renderer(scene);
+    renderer.render(elsewhere, RasterShading::kPhong);
+    renderer.render(scene.camera, RasterShading::kNormals);
+    Image kept = renderer.render(scene.camera, RasterShading::kPhong);
+    Image fresh = render_raster(scene, RasterShading::kPhong);
+    EXPECT_EQ(0, std::memcmp(kept.pixels.data(), fresh.pixels.data(),
+                             kept.pixels.size() * sizeof(Color)));
+    EXPECT_EQ(kept.content, ImageContent::kRadiance);
 }
 
 TEST(RasterScene, UnknownShadingIsAnError) {

@@ -64,7 +64,7 @@ bool is_top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
     return (ay == by && bx > ax) || by < ay;
 }
 
-bool setup(const ClipVertex* v[3], int varying_count, int width, int height, CullMode cull,
+bool setup(const ClipVertex* const v[3], int varying_count, int width, int height, CullMode cull,
            ScreenTriangle& out) {
     TriangleEdges& t = out.edges;
     float sx[3], sy[3];
@@ -80,7 +80,7 @@ bool setup(const ClipVertex* v[3], int varying_count, int width, int height, Cul
         t.z[k] = p.z * inv_w * 0.5f + 0.5f;
         t.inv_w[k] = inv_w;
         for (int i = 0; i < varying_count; ++i)
-            out.varyings_over_w[k].v[i] = v[k]->varyings.v[i] * inv_w;
+            out.varyings_over_w[k * varying_count + i] = v[k]->varyings.v[i] * inv_w;
     }
     int64_t area = orient(t.x[0], t.y[0], t.x[1], t.y[1], t.x[2], t.y[2]);
     if (area == 0) return false;
@@ -91,7 +91,9 @@ bool setup(const ClipVertex* v[3], int varying_count, int width, int height, Cul
         std::swap(t.y[1], t.y[2]);
         std::swap(t.z[1], t.z[2]);
         std::swap(t.inv_w[1], t.inv_w[2]);
-        std::swap(out.varyings_over_w[1], out.varyings_over_w[2]);
+        std::swap_ranges(out.varyings_over_w + varying_count,
+                         out.varyings_over_w + 2 * varying_count,
+                         out.varyings_over_w + 2 * varying_count);
         area = -area;
     }
     t.area = area;
@@ -111,17 +113,15 @@ bool setup(const ClipVertex* v[3], int varying_count, int width, int height, Cul
 
 }  // namespace
 
-int setup_triangles(const ClipVertex corners[3], int varying_count, int width, int height,
+int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
                     CullMode cull, ScreenTriangle out[kMaxSetupTriangles]) {
     bool inside = true;
     for (int k = 0; k < 6 && inside; ++k)
         for (int i = 0; i < 3; ++i)
-            inside = inside && plane_distance(corners[i].position, k) >= 0.0f;
-    if (inside) {  // the common case: no copies
-        const ClipVertex* triangle[3] = {&corners[0], &corners[1], &corners[2]};
-        return setup(triangle, varying_count, width, height, cull, out[0]) ? 1 : 0;
-    }
-    ClipVertex polygon[kMaxPolygon] = {corners[0], corners[1], corners[2]};
+            inside = inside && plane_distance(corners[i]->position, k) >= 0.0f;
+    if (inside)  // the common case: no copies
+        return setup(corners, varying_count, width, height, cull, out[0]) ? 1 : 0;
+    ClipVertex polygon[kMaxPolygon] = {*corners[0], *corners[1], *corners[2]};
     int count = clip_polygon(polygon, 3, varying_count);
     int written = 0;
     for (int i = 1; i + 1 < count && written < kMaxSetupTriangles; ++i) {

@@ -26,16 +26,18 @@ struct TriangleEdges {
     int64_t area;                    // twice the area, in subpixel² units
 };
 
+// The corners' varyings divided by w are packed corner after corner, `varying_count` floats
+// each, so that only the varyings a shader uses are stored and copied.
 struct ScreenTriangle {
     TriangleEdges edges;
-    Varyings varyings_over_w[3];
+    float varyings_over_w[3 * kMaxVaryings];
 };
 
 // Clips a clip-space triangle against the near and far planes and a guard band around the
 // viewport (full Sutherland–Hodgman in homogeneous space), projects, culls and sets up the
 // resulting triangles. Returns how many were written to `out` (at most kMaxSetupTriangles).
 inline constexpr int kMaxSetupTriangles = 8;
-int setup_triangles(const ClipVertex corners[3], int varying_count, int width, int height,
+int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
                     CullMode cull, ScreenTriangle out[kMaxSetupTriangles]);
 
 }  // namespace glint

@@ -11,7 +11,8 @@ struct SceneFog {
     FogContext context;
     FogView view;
 
-    SceneFog(const Scene& scene, float aspect) {
+    SceneFog(const Scene& scene, float aspect) : SceneFog(scene, scene.camera, aspect) {}
+    SceneFog(const Scene& scene, const Camera& camera, float aspect) {
         context.settings = &scene.fog;
         for (const Light& light : scene.lights)
             if (light.type == LightType::kDirectional) {
@@ -19,9 +20,9 @@ struct SceneFog {
                 context.has_light = true;
                 break;
             }
-        view.eye = scene.camera.eye();
-        view.view_from_world = scene.camera.view_from_world();
-        view.clip_from_world = scene.camera.clip_from_view(aspect) * view.view_from_world;
+        view.eye = camera.eye();
+        view.view_from_world = camera.view_from_world();
+        view.clip_from_world = camera.clip_from_view(aspect) * view.view_from_world;
     }
 
     bool enabled() const { return context.settings->enabled(); }
