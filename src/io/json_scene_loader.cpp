@@ -44,7 +44,7 @@ class JsonSceneReader {
 
     void read_render(const JsonValue& v) {
         v.only_keys({"width", "height", "spp", "integrator", "shading", "max_depth",
-                     "light_samples", "seed", "background"});
+                     "light_samples", "seed", "background", "local_viewer"});
         RenderSettings& s = scene_.settings;
         if (auto w = v.find("width")) s.width = int(w->as_integer(1, 1 << 16));
         if (auto h = v.find("height")) s.height = int(h->as_integer(1, 1 << 16));
@@ -55,6 +55,7 @@ class JsonSceneReader {
         if (auto i = v.find("integrator")) s.integrator = i->as_string();
         if (auto sh = v.find("shading")) s.shading = sh->as_string();
         s.background = v.get_color("background", s.background);
+        s.local_viewer = v.get_bool("local_viewer", s.local_viewer);
     }
 
     void read_camera(const JsonValue& v) {

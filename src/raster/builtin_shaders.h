@@ -18,6 +18,9 @@ struct ShaderUniforms {
     const Material* material;
     const Scene* scene;
     const std::vector<MipTexture>* mips;  // scene->textures with their mipmaps
+    // The specular term's view vector when the viewer is infinitely far (RenderSettings::
+    // local_viewer false): the camera's unit backward axis; zero for a local viewer.
+    Vec3 infinite_viewer;
 
     Vec3 world_position(const VertexInput& in) const {
         return Vec3(world_from_object * Vec4(in.position, 1.0f));
@@ -41,25 +44,33 @@ struct ShaderUniforms {
         const MipTexture& t = (*mips)[size_t(material->base_color_texture)];
         return Color(t.sample(st, mip_lod(st_dx, st_dy, t.levels[0].width, t.levels[0].height)));
     }
+    bool textured() const { return material->base_color_texture >= 0; }
     ClassicSurface surface(Color texel_color) const {
         return {material->ambient * texel_color, material->diffuse * texel_color,
                 material->specular, material->shininess};
     }
 };
 
-// The fixed-function lighting equation at one point, without shadows (rasterizers have none):
-// emission + global ambient·ambient + Σ attenuation·(light ambient·ambient + N·L·diffuse +
-// specular).
+// The fixed-function lighting equation at one point with unit normal n, without shadows
+// (rasterizers have none): emission + global ambient·ambient + Σ attenuation·(light ambient·
+// ambient + N·L·diffuse + specular). The caller picks the side: two-sided materials light back
+// faces with the reversed normal, as OpenGL's two-sided lighting model does.
 inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color texel) {
     const Material& m = *u.material;
-    ClassicSurface s = u.surface(texel);
     if (m.unlit) return m.base_color * texel + m.emission;
-    Vec3 to_eye = glm::normalize(u.eye - p);
-    if (glm::dot(n, to_eye) < 0.0f) n = -n;  // two-sided lighting: the side the viewer sees
+    ClassicSurface s = u.surface(texel);
+    const Vec3 to_eye =
+        u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
     Color out = m.emission + s.ambient * u.scene->ambient_light;
     for (const Light& light : u.scene->lights)
         out += classic_light_term(s, n, to_eye, sample_light(light, p));
     return out;
+}
+
+// The base-colour texel of a fragment whose varyings `first` and `first + 1` are the uv.
+inline Color fragment_texel(const ShaderUniforms& u, const Fragment& f, int first) {
+    auto uv = [first](const Varyings& v) { return Vec2(v.v[first], v.v[first + 1]); };
+    return u.texel(uv(f.varyings), uv(f.ddx), uv(f.ddy));
 }
 
 // Emission and base colour (texture included), no lighting.
@@ -67,9 +78,9 @@ struct UnlitShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
-    Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
-        Color texel = u.texel(Vec2(v.v[0], v.v[1]), Vec2(dx.v[0], dx.v[1]), Vec2(dy.v[0], dy.v[1]));
-        return u.material->base_color * texel + u.material->emission;
+    bool uses_derivatives() const { return u.textured(); }
+    Color pixel(const Fragment& f) const {
+        return u.material->base_color * fragment_texel(u, f, 0) + u.material->emission;
     }
 };
 
@@ -78,24 +89,33 @@ struct AmbientShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
-    Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
-        Color texel = u.texel(Vec2(v.v[0], v.v[1]), Vec2(dx.v[0], dx.v[1]), Vec2(dy.v[0], dy.v[1]));
-        return u.material->emission + u.surface(texel).ambient * u.scene->ambient_light;
+    bool uses_derivatives() const { return u.textured(); }
+    Color pixel(const Fragment& f) const {
+        return u.material->emission +
+               u.surface(fragment_texel(u, f, 0)).ambient * u.scene->ambient_light;
     }
 };
 
 // Lighting per vertex, as the lecture's vertex shader and OpenGL 2.1's fixed function do it:
-// the colour is clamped to [0, 1] at each vertex and interpolated perspective-correctly.
+// the colour is clamped to [0, 1] at each vertex and interpolated perspective-correctly. Like
+// GL's two-sided lighting, a two-sided material gets a second colour per vertex for the
+// reversed normal, which back faces show.
 struct GouraudShader {
-    static constexpr int kVaryings = 3;
+    static constexpr int kVaryings = 6;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const {
-        Color c = glm::clamp(
-            classic_lighting(u, u.world_position(in), u.world_normal(in), u.texel(in.uv)), 0.0f,
-            1.0f);
-        return {u.clip_position(in), {{c.x, c.y, c.z}}};
+        Vec3 p = u.world_position(in), n = u.world_normal(in);
+        Color texel = u.texel(in.uv);
+        auto lit = [&](Vec3 normal) {
+            return glm::clamp(classic_lighting(u, p, normal, texel), 0.0f, 1.0f);
+        };
+        Color front = lit(n), back = u.material->one_sided ? Color(0.0f) : lit(-n);
+        return {u.clip_position(in), {{front.x, front.y, front.z, back.x, back.y, back.z}}};
     }
-    Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], v.v[2]); }
+    Color pixel(const Fragment& f) const {
+        const float* c = f.varyings.v + (f.front_facing ? 0 : 3);
+        return Color(c[0], c[1], c[2]);
+    }
 };
 
 // The same equation per pixel, from interpolated world position, normal and uv; the texture is
@@ -107,11 +127,14 @@ struct PhongShader {
         Vec3 p = u.world_position(in), n = u.world_normal(in);
         return {u.clip_position(in), {{p.x, p.y, p.z, n.x, n.y, n.z, in.uv.x, in.uv.y}}};
     }
-    Color pixel(const Varyings& v, const Varyings& dx, const Varyings& dy) const {
+    bool uses_derivatives() const { return u.textured(); }
+    Color pixel(const Fragment& f) const {
+        const Varyings& v = f.varyings;
         Vec3 n(v.v[3], v.v[4], v.v[5]);
         float len = glm::length(n);
-        Color texel = u.texel(Vec2(v.v[6], v.v[7]), Vec2(dx.v[6], dx.v[7]), Vec2(dy.v[6], dy.v[7]));
-        return classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), len > 0.0f ? n / len : n, texel);
+        if (len > 0.0f) n /= len;
+        return classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), f.front_facing ? n : -n,
+                                fragment_texel(u, f, 6));
     }
 };
 
@@ -123,7 +146,10 @@ struct NormalsShader {
         Vec3 n = u.world_normal(in);
         return {u.clip_position(in), {{n.x, n.y, n.z}}};
     }
-    Color pixel(const Varyings& v) const { return glm::normalize(Vec3(v.v[0], v.v[1], v.v[2])); }
+    Color pixel(const Fragment& f) const {
+        const Varyings& v = f.varyings;
+        return glm::normalize(Vec3(v.v[0], v.v[1], v.v[2]));
+    }
 };
 
 struct DepthShader {
@@ -133,7 +159,8 @@ struct DepthShader {
         Vec3 p = u.world_position(in);
         return {u.clip_position(in), {{p.x, p.y, p.z}}};
     }
-    Color pixel(const Varyings& v) const {
+    Color pixel(const Fragment& f) const {
+        const Varyings& v = f.varyings;
         return Color(glm::length(Vec3(v.v[0], v.v[1], v.v[2]) - u.eye));
     }
 };
@@ -142,7 +169,7 @@ struct UvShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
-    Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], 0.0f); }
+    Color pixel(const Fragment& f) const { return Color(f.varyings.v[0], f.varyings.v[1], 0.0f); }
 };
 
 }  // namespace glint

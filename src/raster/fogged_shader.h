@@ -30,13 +30,8 @@ struct FoggedShader {
         return out;
     }
 
-    Color pixel(const Varyings& v) const requires(!ShaderWithDerivatives<S>) {
-        return fog_pixel(inner.pixel(v), v);
-    }
-    Color pixel(const Varyings& v, const Varyings& dx,
-                const Varyings& dy) const requires ShaderWithDerivatives<S> {
-        return fog_pixel(inner.pixel(v, dx, dy), v);
-    }
+    bool uses_derivatives() const { return glint::uses_derivatives(inner); }
+    Color pixel(const Fragment& f) const { return fog_pixel(inner.pixel(f), f.varyings); }
 
   private:
     Color fog_pixel(Color c, const Varyings& v) const {

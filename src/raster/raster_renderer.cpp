@@ -122,7 +122,10 @@ void RasterRenderer::draw_batch(const Instance& instance, RasterBatch& batch, co
                      camera.eye(),
                      &material,
                      &scene_,
-                     &mips_};
+                     &mips_,
+                     scene_.settings.local_viewer
+                         ? Vec3(0.0f)
+                         : glm::normalize(Vec3(camera.world_from_view[2]))};
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;

@@ -168,6 +168,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
     }
     const float inv_area = 1.0f / float(t.area);
     const int width = target_->width();
+    const bool derivatives = uses_derivatives(shader);
     for (int y = y0; y <= y1; ++y) {
         int64_t w[3] = {row[0], row[1], row[2]};
         for (int x = x0; x <= x1; ++x) {
@@ -193,7 +194,10 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                     Varyings varyings;
                     interpolate(b0, b1, varyings);
                     Color color;
-                    if constexpr (ShaderWithDerivatives<S>) {
+                    if (!derivatives) {
+                        static constexpr Varyings kNone{};
+                        color = shader.pixel(Fragment{varyings, kNone, kNone, t.front_facing});
+                    } else {
                         // The varyings one pixel to the right and one below, from the same planes.
                         Varyings right, below, ddx, ddy;
                         interpolate(b0 + float(step_x[0]) * inv_area,
@@ -204,9 +208,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                             ddx.v[i] = right.v[i] - varyings.v[i];
                             ddy.v[i] = below.v[i] - varyings.v[i];
                         }
-                        color = shader.pixel(varyings, ddx, ddy);
-                    } else {
-                        color = shader.pixel(varyings);
+                        color = shader.pixel(Fragment{varyings, ddx, ddy, t.front_facing});
                     }
                     depth = z;
                     target_->color.at(x, y) = color;

@@ -23,9 +23,9 @@ struct CountingShader {
     ClipVertex vertex(const VertexInput& in) const {
         return {Vec4(in.position, 1.0f), {{in.uv.x}}};
     }
-    Color pixel(const Varyings& v) const {
+    Color pixel(const Fragment& f) const {
         ++*fragments;
-        return Color(v.v[0]);
+        return Color(f.varyings.v[0]);
     }
 };
 
@@ -83,7 +83,7 @@ struct PositionShader {
     ClipVertex vertex(const VertexInput& in) const {
         return {Vec4(in.position, 1.0f), {{in.uv.x, in.uv.y}}};
     }
-    Color pixel(const Varyings& v) const { return Color(v.v[0], v.v[1], 0.0f); }
+    Color pixel(const Fragment& f) const { return Color(f.varyings.v[0], f.varyings.v[1], 0.0f); }
 };
 
 Image draw_triangles(const std::vector<VertexInput>& vertices,
@@ -258,6 +258,34 @@ TEST(RasterScene, OutputIsIdenticalForOneAndTwoThreads) {
     Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
     EXPECT_EQ(0,
               std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)));
+}
+
+// Two-sided lighting as OpenGL does it: the triangle's winding on screen picks the side, not
+// the vertex normals. A front-facing triangle whose normals lean away from the viewer, towards
+// a light behind it, is lit. Seen from the light's side, it shows its back face, lit with the
+// reversed normals, which point away from the light: dark, although the vertex normals face
+// this viewer and the light.
+TEST(RasterScene, TwoSidedLightingPicksTheSideByWinding) {
+    for (const char* shading : {"phong", "gouraud"}) {
+        SCOPED_TRACE(shading);
+        Scene scene = test::scene_from_json(R"({
+            "render": {"width": 32, "height": 32, "integrator": "raster"},
+            "camera": {"eye": [0, 0, 3], "look_at": [0, 0, 0], "fov": 60, "near": 0.1, "far": 10},
+            "lights": [{"type": "point", "position": [0, 0, -2], "intensity": 4}]})");
+        scene.settings.shading = shading;
+        TriangleMesh triangle;
+        triangle.positions = {Vec3(-1, -1, 0), Vec3(1, -1, 0), Vec3(0, 1, 0)};  // faces +z
+        Vec3 away = glm::normalize(Vec3(0.2f, 0.0f, -1.0f));
+        triangle.normals = {away, away, away};
+        triangle.indices = {0, 1, 2};
+        scene.meshes.push_back(triangle);
+        scene.instances.push_back(Instance{});
+        Image front = render(scene, 1, nullptr);
+        EXPECT_GT(front.at(16, 18).x, 0.2f);
+        scene.camera = Camera::look_at(Vec3(0, 0, -3), Vec3(0.0f), Vec3(0, 1, 0), 60.0f);
+        Image back = render(scene, 1, nullptr);
+        EXPECT_EQ(back.at(16, 18).x, 0.0f);
+    }
 }
 
 // A renderer kept between frames (its buffers and prepared geometry reused) draws each frame as

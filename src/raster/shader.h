@@ -24,26 +24,38 @@ struct ClipVertex {
     Varyings varyings;
 };
 
-// A pixel function that also takes the varyings' screen-space derivatives (the change to the
-// next pixel in x and in y), as texture filtering needs; the rasterizer then computes them.
-template <typename S>
-concept ShaderWithDerivatives = requires(const S& shader, const Varyings& v) {
-    { shader.pixel(v, v, v) } -> std::same_as<Color>;
+// What the pixel function sees of one fragment: the varyings interpolated perspective-correctly
+// at the pixel centre, their screen-space derivatives (the change to the next pixel in x and in
+// y; zero unless the shader uses them, see below), and which side of its triangle the viewer
+// sees (GLSL's gl_FrontFacing: counter-clockwise on screen is the front).
+struct Fragment {
+    const Varyings& varyings;
+    const Varyings& ddx;
+    const Varyings& ddy;
+    bool front_facing;
 };
 
 // A programmable shader, the role an HLSL/GLSL effect plays: any type with a vertex function
-// (object-space vertex → clip position and varyings) and a pixel function (interpolated varyings
-// → linear colour, optionally with their derivatives), and the number of varyings it uses.
-// Uniforms (matrices, material, lights) are the shader object's own members. The pipeline is a
-// template over the shader type, so a shader's functions are called directly, without virtual
-// dispatch.
+// (object-space vertex → clip position and varyings), a pixel function (fragment → linear
+// colour) and the number of varyings it uses. Uniforms (matrices, material, lights) are the
+// shader object's own members. The pipeline is a template over the shader type, so a shader's
+// functions are called directly, without virtual dispatch.
 template <typename S>
-concept Shader = requires(const S& shader, const VertexInput& in, const Varyings& varyings) {
+concept Shader = requires(const S& shader, const VertexInput& in, const Fragment& fragment) {
     { S::kVaryings } -> std::convertible_to<int>;
     { shader.vertex(in) } -> std::same_as<ClipVertex>;
+    { shader.pixel(fragment) } -> std::same_as<Color>;
+};
+
+// Derivatives cost two more interpolations per pixel, so the rasterizer computes them only for
+// shaders that say, with `bool uses_derivatives() const`, that this draw needs them (texture
+// filtering does).
+template <Shader S>
+bool uses_derivatives(const S& shader) {
+    if constexpr (requires { shader.uses_derivatives(); })
+        return shader.uses_derivatives();
+    else
+        return false;
 }
-&&(ShaderWithDerivatives<S> || requires(const S& shader, const Varyings& varyings) {
-    { shader.pixel(varyings) } -> std::same_as<Color>;
-});
 
 }  // namespace glint

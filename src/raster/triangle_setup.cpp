@@ -86,6 +86,7 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
     if (area == 0) return false;
     // Counter-clockwise in NDC (the front face) is negative here, because screen y points down.
     if (area > 0 && cull == CullMode::kBack) return false;
+    t.front_facing = area < 0;
     if (area < 0) {
         std::swap(t.x[1], t.x[2]);
         std::swap(t.y[1], t.y[2]);

@@ -24,6 +24,7 @@ struct TriangleEdges {
     int min_x, min_y, max_x, max_y;  // inclusive pixel bounds inside the viewport
     int64_t bias[3];                 // 0 for top-left edges, −1 otherwise
     int64_t area;                    // twice the area, in subpixel² units
+    bool front_facing;               // counter-clockwise in normalised device coordinates
 };
 
 // The corners' varyings divided by w are packed corner after corner, `varying_count` floats

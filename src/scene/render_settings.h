@@ -19,6 +19,11 @@ struct RenderSettings {
         16;  // shadow rays per emissive triangle per shading point (rounded to a square)
     uint64_t seed = 0;
     Color background{0.0f};  // linear RGB radiance of rays that leave the scene
+    // The rasterizer's fixed-function specular: true takes the view vector from each point to
+    // the eye (Direct3D 9's default, and what the ray tracer always does); false takes the
+    // camera's backward axis everywhere, OpenGL's default infinite viewer
+    // (GL_LIGHT_MODEL_LOCAL_VIEWER false).
+    bool local_viewer = true;
 };
 
 }  // namespace glint
