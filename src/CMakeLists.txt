@@ -40,6 +40,7 @@ add_library(glint_lib STATIC
     trace/renderer.cpp
     trace/whitted.cpp
     shading/area_lights.cpp
+    shading/material_bsdf.cpp
     shading/mip_texture.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp"
 )

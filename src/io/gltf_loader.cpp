@@ -391,6 +391,7 @@ class GltfImporter {
         m.name = g.name;
         m.set_base_color(
             Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]));
+        m.metallic_roughness = true;
         m.metallic = float(pbr.metallicFactor);
         m.roughness = float(pbr.roughnessFactor);
         m.one_sided = !g.doubleSided;

@@ -105,6 +105,7 @@ class JsonSceneReader {
         m.ior = unit_or_more(v, "ior", m.ior, 1.0f, 10.0f);
         m.metallic = unit_or_more(v, "metallic", m.metallic, 0.0f, 1.0f);
         m.roughness = unit_or_more(v, "roughness", m.roughness, 0.0f, 1.0f);
+        m.metallic_roughness = v.has("metallic") || v.has("roughness");
         m.one_sided = v.get_bool("one_sided", false);
         m.unlit = v.get_bool("unlit", false);
         if (auto t = v.find("base_color_texture")) m.base_color_texture = read_texture_ref(*t);

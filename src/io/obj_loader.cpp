@@ -97,6 +97,7 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
     out.transmission = glm::clamp(1.0f - float(m.dissolve), 0.0f, 1.0f);
     if (keys.has(m.name, "Pr")) out.roughness = glm::clamp(float(m.roughness), 0.0f, 1.0f);
     if (keys.has(m.name, "Pm")) out.metallic = glm::clamp(float(m.metallic), 0.0f, 1.0f);
+    out.metallic_roughness = keys.has(m.name, "Pr") || keys.has(m.name, "Pm");
 
     switch (m.illum) {
         case 0:

@@ -32,6 +32,10 @@ struct Material {
 
     float metallic = 0.0f;
     float roughness = 1.0f;
+    // How the physically based integrators read the material (docs/scene-format.md): the
+    // classic terms above (diffuse, specular and shininess, reflectivity, transmission), or
+    // glTF's metallic-roughness model (base colour, metallic, roughness, transmission, ior).
+    bool metallic_roughness = false;
 
     bool one_sided = false;  // back faces are invisible (culled) when set
     bool unlit = false;      // KHR_materials_unlit: shows base colour, ignores lights

@@ -1,0 +1,66 @@
+#pragma once
+
+#include "core/math.h"
+
+namespace glint {
+
+// Sampling routines shared by the physically based integrators; every one maps uniform numbers
+// in [0, 1)² to a direction or point and has a matching density.
+
+// Cosine-weighted direction about +z (Malley's method on the concentric disk), pdf cosθ/π.
+GLINT_HD inline Vec3 sample_cosine_hemisphere(Vec2 u) {
+    Vec2 d = 2.0f * u - Vec2(1.0f);
+    Vec2 disk(0.0f);
+    if (d.x != 0.0f || d.y != 0.0f) {
+        // Shirley–Chiu concentric mapping: keeps strata compact on the disk.
+        float r, theta;
+        if (std::fabs(d.x) > std::fabs(d.y)) {
+            r = d.x;
+            theta = (kPi / 4.0f) * (d.y / d.x);
+        } else {
+            r = d.y;
+            theta = kPi / 2.0f - (kPi / 4.0f) * (d.x / d.y);
+        }
+        disk = r * Vec2(std::cos(theta), std::sin(theta));
+    }
+    float z = std::sqrt(std::max(0.0f, 1.0f - glm::dot(disk, disk)));
+    return Vec3(disk, z);
+}
+
+GLINT_HD inline Vec3 sample_uniform_sphere(Vec2 u) {
+    float z = 1.0f - 2.0f * u.x;
+    float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    float phi = 2.0f * kPi * u.y;
+    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+}
+inline constexpr float kUniformSpherePdf = 1.0f / (4.0f * kPi);
+
+// Veach's power heuristic (β = 2) for the sample of the strategy with density `f` against one
+// of density `g`.
+GLINT_HD inline float power_heuristic(float f, float g) {
+    if (f == kInfinity) return 1.0f;
+    float f2 = f * f, g2 = g * g;
+    return f2 + g2 > 0.0f ? f2 / (f2 + g2) : 0.0f;
+}
+
+GLINT_HD inline float luminance(Color c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+// An orthonormal basis with `n` as z, to move directions into a shading frame and back.
+struct Frame {
+    Vec3 x, y, z;
+
+    GLINT_HD static Frame from_z(Vec3 n) {
+        // Duff et al. 2017, "Building an orthonormal basis, revisited": branch-free, continuous
+        // except where n.z changes sign.
+        float sign = std::copysign(1.0f, n.z);
+        float a = -1.0f / (sign + n.z), b = n.x * n.y * a;
+        return {Vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
+                Vec3(b, sign + n.y * n.y * a, -n.y), n};
+    }
+    GLINT_HD Vec3 to_local(Vec3 v) const {
+        return Vec3(glm::dot(v, x), glm::dot(v, y), glm::dot(v, z));
+    }
+    GLINT_HD Vec3 to_world(Vec3 v) const { return v.x * x + v.y * y + v.z * z; }
+};
+
+}  // namespace glint
