@@ -8,6 +8,7 @@ add_library(glint_lib STATIC
     core/transform.cpp
     scene/camera.cpp
     scene/scene.cpp
+    scene/scene_fingerprint.cpp
     scene/procedural_mesh.cpp
     scene/triangulate.cpp
     accel/accelerator.cpp
@@ -17,6 +18,8 @@ add_library(glint_lib STATIC
     accel/embree_accelerator.cpp
     accel/instance_intersect.cpp
     accel/surface.cpp
+    film/checkpoint.cpp
+    film/pixel_filter.cpp
     film/tone_map.cpp
     io/file_reader.cpp
     io/glb_container.cpp
@@ -37,9 +40,13 @@ add_library(glint_lib STATIC
     raster/scene_geometry.cpp
     raster/triangle_setup.cpp
     trace/direct_lighting.cpp
+    trace/light_tracer.cpp
+    trace/path_tracer.cpp
+    trace/progressive_renderer.cpp
     trace/renderer.cpp
     trace/whitted.cpp
     shading/area_lights.cpp
+    shading/light_sampler.cpp
     shading/material_bsdf.cpp
     shading/mip_texture.cpp
     "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp"

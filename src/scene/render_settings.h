@@ -24,6 +24,10 @@ struct RenderSettings {
     // camera's backward axis everywhere, OpenGL's default infinite viewer
     // (GL_LIGHT_MODEL_LOCAL_VIEWER false).
     bool local_viewer = true;
+    // The path tracer's next-event estimation (light sampling with MIS); off, lights are found
+    // by BSDF sampling alone.
+    bool next_event = true;
+    std::string filter = "box";  // reconstruction filter of path and light: box, gaussian
 };
 
 }  // namespace glint

@@ -7,24 +7,25 @@ namespace glint {
 // Sampling routines shared by the physically based integrators; every one maps uniform numbers
 // in [0, 1)² to a direction or point and has a matching density.
 
-// Cosine-weighted direction about +z (Malley's method on the concentric disk), pdf cosθ/π.
-GLINT_HD inline Vec3 sample_cosine_hemisphere(Vec2 u) {
+// Uniform on the unit disk by Shirley and Chiu's concentric mapping, which keeps strata compact.
+GLINT_HD inline Vec2 sample_concentric_disk(Vec2 u) {
     Vec2 d = 2.0f * u - Vec2(1.0f);
-    Vec2 disk(0.0f);
-    if (d.x != 0.0f || d.y != 0.0f) {
-        // Shirley–Chiu concentric mapping: keeps strata compact on the disk.
-        float r, theta;
-        if (std::fabs(d.x) > std::fabs(d.y)) {
-            r = d.x;
-            theta = (kPi / 4.0f) * (d.y / d.x);
-        } else {
-            r = d.y;
-            theta = kPi / 2.0f - (kPi / 4.0f) * (d.x / d.y);
-        }
-        disk = r * Vec2(std::cos(theta), std::sin(theta));
+    if (d.x == 0.0f && d.y == 0.0f) return Vec2(0.0f);
+    float r, theta;
+    if (std::fabs(d.x) > std::fabs(d.y)) {
+        r = d.x;
+        theta = (kPi / 4.0f) * (d.y / d.x);
+    } else {
+        r = d.y;
+        theta = kPi / 2.0f - (kPi / 4.0f) * (d.x / d.y);
     }
-    float z = std::sqrt(std::max(0.0f, 1.0f - glm::dot(disk, disk)));
-    return Vec3(disk, z);
+    return r * Vec2(std::cos(theta), std::sin(theta));
+}
+
+// Cosine-weighted direction about +z (Malley's method), pdf cosθ/π.
+GLINT_HD inline Vec3 sample_cosine_hemisphere(Vec2 u) {
+    Vec2 disk = sample_concentric_disk(u);
+    return Vec3(disk, std::sqrt(std::max(0.0f, 1.0f - glm::dot(disk, disk))));
 }
 
 GLINT_HD inline Vec3 sample_uniform_sphere(Vec2 u) {

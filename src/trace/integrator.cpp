@@ -1,6 +1,7 @@
 #include "trace/integrator.h"
 
 #include "core/error.h"
+#include "trace/path_tracer.h"
 #include "trace/whitted.h"
 
 namespace glint {
@@ -15,7 +16,8 @@ struct NamedIntegrator {
 constexpr NamedIntegrator kIntegrators[] = {
     {"normals", IntegratorKind::kNormals}, {"depth", IntegratorKind::kDepth},
     {"raycast", IntegratorKind::kRaycast}, {"whitted", IntegratorKind::kWhitted},
-    {"raster", IntegratorKind::kRaster},
+    {"raster", IntegratorKind::kRaster},   {"path", IntegratorKind::kPath},
+    {"light", IntegratorKind::kLight},
 };
 
 }  // namespace
@@ -44,6 +46,8 @@ ImageContent integrator_content(IntegratorKind kind) {
         case IntegratorKind::kRaycast:
         case IntegratorKind::kWhitted:
         case IntegratorKind::kRaster:
+        case IntegratorKind::kPath:
+        case IntegratorKind::kLight:
             return ImageContent::kRadiance;
     }
     return ImageContent::kRadiance;
@@ -57,6 +61,10 @@ Color integrate(IntegratorKind kind, const RenderContext& context, const Ray& ra
             return trace_whitted(context, ray, 0, rng);
         case IntegratorKind::kRaster:
             return Color(0.0f);  // drawn by render_raster, never per ray
+        case IntegratorKind::kPath:
+            return trace_path(context, ray, rng, context.scene.settings.next_event);
+        case IntegratorKind::kLight:
+            return Color(0.0f);  // splatted by the light tracer, never per camera ray
         case IntegratorKind::kNormals:
         case IntegratorKind::kDepth:
             break;

@@ -17,6 +17,8 @@ enum class IntegratorKind {
     kRaycast,  // first hit with direct lighting and shadows
     kWhitted,  // recursive: mirror reflection, refraction with Fresnel, shadows
     kRaster,   // not a ray integrator: the scene drawn by the software rasterizer
+    kPath,     // Monte Carlo path tracing with next-event estimation and MIS
+    kLight,    // light tracing: paths from the lights, splatted through the camera
 };
 
 // Throws InputError (naming `place`, e.g. "--integrator") for a name glint does not know.

@@ -6,6 +6,7 @@
 #include "scene/scene.h"
 #include "shading/area_lights.h"
 #include "shading/fog_context.h"
+#include "shading/light_sampler.h"
 
 namespace glint {
 
@@ -15,12 +16,14 @@ struct RenderContext {
     const Accelerator& accelerator;
     std::vector<EmissiveTriangle> emitters;
     SceneFog fog;
+    LightSampler lights;  // for the physically based integrators
 
     RenderContext(const Scene& s, const Accelerator& a)
         : scene(s),
           accelerator(a),
           emitters(collect_emissive_triangles(s)),
-          fog(s, float(s.settings.width) / float(s.settings.height)) {}
+          fog(s, float(s.settings.width) / float(s.settings.height)),
+          lights(s, emitters) {}
 };
 
 }  // namespace glint

@@ -56,8 +56,9 @@ Vec2 sample_offset(int index, int count, const uint32_t* row_permutation, Rng& r
 
 }  // namespace
 
-Image render(const Scene& scene, int threads, Progress* progress,
-             AcceleratorKind accelerator_kind) {
+Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKind accelerator_kind,
+             const ProgressiveOptions& progressive, bool* complete) {
+    if (complete) *complete = true;
     const RenderSettings& settings = scene.settings;
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     IntegratorKind kind = parse_integrator(settings.integrator);
@@ -71,6 +72,12 @@ Image render(const Scene& scene, int threads, Progress* progress,
     }
     std::unique_ptr<Accelerator> accelerator = make_accelerator(scene, accelerator_kind);
     RenderContext context(scene, *accelerator);
+    if (kind == IntegratorKind::kPath || kind == IntegratorKind::kLight) {
+        ProgressiveResult result =
+            render_progressive(context, kind, threads, progress, progressive);
+        if (complete) *complete = result.complete;
+        return std::move(result.image);
+    }
     CameraRays camera(scene.camera, settings.width, settings.height);
     Image image(settings.width, settings.height, integrator_content(kind));
 

@@ -4,6 +4,7 @@
 #include "core/progress.h"
 #include "film/image.h"
 #include "scene/scene.h"
+#include "trace/progressive_renderer.h"
 
 namespace glint {
 
@@ -12,8 +13,11 @@ namespace glint {
 void check_image_fits(int width, int height, int samples_per_pixel);
 
 // Renders the scene with scene.settings on `threads` threads (0: all cores). The result depends
-// only on the scene and its settings (seed included), never on the thread count.
+// only on the scene and its settings (seed included), never on the thread count. `path` and
+// `light` render progressively with `progressive`'s checkpoints and previews; `complete` (when
+// given) tells whether every sample is in (false only after a requested stop).
 Image render(const Scene& scene, int threads, Progress* progress,
-             AcceleratorKind accelerator = AcceleratorKind::kBvh);
+             AcceleratorKind accelerator = AcceleratorKind::kBvh,
+             const ProgressiveOptions& progressive = {}, bool* complete = nullptr);
 
 }  // namespace glint

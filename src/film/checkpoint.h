@@ -1,0 +1,19 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "film/accumulator.h"
+
+namespace glint {
+
+// A progressive render's state on disk: the accumulated sums, the number of passes, and a
+// fingerprint of everything the image depends on (scene, settings, seed), so that a checkpoint
+// is only ever resumed by the render that wrote it. Written to a temporary file and renamed, so
+// a render killed while saving keeps the previous checkpoint.
+void save_checkpoint(const std::string& path, const Accumulator& film, uint64_t fingerprint);
+
+// Throws InputError naming the file when it is missing, damaged, or made by another render.
+Accumulator load_checkpoint(const std::string& path, uint64_t fingerprint);
+
+}  // namespace glint

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <cstdint>
+
+#include "film/image.h"
+#include "film/pixel_filter.h"
+#include "trace/render_context.h"
+
+namespace glint {
+
+// Light tracing, the "rays from the sun" direction: paths start on the lights (chosen by power),
+// bounce by BSDF sampling in importance mode, and every vertex is connected to the pinhole
+// camera through a shadow ray, its contribution splatted into the pixel it projects to. The
+// light sources' own points are connected too (emitters seen directly); point lights are not
+// (a camera ray never hits them either). Paths scatter at most settings.max_depth times, as in
+// `path`, so the two converge to the same image.
+//
+// `paths_per_pixel` × width × height paths, each with its own random stream, are traced in a
+// fixed number of lanes, each splatting into its own film; the films are summed in lane order,
+// so the image does not depend on the thread count. The result is the splat sum divided by
+// paths_per_pixel.
+class LightTracer {
+  public:
+    explicit LightTracer(const RenderContext& context);
+
+    // Adds the splats of paths [first, first + count) (global path numbers) to `film`, which
+    // holds the sums; returns nothing else, so passes can be accumulated and checkpointed.
+    void trace(uint64_t first, uint64_t count, uint64_t seed, PixelFilter filter,
+               Image& film) const;
+
+  private:
+    struct Splat {
+        PixelFilter filter;
+        Image& film;
+    };
+    void trace_one(uint64_t path, uint64_t seed, const Splat& splat) const;
+    // Splats a vertex at x (geometric normal ng) whose radiance towards the eye is
+    // `radiance_to_eye(to_eye)`, when the eye sees it.
+    template <typename F>
+    void connect_to_camera(Vec3 x, Vec3 ng, const Splat& splat, F&& radiance_to_eye) const;
+
+    const RenderContext& ctx_;
+    Mat4 clip_from_world_, view_from_world_;
+    float film_area_;  // of the image plane at distance 1 from the eye
+    Vec3 eye_;
+};
+
+}  // namespace glint

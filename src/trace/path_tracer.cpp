@@ -1,0 +1,96 @@
+#include "trace/path_tracer.h"
+
+#include "core/offset.h"
+#include "shading/classic_shading.h"
+#include "shading/material_bsdf.h"
+#include "shading/sampling.h"
+
+namespace glint {
+
+namespace {
+
+// Direct light at a surface point from one light chosen by power, through an unoccluded shadow
+// ray, MIS-weighted against the BSDF's own sampling of the same direction.
+Color next_event(const RenderContext& ctx, const Bsdf& bsdf, const Hit& hit, Vec3 wo, Rng& rng) {
+    LightArrival light;
+    float u_select = rng.next_float();
+    Vec2 u(rng.next_float(), rng.next_float());
+    if (!ctx.lights.sample_arrival(hit.position, u_select, u, light)) return Color(0.0f);
+    Color f = bsdf.eval(wo, light.wi);
+    float cos_surface = std::fabs(glm::dot(light.wi, bsdf.frame.z));
+    if (max_component(f) <= 0.0f || cos_surface <= 0.0f) return Color(0.0f);
+    Vec3 from = offset_ray_origin(hit.position, hit.geometric_normal, light.wi);
+    Ray shadow{from, light.wi, 0.0f, kInfinity};
+    if (light.area) {
+        Vec3 to = offset_ray_origin(light.point, light.light_normal, -light.wi);
+        shadow = Ray{from, to - from, 0.0f, 1.0f};
+    } else if (std::isfinite(light.distance)) {
+        shadow.t_max = glm::length(hit.position + light.distance * light.wi - from);
+    }
+    if (ctx.accelerator.occluded(shadow)) return Color(0.0f);
+    float weight = light.delta ? 1.0f : power_heuristic(light.pdf, bsdf.pdf(wo, light.wi));
+    return f * light.radiance * (cos_surface * weight / light.pdf);
+}
+
+// The light sampler's density for the emitter a BSDF-sampled ray hit (zero where the emitter is
+// not one it samples: spheres and boxes).
+float emitter_pdf(const RenderContext& ctx, const Hit& hit, const Material& m, Vec3 from) {
+    const Instance& inst = ctx.scene.instances[hit.instance];
+    if (inst.kind != ShapeKind::kMesh && inst.kind != ShapeKind::kPolygon) return 0.0f;
+    float distance = glm::length(hit.position - from);
+    Vec3 w = (hit.position - from) / distance;
+    return ctx.lights.area_pdf(m.emission, m.two_sided_emission, distance,
+                               std::fabs(glm::dot(hit.geometric_normal, w)));
+}
+
+}  // namespace
+
+Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Rng& rng, bool next_event_on) {
+    const Scene& scene = ctx.scene;
+    const int max_depth = scene.settings.max_depth;
+    Ray ray{camera_ray.origin, glm::normalize(camera_ray.direction), 0.0f, kInfinity};
+    Color radiance(0.0f), throughput(1.0f);
+    bool delta_bounce = true;  // the camera ray counts as one: nothing to weigh against
+    float bsdf_pdf = 0.0f;
+    for (int depth = 0;; ++depth) {
+        Hit hit;
+        if (!ctx.accelerator.intersect(ray, hit)) {
+            float weight = delta_bounce || !next_event_on
+                               ? 1.0f
+                               : power_heuristic(bsdf_pdf, ctx.lights.background_pdf());
+            radiance += throughput * scene.settings.background * weight;
+            break;
+        }
+        const Material& m = scene.materials[size_t(hit.material)];
+        if ((hit.front_face || m.two_sided_emission) && max_component(m.emission) > 0.0f) {
+            float weight = delta_bounce || !next_event_on
+                               ? 1.0f
+                               : power_heuristic(bsdf_pdf, emitter_pdf(ctx, hit, m, ray.origin));
+            radiance += throughput * m.emission * weight;
+        }
+        if (depth == max_depth) break;
+        Bsdf bsdf = make_bsdf(m, base_color_texel(m, scene.textures, hit.uv), hit.shading_normal);
+        if (bsdf.empty()) break;
+        const Vec3 wo = -ray.direction;
+        if (next_event_on && bsdf.has_non_delta())
+            radiance += throughput * next_event(ctx, bsdf, hit, wo, rng);
+        BsdfSample s;
+        float uc = rng.next_float();
+        Vec2 u(rng.next_float(), rng.next_float());
+        if (!bsdf.sample(wo, uc, u, s)) break;
+        throughput *= s.f * (std::fabs(glm::dot(s.wi, bsdf.frame.z)) / s.pdf);
+        if (!is_finite(throughput) || max_component(throughput) <= 0.0f) break;
+        delta_bounce = s.delta;
+        bsdf_pdf = s.pdf;
+        ray =
+            Ray{offset_ray_origin(hit.position, hit.geometric_normal, s.wi), s.wi, 0.0f, kInfinity};
+        if (depth >= 3) {
+            float survive = std::min(1.0f, std::max(0.05f, max_component(throughput)));
+            if (rng.next_float() >= survive) break;
+            throughput /= survive;
+        }
+    }
+    return is_finite(radiance) ? radiance : Color(0.0f);
+}
+
+}  // namespace glint

@@ -1,0 +1,16 @@
+#pragma once
+
+#include "core/rng.h"
+#include "trace/render_context.h"
+
+namespace glint {
+
+// Unidirectional path tracing of the rendering equation: at every vertex the emitted light
+// (weighted against light sampling by the power heuristic), next-event estimation towards one
+// light chosen by power (weighted against BSDF sampling), then a BSDF-sampled bounce; Russian
+// roulette from the fourth vertex on; at most settings.max_depth bounces (0: emitters only, 1:
+// direct lighting). With `next_event` false every light is found by BSDF sampling alone (the
+// cross-check: both converge to the same image).
+Color trace_path(const RenderContext& context, const Ray& camera_ray, Rng& rng, bool next_event);
+
+}  // namespace glint

@@ -1,0 +1,130 @@
+#include "trace/progressive_renderer.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <optional>
+
+#include "core/parallel.h"
+#include "film/accumulator.h"
+#include "film/checkpoint.h"
+#include "film/pixel_filter.h"
+#include "scene/scene_fingerprint.h"
+#include "trace/camera_rays.h"
+#include "trace/light_tracer.h"
+#include "trace/path_tracer.h"
+
+namespace glint {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Light paths are split into this many lanes per pass, each splatting into its own film; the
+// lanes are summed in order, so the split, not the thread count, fixes the rounding.
+constexpr int kLightLanes = 8;
+
+class PassRenderer {
+  public:
+    PassRenderer(const RenderContext& ctx, IntegratorKind kind, int threads)
+        : ctx_(ctx),
+          kind_(kind),
+          threads_(threads),
+          width_(ctx.scene.settings.width),
+          height_(ctx.scene.settings.height),
+          filter_(parse_pixel_filter(ctx.scene.settings.filter)),
+          camera_(ctx.scene.camera, width_, height_),
+          light_tracer_(ctx) {}
+
+    Image render(uint32_t pass) const {
+        return kind_ == IntegratorKind::kLight ? light_pass(pass) : path_pass(pass);
+    }
+
+  private:
+    Image path_pass(uint32_t pass) const {
+        Image image(width_, height_);
+        const RenderSettings& s = ctx_.scene.settings;
+        const uint64_t pixels = uint64_t(width_) * uint64_t(height_);
+        parallel_for_tiles(
+            width_, height_, 16, threads_,
+            [&](const Tile& tile) {
+                for (int y = tile.y0; y < tile.y1; ++y)
+                    for (int x = tile.x0; x < tile.x1; ++x) {
+                        uint64_t pixel = uint64_t(y) * uint64_t(width_) + uint64_t(x);
+                        Rng rng(s.seed, pass * pixels + pixel);
+                        Vec2 film = Vec2(float(x) + 0.5f, float(y) + 0.5f) +
+                                    sample_filter_offset(filter_, rng);
+                        image.at(x, y) =
+                            trace_path(ctx_, camera_.generate(film), rng, s.next_event);
+                    }
+            },
+            [](int64_t, int64_t) {});
+        return image;
+    }
+
+    Image light_pass(uint32_t pass) const {
+        const uint64_t paths = uint64_t(width_) * uint64_t(height_);
+        std::vector<Image> lanes(kLightLanes, Image(width_, height_));
+        std::optional<tbb::global_control> limit;
+        if (threads_ > 0)
+            limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads_));
+        tbb::parallel_for(0, kLightLanes, [&](int lane) {
+            uint64_t first = paths * uint64_t(lane) / kLightLanes,
+                     last = paths * uint64_t(lane + 1) / kLightLanes;
+            light_tracer_.trace(pass * paths + first, last - first, ctx_.scene.settings.seed,
+                                filter_, lanes[size_t(lane)]);
+        });
+        Image image(width_, height_);
+        for (const Image& lane : lanes)
+            for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] += lane.pixels[i];
+        return image;
+    }
+
+    const RenderContext& ctx_;
+    IntegratorKind kind_;
+    int threads_, width_, height_;
+    PixelFilter filter_;
+    CameraRays camera_;
+    LightTracer light_tracer_;
+};
+
+}  // namespace
+
+ProgressiveResult render_progressive(const RenderContext& context, IntegratorKind kind, int threads,
+                                     Progress* progress, const ProgressiveOptions& options) {
+    const RenderSettings& s = context.scene.settings;
+    const uint64_t fingerprint = scene_fingerprint(context.scene);
+    Accumulator film = options.resume ? load_checkpoint(options.checkpoint_path, fingerprint)
+                                      : Accumulator(s.width, s.height);
+    const uint32_t total = uint32_t(s.samples_per_pixel);
+    PassRenderer passes(context, kind, threads);
+    auto last_checkpoint = Clock::now(), last_preview = Clock::now();
+    auto seconds_since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+    };
+    bool stopped = false;
+    while (film.passes < total) {
+        film.add_pass(passes.render(film.passes));
+        if (progress) progress->update(film.passes, total);
+        stopped = options.stop_requested && options.stop_requested();
+        bool checkpoint_due = options.checkpoint_every >= 0.0 &&
+                              seconds_since(last_checkpoint) >= options.checkpoint_every;
+        if (!options.checkpoint_path.empty() && (checkpoint_due || stopped)) {
+            save_checkpoint(options.checkpoint_path, film, fingerprint);
+            last_checkpoint = Clock::now();
+        }
+        if (options.preview && options.preview_every >= 0.0 &&
+            seconds_since(last_preview) >= options.preview_every) {
+            options.preview(film.average());
+            last_preview = Clock::now();
+        }
+        if (stopped) break;
+    }
+    if (!options.checkpoint_path.empty() && !stopped)
+        save_checkpoint(options.checkpoint_path, film, fingerprint);
+    if (progress) progress->finish();
+    return {film.average(), film.passes, film.passes >= total};
+}
+
+}  // namespace glint
