@@ -1,0 +1,237 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "io/scene_loader.h"
+#include "scene/procedural_mesh.h"
+#include "test_support.h"
+#include "trace/renderer.h"
+
+// The physically based integrators against closed forms and against each other: the white
+// furnace, path tracing with and without next-event estimation, and light tracing, on the
+// Cornell box; determinism; no NaN or infinity ever reaching the film.
+
+namespace glint {
+namespace {
+
+// A closed sphere of triangles whose front (emitting, reflecting) side faces inwards.
+TriangleMesh inward_sphere(int nu, int nv, float radius) {
+    TriangleMesh mesh;
+    for (int j = 0; j <= nv; ++j)
+        for (int i = 0; i <= nu; ++i) {
+            float phi = 2.0f * kPi * float(i) / float(nu), theta = kPi * float(j) / float(nv);
+            mesh.positions.push_back(radius * Vec3(std::sin(theta) * std::cos(phi),
+                                                   -std::cos(theta),
+                                                   -std::sin(theta) * std::sin(phi)));
+        }
+    for (int j = 0; j < nv; ++j)
+        for (int i = 0; i < nu; ++i) {
+            uint32_t a = uint32_t(j * (nu + 1) + i), b = a + 1, c = a + uint32_t(nu + 1), d = c + 1;
+            // Outward would be (a, b, d), (a, d, c): reversed, the front faces the centre.
+            mesh.indices.insert(mesh.indices.end(), {a, d, b, a, c, d});
+        }
+    return mesh;
+}
+
+Scene furnace_scene(float albedo, Color emission, const std::string& integrator) {
+    Scene scene;
+    scene.settings.width = 24;
+    scene.settings.height = 24;
+    scene.settings.samples_per_pixel = 8;
+    scene.settings.max_depth = 200;  // albedo^200 is far below the statistical error
+    scene.settings.integrator = integrator;
+    scene.camera = Camera::look_at(Vec3(0.1f, 0.2f, 0.0f), Vec3(1, 0, -1), Vec3(0, 1, 0), 70.0f);
+    scene.meshes.push_back(inward_sphere(24, 12, 1.0f));
+    Material m;
+    m.set_base_color(Color(albedo));
+    m.emission = emission;
+    Instance inst;
+    inst.material = scene.add_material(m);
+    scene.instances.push_back(inst);
+    return scene;
+}
+
+struct Stats {
+    double mean, error;  // the mean over pixels and its standard error
+};
+
+Stats channel_stats(const Image& image, int c, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) {
+    if (x1 < 0) x1 = image.width;
+    if (y1 < 0) y1 = image.height;
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            double v = image.at(x, y)[c];
+            sum += v;
+            sum2 += v * v;
+            ++n;
+        }
+    double mean = sum / n;
+    return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n)};
+}
+
+TEST(PathTracing, WhiteFurnaceGivesEmissionOverOneMinusAlbedo) {
+    for (const char* integrator : {"path", "light"})
+        for (float albedo : {0.5f, 0.8f}) {
+            SCOPED_TRACE(std::string(integrator) + ", albedo " + std::to_string(albedo));
+            const Color emission(0.3f, 0.6f, 1.0f);
+            Image image = render(furnace_scene(albedo, emission, integrator), 0, nullptr);
+            for (int c = 0; c < 3; ++c) {
+                double expected = emission[c] / (1.0 - albedo);
+                Stats s = channel_stats(image, c);
+                EXPECT_NEAR(s.mean, expected, 4.0 * s.error + 1e-3 * expected) << c;
+                EXPECT_LT(s.error, 0.05 * expected);  // the test has power
+            }
+        }
+}
+
+Scene cornell(int size, int spp, const std::string& integrator) {
+    Diagnostics diagnostics;
+    Scene scene = load_scene((test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(),
+                             diagnostics);
+    scene.camera =
+        Camera::look_at(Vec3(278, 273, -800), Vec3(278, 273, 0), Vec3(0, 1, 0), 39.3077f);
+    scene.settings.width = scene.settings.height = size;
+    scene.settings.samples_per_pixel = spp;
+    scene.settings.max_depth = 5;
+    scene.settings.integrator = integrator;
+    return scene;
+}
+
+// The mean of a region over two renders with different seeds, and its standard error from the
+// renders' per-pixel differences (each difference has twice a pixel's noise variance), so the
+// error measures noise only, not how the image varies across the region.
+Stats two_render_mean(const Image& first, const Image& second, int c, int x0, int y0, int x1,
+                      int y1) {
+    double sum = 0.0, squared_differences = 0.0;
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) {
+            double a = first.at(x, y)[c], b = second.at(x, y)[c];
+            sum += a + b;
+            squared_differences += (a - b) * (a - b);
+            ++n;
+        }
+    return {sum / (2.0 * n), std::sqrt(squared_differences) / (2.0 * n)};
+}
+
+// Two estimators agree on the image below its top quarter (where the Cornell box's light is,
+// whose edge pixels are the noisiest) and on each of 4 × 4 regions, within four combined standard
+// errors. Returns the relative tolerance of the large region, to show the test's power.
+double expect_same_means(Scene a, Scene b) {
+    Image a1 = render(a, 0, nullptr), b1 = render(b, 0, nullptr);
+    a.settings.seed = b.settings.seed = 17;
+    Image a2 = render(a, 0, nullptr), b2 = render(b, 0, nullptr);
+    const int size = a.settings.width, cell = size / 4;
+    double worst = 0.0;
+    auto compare = [&](int x0, int y0, int x1, int y1, const std::string& where) {
+        for (int c = 0; c < 3; ++c) {
+            Stats sa = two_render_mean(a1, a2, c, x0, y0, x1, y1),
+                  sb = two_render_mean(b1, b2, c, x0, y0, x1, y1);
+            double tolerance = 4.0 * std::hypot(sa.error, sb.error);
+            EXPECT_NEAR(sa.mean, sb.mean, tolerance + 1e-5) << where << " channel " << c;
+            if (where == "below the ceiling") worst = std::max(worst, tolerance / sa.mean);
+        }
+    };
+    compare(0, size / 4, size, size, "below the ceiling");
+    for (int ry = 0; ry < 4; ++ry)
+        for (int rx = 0; rx < 4; ++rx)
+            compare(rx * cell, ry * cell, (rx + 1) * cell, (ry + 1) * cell,
+                    "region " + std::to_string(rx) + "," + std::to_string(ry));
+    return worst;
+}
+
+TEST(PathTracing, PathAndLightTracingAgreeOnTheCornellBox) {
+    GLINT_REQUIRE_SHARED();
+    // A 3% error in either (checked by scaling the light tracer's importance) fails this.
+    EXPECT_LT(expect_same_means(cornell(48, 64, "path"), cornell(48, 64, "light")), 0.02);
+}
+
+// A room under a large ceiling light with a rough metal, a glossy plastic, a glass and a
+// diffuse ball: every lobe, weighed by MIS against light sampling or found by BSDF sampling alone.
+Scene glossy_room() {
+    return test::scene_from_json(R"({
+        "render": {"width": 32, "height": 32, "spp": 32, "max_depth": 5, "integrator": "path"},
+        "camera": {"eye": [0, 1, 3.2], "look_at": [0, 0.9, 0], "fov": 55},
+        "materials": {
+            "wall": {"base_color": [0.7, 0.7, 0.7]},
+            "red": {"base_color": [0.7, 0.15, 0.1]},
+            "light": {"base_color": [0, 0, 0], "emission": [3, 3, 3]},
+            "metal": {"base_color": [0.9, 0.7, 0.4], "metallic": 1, "roughness": 0.35},
+            "plastic": {"base_color": [0.2, 0.3, 0.7], "specular": [0.3, 0.3, 0.3], "shininess": 60},
+            "glass": {"transmission": 1, "ior": 1.5}},
+        "objects": [
+            {"type": "polygon", "material": "wall", "vertices": [[-1.5, 0, 1.5], [1.5, 0, 1.5], [1.5, 0, -1.5], [-1.5, 0, -1.5]]},
+            {"type": "polygon", "material": "wall", "vertices": [[-1.5, 0, -1.5], [1.5, 0, -1.5], [1.5, 2, -1.5], [-1.5, 2, -1.5]]},
+            {"type": "polygon", "material": "red", "vertices": [[-1.5, 0, 1.5], [-1.5, 0, -1.5], [-1.5, 2, -1.5], [-1.5, 2, 1.5]]},
+            {"type": "polygon", "material": "wall", "vertices": [[1.5, 0, -1.5], [1.5, 0, 1.5], [1.5, 2, 1.5], [1.5, 2, -1.5]]},
+            {"type": "polygon", "material": "light", "vertices": [[-1.2, 2, -1.2], [1.2, 2, -1.2], [1.2, 2, 1.2], [-1.2, 2, 1.2]]},
+            {"type": "sphere", "center": [-0.8, 0.4, -0.3], "radius": 0.4, "material": "metal"},
+            {"type": "sphere", "center": [0.0, 0.4, 0.3], "radius": 0.4, "material": "glass"},
+            {"type": "sphere", "center": [0.8, 0.4, -0.3], "radius": 0.4, "material": "plastic"},
+            {"type": "box", "min": [-0.3, 0, -1.2], "max": [0.3, 1.2, -0.8], "material": "wall"}]})");
+}
+
+TEST(PathTracing, WithAndWithoutNextEventEstimationAgree) {
+    Scene without = glossy_room();
+    without.settings.next_event = false;
+    without.settings.samples_per_pixel = 256;
+    Scene with = glossy_room();
+    with.settings.samples_per_pixel = 64;
+    EXPECT_LT(expect_same_means(with, without), 0.02);
+}
+
+TEST(PathTracing, ImagesAreIdenticalForOneAndTwoThreads) {
+    GLINT_REQUIRE_SHARED();
+    for (const char* integrator : {"path", "light"}) {
+        Scene scene = cornell(40, 3, integrator);
+        scene.settings.filter = "gaussian";
+        Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
+        EXPECT_EQ(
+            0, std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)))
+            << integrator;
+    }
+}
+
+// Degenerate geometry (zero-area and needle triangles, a sphere of radius 1e-30, coincident
+// surfaces) and extreme materials (mirror-smooth metal, index 1 and 10 glass, huge emission,
+// shininess 1e6): every pixel stays finite.
+TEST(PathTracing, NoNanOrInfinityReachesTheFilm) {
+    Scene scene = test::scene_from_json(R"({
+        "render": {"width": 24, "height": 24, "spp": 4, "max_depth": 12, "background": [0.2, 0.2, 0.2]},
+        "camera": {"eye": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 60},
+        "materials": {
+            "metal": {"base_color": [1, 1, 1], "metallic": 1, "roughness": 0},
+            "thin": {"transmission": 1, "ior": 1.0},
+            "dense": {"transmission": 1, "ior": 10},
+            "frosted": {"transmission": 1, "ior": 1.5, "roughness": 0.01},
+            "hot": {"emission": [1e30, 1e30, 1e30]},
+            "sharp": {"specular": [1, 1, 1], "shininess": 1e6}},
+        "lights": [{"type": "point", "position": [0, 2, 0], "intensity": 1e20},
+                   {"type": "spot", "position": [1, 2, 1], "direction": [0, -1, 0], "intensity": 5}],
+        "objects": [
+            {"type": "polygon", "material": "sharp", "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]},
+            {"type": "polygon", "material": "metal", "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]},
+            {"type": "sphere", "center": [-0.8, 0.5, 0], "radius": 0.5, "material": "thin"},
+            {"type": "sphere", "center": [0.8, 0.5, 0], "radius": 0.5, "material": "dense"},
+            {"type": "sphere", "center": [0, 1.2, -1], "radius": 0.4, "material": "frosted"},
+            {"type": "sphere", "center": [0, 0.3, 1], "radius": 1e-30, "material": "hot"},
+            {"type": "polygon", "material": "hot", "vertices": [[0, 2.5, 0], [1e-6, 2.5, 0], [0, 2.5, 1e-6]]}]})");
+    TriangleMesh degenerate;
+    degenerate.positions = {Vec3(0, 1, 0), Vec3(0, 1, 0), Vec3(0, 1, 0),
+                            Vec3(1, 1, 0), Vec3(2, 1, 0), Vec3(1, 1.0000001f, 0)};
+    degenerate.indices = {0, 1, 2, 3, 4, 5};
+    scene.meshes.push_back(degenerate);
+    Instance inst;
+    inst.material = 4;
+    scene.instances.push_back(inst);
+    for (const char* integrator : {"path", "light"}) {
+        scene.settings.integrator = integrator;
+        Image image = render(scene, 0, nullptr);
+        for (const Color& c : image.pixels) ASSERT_TRUE(is_finite(c)) << integrator;
+    }
+}
+
+}  // namespace
+}  // namespace glint
