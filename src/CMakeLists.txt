@@ -58,7 +58,7 @@ target_link_libraries(glint_lib
     PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
             OpenEXR::OpenEXR PkgConfig::STB embree)
 
-add_executable(glint app/main.cpp app/render_command.cpp app/info_command.cpp)
+add_executable(glint app/main.cpp app/render_command.cpp app/info_command.cpp app/interrupt.cpp)
 target_compile_definitions(glint PRIVATE GLINT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glint PRIVATE glint_lib CLI11::CLI11)
 install(TARGETS glint)

@@ -1,9 +1,15 @@
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <stb/stb_image.h>
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <regex>
+#include <thread>
 
 #include "io/image_io.h"
 #include "test_support.h"
@@ -191,6 +197,52 @@ TEST(Cli, MissingTextureWarnsAndStillRenders) {
     EXPECT_EQ(r.status, 0) << r.output;
     EXPECT_NE(r.output.find("warning:"), std::string::npos);
     EXPECT_NE(r.output.find("nowhere.png"), std::string::npos);
+}
+
+// Ctrl-C during a checkpointed path-traced render: it stops after the pass, exits with 130, and
+// --resume finishes an image identical to an uninterrupted render of as many passes.
+TEST(Cli, InterruptedRenderResumesFromItsCheckpoint) {
+    GLINT_REQUIRE_SHARED();
+    test::TempDir dir;
+    const std::string out = (dir.path() / "cornell.pfm").string(),
+                      log = (dir.path() / "log.txt").string(),
+                      common = quote(cornell_obj()) + kCornellCamera +
+                               " --integrator path --width 48 --height 48 --max-depth 4 --quiet";
+    std::string command = "exec " + quote(GLINT_EXE) + " render " + common +
+                          " --spp 1000000 --checkpoint-every 0 -o " + quote(out) + " 2> " +
+                          quote(log);
+    const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
+    pid_t pid;
+    ASSERT_EQ(posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+    for (int i = 0; i < 600 && !std::filesystem::exists(out + ".checkpoint"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a few more passes
+    kill(pid, SIGINT);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    std::smatch match;
+    std::string message = read_bytes(log);
+    ASSERT_TRUE(std::regex_search(message, match, std::regex("interrupted after (\\d+) of")))
+        << message;
+    const std::string passes = match[1];
+
+    Result resumed = run("render " + common + " --spp " + passes + " --resume -o " + quote(out));
+    ASSERT_EQ(resumed.status, 0) << resumed.output;
+    std::string fresh = (dir.path() / "fresh.pfm").string();
+    Result uninterrupted = run("render " + common + " --spp " + passes + " -o " + quote(fresh));
+    ASSERT_EQ(uninterrupted.status, 0) << uninterrupted.output;
+    EXPECT_EQ(read_bytes(out), read_bytes(fresh));
+}
+
+TEST(Cli, ProgressiveOptionsNeedAProgressiveIntegrator) {
+    Result r = run("render --integrator whitted --checkpoint-every 10 --quiet -o /dev/null");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.output.find("--checkpoint-every"), std::string::npos);
+    Result missing = run("render --integrator path --resume --quiet -o /nonexistent/x.png");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.output.find("x.png.checkpoint"), std::string::npos);
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ struct RenderArgs {
     std::string output = "render.png";
     std::optional<int> width, height, spp, max_depth, light_samples;
     std::string accelerator = "bvh";
-    std::optional<std::string> integrator, shading, fog_evaluation;
+    std::optional<std::string> integrator, shading, fog_evaluation, filter;
     std::optional<uint64_t> seed;
     int threads = 0;
     float exposure = 0.0f;
@@ -23,6 +23,9 @@ struct RenderArgs {
     std::optional<std::string> eye, look_at, up;
     std::optional<float> fov;
     bool quiet = false;
+    bool no_next_event = false;
+    std::optional<double> checkpoint_every, preview_every;
+    bool resume = false;
 };
 
 struct InfoArgs {

@@ -1,9 +1,14 @@
 #include <fmt/core.h>
 
+#include <cmath>
+#include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "core/error.h"
+#include "film/pixel_filter.h"
 #include "io/image_io.h"
 #include "io/json_fog.h"
 #include "io/scene_loader.h"
@@ -60,6 +65,39 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.integrator) s.integrator = *args.integrator;
     if (args.shading) s.shading = *args.shading;
     if (args.seed) s.seed = *args.seed;
+    if (args.filter) s.filter = *args.filter;
+    if (args.no_next_event) s.next_event = false;
+}
+
+// Checkpoints sit next to the output (OUTPUT.checkpoint), previews too (OUTPUT.preview.png).
+ProgressiveOptions progressive_options(const RenderArgs& args, const Scene& scene,
+                                       const ImageWriteOptions& write_options) {
+    ProgressiveOptions options;
+    if (!args.checkpoint_every && !args.resume && !args.preview_every) return options;
+    IntegratorKind kind = parse_integrator(scene.settings.integrator);
+    const char* flag = args.resume             ? "--resume"
+                       : args.checkpoint_every ? "--checkpoint-every"
+                                               : "--preview-every";
+    if (kind != IntegratorKind::kPath && kind != IntegratorKind::kLight)
+        throw InputError("", flag, "only the path and light integrators render progressively");
+    for (auto [value, name] : {std::pair{args.checkpoint_every, "--checkpoint-every"},
+                               std::pair{args.preview_every, "--preview-every"}})
+        if (value && !(*value >= 0.0 && std::isfinite(*value)))
+            throw InputError("", name, "must be a number of seconds ≥ 0");
+    if (args.checkpoint_every || args.resume) {
+        options.checkpoint_path = args.output + ".checkpoint";
+        options.checkpoint_every = args.checkpoint_every.value_or(-1.0);
+        options.resume = args.resume;
+    }
+    if (args.preview_every) {
+        std::string preview =
+            std::filesystem::path(args.output).replace_extension().string() + ".preview.png";
+        options.preview_every = *args.preview_every;
+        options.preview = [preview, write_options](const Image& image) {
+            write_image(preview, image, write_options);
+        };
+    }
+    return options;
 }
 
 }  // namespace
@@ -94,6 +132,14 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--look-at", a.look_at, "Point the camera looks at, x,y,z");
     cmd.add_option("--up", a.up, "Camera up direction x,y,z");
     cmd.add_option("--fov", a.fov, "Vertical field of view in degrees");
+    cmd.add_option("--filter", a.filter, "Reconstruction filter of path and light: box, gaussian");
+    cmd.add_flag("--no-nee", a.no_next_event,
+                 "Path tracing without next-event estimation (BSDF sampling only)");
+    cmd.add_option("--checkpoint-every", a.checkpoint_every,
+                   "path/light: save the accumulated state to OUTPUT.checkpoint every SECONDS");
+    cmd.add_flag("--resume", a.resume, "path/light: continue from OUTPUT.checkpoint");
+    cmd.add_option("--preview-every", a.preview_every,
+                   "path/light: write the running image to OUTPUT.preview.png every SECONDS");
     cmd.add_flag("-q,--quiet", a.quiet, "No progress output");
 }
 
@@ -124,9 +170,27 @@ int run_render(const RenderArgs& args) {
     ImageWriteOptions write_options{args.exposure, parse_tone_map(args.tone_map), args.exr_half,
                                     args.png_linear, args.dither};
 
+    if (args.filter)
+        parse_pixel_filter(*args.filter);
+    else
+        parse_pixel_filter(scene.settings.filter, args.scene, "/render/filter");
+    ProgressiveOptions progressive = progressive_options(args, scene, write_options);
+
+    std::optional<InterruptGuard> interrupts;
+    if (!progressive.checkpoint_path.empty() || progressive.preview) interrupts.emplace();
+    progressive.stop_requested = [] { return InterruptGuard::requested(); };
     Progress progress("render", Progress::style_for(stderr, args.quiet));
-    Image image = render(scene, args.threads, &progress, accelerator);
+    RenderStatus status;
+    Image image = render(scene, args.threads, &progress, accelerator, progressive, &status);
     write_image(args.output, image, write_options);
+    if (!status.complete) {
+        fmt::print(stderr, "interrupted after {} of {} passes: wrote {}{}\n", status.passes,
+                   scene.settings.samples_per_pixel, args.output,
+                   progressive.checkpoint_path.empty()
+                       ? ""
+                       : "; --resume continues from " + progressive.checkpoint_path);
+        return 130;
+    }
     if (!args.quiet) fmt::print(stderr, "wrote {}\n", args.output);
     return 0;
 }

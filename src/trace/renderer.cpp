@@ -57,8 +57,8 @@ Vec2 sample_offset(int index, int count, const uint32_t* row_permutation, Rng& r
 }  // namespace
 
 Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKind accelerator_kind,
-             const ProgressiveOptions& progressive, bool* complete) {
-    if (complete) *complete = true;
+             const ProgressiveOptions& progressive, RenderStatus* status) {
+    if (status) *status = RenderStatus{};
     const RenderSettings& settings = scene.settings;
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     IntegratorKind kind = parse_integrator(settings.integrator);
@@ -75,7 +75,7 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
     if (kind == IntegratorKind::kPath || kind == IntegratorKind::kLight) {
         ProgressiveResult result =
             render_progressive(context, kind, threads, progress, progressive);
-        if (complete) *complete = result.complete;
+        if (status) *status = {result.complete, result.passes};
         return std::move(result.image);
     }
     CameraRays camera(scene.camera, settings.width, settings.height);

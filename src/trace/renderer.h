@@ -14,10 +14,15 @@ void check_image_fits(int width, int height, int samples_per_pixel);
 
 // Renders the scene with scene.settings on `threads` threads (0: all cores). The result depends
 // only on the scene and its settings (seed included), never on the thread count. `path` and
-// `light` render progressively with `progressive`'s checkpoints and previews; `complete` (when
-// given) tells whether every sample is in (false only after a requested stop).
+// `light` render progressively with `progressive`'s checkpoints and previews; `status` (when
+// given) tells how many passes the image holds and whether that is all of them (not after a
+// requested stop).
+struct RenderStatus {
+    bool complete = true;
+    uint32_t passes = 0;  // progressive integrators only
+};
 Image render(const Scene& scene, int threads, Progress* progress,
              AcceleratorKind accelerator = AcceleratorKind::kBvh,
-             const ProgressiveOptions& progressive = {}, bool* complete = nullptr);
+             const ProgressiveOptions& progressive = {}, RenderStatus* status = nullptr);
 
 }  // namespace glint

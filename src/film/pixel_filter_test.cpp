@@ -1,0 +1,48 @@
+#include "film/pixel_filter.h"
+
+#include <gtest/gtest.h>
+
+#include "test_support.h"
+
+namespace glint {
+namespace {
+
+TEST(PixelFilter, WeightsIntegrateToOne) {
+    for (PixelFilter f : {PixelFilter::kBox, PixelFilter::kGaussian}) {
+        double sum = 0.0;
+        const int n = 30000;
+        for (int i = 0; i < n; ++i)
+            sum += filter_weight_1d(f, -2.0f + 4.0f * (i + 0.5f) / n) * 4.0 / n;
+        EXPECT_NEAR(sum, 1.0, 1e-3);
+    }
+}
+
+// Filter importance sampling draws offsets with the filter's own density: compare histograms.
+TEST(PixelFilter, SampledOffsetsFollowTheFilter) {
+    for (PixelFilter f : {PixelFilter::kBox, PixelFilter::kGaussian}) {
+        constexpr int kBins = 12, kSamples = 200000;
+        std::vector<double> histogram(kBins, 0.0);
+        Rng rng(1, 2);
+        for (int i = 0; i < kSamples; ++i) {
+            Vec2 d = sample_filter_offset(f, rng);
+            ASSERT_LE(std::fabs(d.x), kGaussianRadius);
+            int bin = int((d.x + 1.5f) / 3.0f * kBins);
+            histogram[size_t(std::clamp(bin, 0, kBins - 1))] += 1.0;
+        }
+        for (int b = 0; b < kBins; ++b) {
+            double expected = 0.0;
+            for (int i = 0; i < 100; ++i)
+                expected += filter_weight_1d(f, -1.5f + 3.0f * (b + (i + 0.5f) / 100.0f) / kBins) *
+                            (3.0 / kBins / 100.0);
+            EXPECT_NEAR(histogram[size_t(b)] / kSamples, expected, 0.004) << b;
+        }
+    }
+}
+
+TEST(PixelFilter, UnknownNamesAreErrors) {
+    EXPECT_NE(test::input_error_of([] { parse_pixel_filter("mitchell"); }).find("unknown filter"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace glint
