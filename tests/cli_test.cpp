@@ -245,5 +245,20 @@ TEST(Cli, ProgressiveOptionsNeedAProgressiveIntegrator) {
     EXPECT_NE(missing.output.find("x.png.checkpoint"), std::string::npos);
 }
 
+TEST(Cli, EveryShippedSceneRenders) {
+    test::TempDir dir;
+    int scenes = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(GLINT_SOURCE_DIR "/scenes")) {
+        if (entry.path().extension() != ".json") continue;
+        ++scenes;
+        std::string out = (dir.path() / (entry.path().stem().string() + ".png")).string();
+        Result r = run("render " + quote(entry.path().string()) +
+                       " --width 24 --height 16 --spp 2 --quiet -o " + quote(out));
+        EXPECT_EQ(r.status, 0) << entry.path() << ": " << r.output;
+        EXPECT_TRUE(std::filesystem::exists(out)) << entry.path();
+    }
+    EXPECT_GE(scenes, 3);
+}
+
 }  // namespace
 }  // namespace glint
