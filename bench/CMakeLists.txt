@@ -9,3 +9,7 @@ target_link_libraries(raster_bench PRIVATE glint_lib)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(llvmpipe_bench llvmpipe_bench.cpp)
 target_link_libraries(llvmpipe_bench PRIVATE glint_lib PkgConfig::OSMESA)
+
+# Relative MSE of a rendered image against a reference (the path-tracing comparison).
+add_executable(image_compare image_compare.cpp)
+target_link_libraries(image_compare PRIVATE glint_lib)

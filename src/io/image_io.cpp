@@ -4,6 +4,7 @@
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
+#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
@@ -103,6 +104,33 @@ Image read_pfm(const std::string& path) {
                 std::streamsize(sizeof(Color) * size_t(width)));
     if (!in) throw InputError(path, "", "truncated PFM file");
     return image;
+}
+
+Image read_exr(const std::string& path) {
+    try {
+        Imf::InputFile file(path.c_str());
+        const Imath::Box2i window = file.header().dataWindow();
+        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+        if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16))
+            throw InputError(path, "dataWindow", "unusable image size");
+        Image image(width, height);
+        // The slices are addressed from the data window's origin, wherever it lies.
+        char* base =
+            reinterpret_cast<char*>(image.pixels.data()) -
+            (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * width) * ptrdiff_t(sizeof(Color));
+        Imf::FrameBuffer frame;
+        const char* names[] = {"R", "G", "B"};
+        for (size_t ch = 0; ch < 3; ++ch)
+            frame.insert(names[ch], Imf::Slice(Imf::FLOAT, base + ch * sizeof(float), sizeof(Color),
+                                               sizeof(Color) * size_t(width), 1, 1, 0.0));
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+        return image;
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path, "", std::string("cannot read EXR file: ") + e.what());
+    }
 }
 
 Texture decode_texture(const uint8_t* data, size_t size, const std::string& source, bool srgb) {

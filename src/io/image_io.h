@@ -23,6 +23,9 @@ void write_image(const std::string& path, const Image& image, const ImageWriteOp
 
 // Reads a PFM file (used by tests and tools to check linear output).
 Image read_pfm(const std::string& path);
+// Reads the R, G and B channels of an EXR file (half or float; missing channels read as 0), as
+// other renderers write them, for comparisons against references.
+Image read_exr(const std::string& path);
 
 // Decodes PNG or JPEG bytes into linear RGBA; colour data is sRGB-decoded, alpha stays linear.
 // `source` names the data in error messages. Throws InputError on undecodable data.

@@ -48,6 +48,29 @@ TEST(ImageIo, ExrHoldsLinearValuesTopRowFirst) {
     }
 }
 
+// Another writer's file: RGBA halves with a data window not at the origin, read back by glint.
+TEST(ImageIo, ExrFromAnotherWriterReadsBack) {
+    test::TempDir dir;
+    std::string path = (dir.path() / "rgba.exr").string();
+    {
+        Imath::Box2i display(Imath::V2i(0, 0), Imath::V2i(4, 2)),
+            data(Imath::V2i(10, 20), Imath::V2i(14, 22));
+        Imf::RgbaOutputFile out(path.c_str(), Imf::Header(display, data), Imf::WRITE_RGBA);
+        Imf::Array2D<Imf::Rgba> pixels(3, 5);
+        for (int y = 0; y < 3; ++y)
+            for (int x = 0; x < 5; ++x) pixels[y][x] = Imf::Rgba(0.25f * x, 0.5f * y, 3.0f, 1.0f);
+        out.setFrameBuffer(&pixels[0][0] - 10 - 20 * 5, 1, 5);
+        out.writePixels(3);
+    }
+    Image back = read_exr(path);
+    ASSERT_EQ(back.width, 5);
+    ASSERT_EQ(back.height, 3);
+    for (int y = 0; y < 3; ++y)
+        for (int x = 0; x < 5; ++x) EXPECT_EQ(back.at(x, y), gradient().at(x, y));
+    EXPECT_NE(test::input_error_of([&] { read_exr(path + ".missing"); }).find("cannot read EXR"),
+              std::string::npos);
+}
+
 TEST(ImageIo, PngIsSrgbEncoded) {
     test::TempDir dir;
     std::string path = (dir.path() / "a.png").string();
