@@ -6,7 +6,7 @@
 #   bench/compare_path.sh [--pbrt PBRT] [--blender BLENDER] [--rounds R] [--spp N]
 #                         [--reference-spp M] [--work DIR]
 #
-# Each renderer renders its own reference with M samples per pixel (2 threads), then, in R
+# Each renderer renders its own reference with M samples per pixel (2 threads, seed 1), then, in R
 # alternating rounds, N samples per pixel on 1 and on 2 threads; a round's time per sample is
 # (time(N) − time(4)) / (N − 4), so start-up (Blender's is seconds) is not counted. The error at
 # equal time T is relMSE(N)·t(N)/T with t(N) = N·(time per sample): Monte Carlo error falls as
@@ -35,27 +35,34 @@ obj=$root/../shared/scenes/cornell-box/cornell-box.obj
 mkdir -p "$work"
 python3 "$here/anchors/cornell_to_pbrt.py" "$obj" "$work/cornell.pbrt" --max-depth 5
 
-# render RENDERER SPP THREADS OUT.exr: prints wall seconds
+# render RENDERER SPP THREADS OUT.exr [SEED]: prints wall seconds
 render() {
-    local who=$1 n=$2 threads=$3 out=$4 start end
+    local who=$1 n=$2 threads=$3 out=$4 seed=${5:-1} start end
     start=$(date +%s.%N)
     case $who in
-        glint) "$glint" render "$obj" --integrator path --max-depth 5 --width 512 --height 512 \
-                   --eye 278,273,-800 --look-at 278,273,0 --up 0,1,0 --fov 39.3077 \
-                   --spp "$n" --threads "$threads" --quiet -o "$out" ;;
-        pbrt) "$pbrt" --quiet --spp "$n" --nthreads "$threads" --outfile "$out" \
+        glint | glint-embree)
+            local accel=bvh
+            [[ $who == glint-embree ]] && accel=embree
+            "$glint" render "$obj" --integrator path --max-depth 5 --width 512 --height 512 \
+                --eye 278,273,-800 --look-at 278,273,0 --up 0,1,0 --fov 39.3077 --accel $accel \
+                --spp "$n" --threads "$threads" --seed "$seed" --quiet -o "$out" ;;
+        pbrt) "$pbrt" --quiet --spp "$n" --nthreads "$threads" --seed "$seed" --outfile "$out" \
                   "$work/cornell.pbrt" > /dev/null ;;
         cycles) "$blender" -b --factory-startup -P "$here/anchors/cornell_cycles.py" -- \
-                    "$obj" "$out" "$n" "$threads" 5 > /dev/null 2>&1 ;;
+                    "$obj" "$out" "$n" "$threads" 5 "$seed" > /dev/null 2>&1 ;;
     esac
     end=$(date +%s.%N)
     awk -v a="$start" -v b="$end" 'BEGIN { printf "%.3f", b - a }'
 }
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 
-renderers=(glint pbrt cycles)
+# glint-embree is glint with Embree as its ray accelerator (--accel embree); it shares glint's
+# reference (the accelerators find the same hits).
+renderers=(glint glint-embree pbrt cycles)
 for who in "${renderers[@]}"; do
-    if [[ ! -f $work/$who-reference.exr ]]; then
+    if [[ $who == glint-embree ]]; then
+        ln -sf "$work/glint-reference.exr" "$work/$who-reference.exr"
+    elif [[ ! -f $work/$who-reference.exr ]]; then
         echo "reference: $who, $reference_spp spp ($(render "$who" "$reference_spp" 2 "$work/$who-reference.exr") s)"
     fi
     "$compare" "$work/$who-reference.exr" "$work/glint-reference.exr" | sed "s/^/  $who vs glint reference: /"
@@ -66,7 +73,8 @@ for ((round = 1; round <= rounds; ++round)); do
     for threads in 1 2; do
         for who in "${renderers[@]}"; do
             t_small=$(render "$who" 4 "$threads" "$work/$who-small.exr")
-            t_large=$(render "$who" "$spp" "$threads" "$work/$who-$spp.exr")
+            # A new seed per round and thread count: relMSE varies between renders too.
+            t_large=$(render "$who" "$spp" "$threads" "$work/$who-$spp.exr" $((10 * round + threads)))
             per_sample=$(awk -v a="$t_small" -v b="$t_large" -v n="$spp" 'BEGIN { printf "%.5f", (b - a) / (n - 4) }')
             measured=$("$compare" "$work/$who-$spp.exr" "$work/$who-reference.exr" | awk '{ print $2 }')
             # relMSE at equal time: relMSE(N) · N · (seconds per sample) / 10 s

@@ -44,6 +44,7 @@ add_library(glint_lib STATIC
     trace/path_tracer.cpp
     trace/progressive_renderer.cpp
     trace/renderer.cpp
+    trace/sample_stream.cpp
     trace/whitted.cpp
     shading/area_lights.cpp
     shading/light_sampler.cpp

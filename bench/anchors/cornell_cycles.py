@@ -2,7 +2,7 @@
 ../shared/scenes/cornell-box with the same pinhole camera, Lambertian materials and one-sided
 area light, a one-pixel box filter, no denoising, no adaptive sampling, no clamping.
 
-    blender -b --factory-startup -P cornell_cycles.py -- CORNELL.obj OUT.exr SPP THREADS MAXDEPTH
+    blender -b --factory-startup -P cornell_cycles.py -- CORNELL.obj OUT.exr SPP THREADS MAXDEPTH SEED
 
 MAXDEPTH counts scattering events as glint and pbrt do (1: direct light only); Cycles counts
 bounces after the first hit, so it gets MAXDEPTH - 1. Prints the render time in seconds.
@@ -56,7 +56,7 @@ def make_material(name, kd, ke):
 
 
 def main():
-    obj, out, spp, threads, max_depth = sys.argv[sys.argv.index("--") + 1:]
+    obj, out, spp, threads, max_depth, seed = sys.argv[sys.argv.index("--") + 1:]
     scene = bpy.context.scene
     for o in list(bpy.data.objects):
         bpy.data.objects.remove(o, do_unlink=True)
@@ -95,7 +95,7 @@ def main():
     cycles.blur_glossy = 0.0
     cycles.pixel_filter_type = "BOX"
     cycles.filter_width = 1.0
-    cycles.seed = 1
+    cycles.seed = int(seed)
     scene.render.threads_mode = "FIXED"
     scene.render.threads = int(threads)
     scene.render.resolution_x = scene.render.resolution_y = 512

@@ -61,7 +61,7 @@ def main():
     out.write('Camera "perspective" "float fov" [ 39.3077 ]\n')
     out.write('Sampler "%s" "integer pixelsamples" [ 16 ]\n' % args.sampler)
     out.write('Integrator "path" "integer maxdepth" [ %d ] "bool regularize" false\n' % args.max_depth)
-    out.write('PixelFilter "box" "vector2 radius" [ 0.5 0.5 ]\n')
+    out.write('PixelFilter "box" "float xradius" [ 0.5 ] "float yradius" [ 0.5 ]\n')
     out.write('Film "rgb" "integer xresolution" [ %d ] "integer yresolution" [ %d ] '
               '"string filename" "cornell.exr"\n' % (args.size, args.size))
     out.write("WorldBegin\n")

@@ -31,6 +31,7 @@ BvhAccelerator::BvhAccelerator(const Scene& scene) : scene_(scene), meshes_(scen
             for (int32_t m : scene.meshes[inst.shape].face_materials)
                 culls |= m >= 0 && scene.materials[size_t(m)].one_sided;
         instance_culls_back_faces_.push_back(culls);
+        instance_is_identity_.push_back(inst.world_from_object.matrix == Mat4(1.0f));
         if (inst.kind == ShapeKind::kPlane) {
             infinite_instances_.push_back(i);
             continue;
@@ -46,7 +47,9 @@ BvhAccelerator::BvhAccelerator(const Scene& scene) : scene_(scene), meshes_(scen
 template <bool kAnyHit>
 bool BvhAccelerator::trace_instance(uint32_t index, const Ray& world_ray, ShapeHit& hit) const {
     const Instance& inst = scene_.instances[index];
-    Ray ray = to_object_space(inst, world_ray);
+    // Most instances of loaded files sit where they were modelled: no transform to apply (the
+    // result would be the same, bit for bit, for the finite rays integrators trace).
+    const Ray ray = instance_is_identity_[index] ? world_ray : to_object_space(inst, world_ray);
     if (inst.kind != ShapeKind::kMesh) return intersect_analytic(scene_, inst, ray, hit);
     const MeshBvh& mesh = meshes_[inst.shape];
     if (mesh.bvh.empty()) return false;

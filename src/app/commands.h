@@ -12,7 +12,7 @@ struct RenderArgs {
     std::string output = "render.png";
     std::optional<int> width, height, spp, max_depth, light_samples;
     std::string accelerator = "bvh";
-    std::optional<std::string> integrator, shading, fog_evaluation, filter;
+    std::optional<std::string> integrator, shading, fog_evaluation, filter, sampler;
     std::optional<uint64_t> seed;
     int threads = 0;
     float exposure = 0.0f;

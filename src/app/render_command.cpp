@@ -15,6 +15,7 @@
 #include "raster/raster_renderer.h"
 #include "trace/integrator.h"
 #include "trace/renderer.h"
+#include "trace/sample_stream.h"
 
 namespace glint {
 
@@ -66,6 +67,7 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.shading) s.shading = *args.shading;
     if (args.seed) s.seed = *args.seed;
     if (args.filter) s.filter = *args.filter;
+    if (args.sampler) s.sampler = *args.sampler;
     if (args.no_next_event) s.next_event = false;
 }
 
@@ -133,6 +135,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--up", a.up, "Camera up direction x,y,z");
     cmd.add_option("--fov", a.fov, "Vertical field of view in degrees");
     cmd.add_option("--filter", a.filter, "Reconstruction filter of path and light: box, gaussian");
+    cmd.add_option("--sampler", a.sampler,
+                   "Camera samples of path: sobol (scrambled, stratified), independent");
     cmd.add_flag("--no-nee", a.no_next_event,
                  "Path tracing without next-event estimation (BSDF sampling only)");
     cmd.add_option("--checkpoint-every", a.checkpoint_every,
@@ -174,6 +178,10 @@ int run_render(const RenderArgs& args) {
         parse_pixel_filter(*args.filter);
     else
         parse_pixel_filter(scene.settings.filter, args.scene, "/render/filter");
+    if (args.sampler)
+        parse_sampler(*args.sampler);
+    else
+        parse_sampler(scene.settings.sampler, args.scene, "/render/sampler");
     ProgressiveOptions progressive = progressive_options(args, scene, write_options);
 
     std::optional<InterruptGuard> interrupts;

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "core/math.h"
-#include "core/rng.h"
 
 namespace glint {
 
@@ -20,19 +19,10 @@ PixelFilter parse_pixel_filter(const std::string& name, const std::string& file 
 
 inline constexpr float kGaussianSigma = 0.5f, kGaussianRadius = 1.5f;
 
-// An offset from the pixel centre, in pixels, distributed by the filter.
-inline Vec2 sample_filter_offset(PixelFilter filter, Rng& rng) {
-    if (filter == PixelFilter::kBox) return Vec2(rng.next_float() - 0.5f, rng.next_float() - 0.5f);
-    auto truncated_normal = [&] {
-        for (;;) {  // Box–Muller, rejecting the tail beyond the radius (about 0.3% of draws)
-            float u1 = 1.0f - rng.next_float(), u2 = rng.next_float();
-            float x = kGaussianSigma * std::sqrt(-2.0f * std::log(u1)) * std::cos(2.0f * kPi * u2);
-            if (std::fabs(x) <= kGaussianRadius) return x;
-        }
-    };
-    float x = truncated_normal();
-    return Vec2(x, truncated_normal());
-}
+// The offset from the pixel centre, in pixels, distributed by the filter, for uniform u in
+// [0, 1)²: each axis through the inverse of the filter's 1-D distribution (for the Gaussian a
+// table of 1024 intervals, linearly interpolated), so stratified u gives stratified offsets.
+Vec2 sample_filter_offset(PixelFilter filter, Vec2 u);
 
 // The normalised 1-D filter weight at offset d pixels from a pixel centre (the 2-D weight is
 // the product over x and y).

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/rng.h"
 #include "test_support.h"
 
 namespace glint {
@@ -24,7 +25,7 @@ TEST(PixelFilter, SampledOffsetsFollowTheFilter) {
         std::vector<double> histogram(kBins, 0.0);
         Rng rng(1, 2);
         for (int i = 0; i < kSamples; ++i) {
-            Vec2 d = sample_filter_offset(f, rng);
+            Vec2 d = sample_filter_offset(f, Vec2(rng.next_float(), rng.next_float()));
             ASSERT_LE(std::fabs(d.x), kGaussianRadius);
             int bin = int((d.x + 1.5f) / 3.0f * kBins);
             histogram[size_t(std::clamp(bin, 0, kBins - 1))] += 1.0;

@@ -44,8 +44,8 @@ class JsonSceneReader {
 
     void read_render(const JsonValue& v) {
         v.only_keys({"width", "height", "spp", "integrator", "shading", "max_depth",
-                     "light_samples", "seed", "background", "local_viewer", "next_event",
-                     "filter"});
+                     "light_samples", "seed", "background", "local_viewer", "next_event", "filter",
+                     "sampler"});
         RenderSettings& s = scene_.settings;
         if (auto w = v.find("width")) s.width = int(w->as_integer(1, 1 << 16));
         if (auto h = v.find("height")) s.height = int(h->as_integer(1, 1 << 16));
@@ -59,6 +59,7 @@ class JsonSceneReader {
         s.local_viewer = v.get_bool("local_viewer", s.local_viewer);
         s.next_event = v.get_bool("next_event", s.next_event);
         if (auto f = v.find("filter")) s.filter = f->as_string();
+        if (auto f = v.find("sampler")) s.sampler = f->as_string();
     }
 
     void read_camera(const JsonValue& v) {

@@ -28,6 +28,7 @@ struct RenderSettings {
     // by BSDF sampling alone.
     bool next_event = true;
     std::string filter = "box";  // reconstruction filter of path and light: box, gaussian
+    std::string sampler = "sobol";  // path's camera samples: sobol, independent
 };
 
 }  // namespace glint

@@ -85,6 +85,7 @@ uint64_t scene_fingerprint(const Scene& scene) {
     h.value(s.background);
     h.value(s.next_event);
     h.text(s.filter);
+    h.text(s.sampler);
     return h.hash();
 }
 

@@ -1,7 +1,6 @@
 #include "trace/integrator.h"
 
 #include "core/error.h"
-#include "trace/path_tracer.h"
 #include "trace/whitted.h"
 
 namespace glint {
@@ -62,9 +61,8 @@ Color integrate(IntegratorKind kind, const RenderContext& context, const Ray& ra
         case IntegratorKind::kRaster:
             return Color(0.0f);  // drawn by render_raster, never per ray
         case IntegratorKind::kPath:
-            return trace_path(context, ray, rng, context.scene.settings.next_event);
         case IntegratorKind::kLight:
-            return Color(0.0f);  // splatted by the light tracer, never per camera ray
+            return Color(0.0f);  // rendered in passes by render_progressive, never per ray
         case IntegratorKind::kNormals:
         case IntegratorKind::kDepth:
             break;

@@ -11,10 +11,11 @@ namespace {
 
 // Direct light at a surface point from one light chosen by power, through an unoccluded shadow
 // ray, MIS-weighted against the BSDF's own sampling of the same direction.
-Color next_event(const RenderContext& ctx, const Bsdf& bsdf, const Hit& hit, Vec3 wo, Rng& rng) {
+Color next_event(const RenderContext& ctx, const Bsdf& bsdf, const Hit& hit, Vec3 wo,
+                 SampleStream& samples) {
     LightArrival light;
-    float u_select = rng.next_float();
-    Vec2 u(rng.next_float(), rng.next_float());
+    float u_select = samples.next_1d();
+    Vec2 u = samples.next_2d();
     if (!ctx.lights.sample_arrival(hit.position, u_select, u, light)) return Color(0.0f);
     Color f = bsdf.eval(wo, light.wi);
     float cos_surface = std::fabs(glm::dot(light.wi, bsdf.frame.z));
@@ -45,7 +46,8 @@ float emitter_pdf(const RenderContext& ctx, const Hit& hit, const Material& m, V
 
 }  // namespace
 
-Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Rng& rng, bool next_event_on) {
+Color trace_path(const RenderContext& ctx, const Ray& camera_ray, SampleStream& samples,
+                 bool next_event_on) {
     const Scene& scene = ctx.scene;
     const int max_depth = scene.settings.max_depth;
     Ray ray{camera_ray.origin, glm::normalize(camera_ray.direction), 0.0f, kInfinity};
@@ -73,10 +75,10 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Rng& rng, bool
         if (bsdf.empty()) break;
         const Vec3 wo = -ray.direction;
         if (next_event_on && bsdf.has_non_delta())
-            radiance += throughput * next_event(ctx, bsdf, hit, wo, rng);
+            radiance += throughput * next_event(ctx, bsdf, hit, wo, samples);
         BsdfSample s;
-        float uc = rng.next_float();
-        Vec2 u(rng.next_float(), rng.next_float());
+        float uc = samples.next_1d();
+        Vec2 u = samples.next_2d();
         if (!bsdf.sample(wo, uc, u, s)) break;
         throughput *= s.f * (std::fabs(glm::dot(s.wi, bsdf.frame.z)) / s.pdf);
         if (!is_finite(throughput) || max_component(throughput) <= 0.0f) break;
@@ -86,7 +88,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Rng& rng, bool
             Ray{offset_ray_origin(hit.position, hit.geometric_normal, s.wi), s.wi, 0.0f, kInfinity};
         if (depth >= 3) {
             float survive = std::min(1.0f, std::max(0.05f, max_component(throughput)));
-            if (rng.next_float() >= survive) break;
+            if (samples.next_1d() >= survive) break;
             throughput /= survive;
         }
     }

@@ -1,7 +1,7 @@
 #pragma once
 
-#include "core/rng.h"
 #include "trace/render_context.h"
+#include "trace/sample_stream.h"
 
 namespace glint {
 
@@ -11,6 +11,7 @@ namespace glint {
 // roulette from the fourth vertex on; at most settings.max_depth bounces (0: emitters only, 1:
 // direct lighting). With `next_event` false every light is found by BSDF sampling alone (the
 // cross-check: both converge to the same image).
-Color trace_path(const RenderContext& context, const Ray& camera_ray, Rng& rng, bool next_event);
+Color trace_path(const RenderContext& context, const Ray& camera_ray, SampleStream& samples,
+                 bool next_event);
 
 }  // namespace glint

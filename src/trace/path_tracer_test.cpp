@@ -182,6 +182,31 @@ TEST(PathTracing, WithAndWithoutNextEventEstimationAgree) {
     EXPECT_LT(expect_same_means(with, without), 0.02);
 }
 
+// Noise of an estimator: the mean squared difference of two renders with different seeds.
+double noise(Scene scene) {
+    Image a = render(scene, 0, nullptr);
+    scene.settings.seed += 101;
+    Image b = render(scene, 0, nullptr);
+    double sum = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+        Color d = a.pixels[i] - b.pixels[i];
+        sum += glm::dot(d, d);
+    }
+    return sum / double(a.pixels.size());
+}
+
+// Scrambled Sobol samples converge to the same image as independent ones, with less noise at
+// the same sample count (the reason to use them).
+TEST(PathTracing, SobolSamplesConvergeToTheSameImageWithLessNoise) {
+    GLINT_REQUIRE_SHARED();
+    Scene sobol = cornell(48, 32, "path"), independent = sobol;
+    independent.settings.sampler = "independent";
+    EXPECT_LT(expect_same_means(sobol, independent), 0.02);
+    Scene sobol16 = cornell(32, 16, "path"), independent16 = sobol16;
+    independent16.settings.sampler = "independent";
+    EXPECT_LT(noise(sobol16), 0.8 * noise(independent16));
+}
+
 TEST(PathTracing, ImagesAreIdenticalForOneAndTwoThreads) {
     GLINT_REQUIRE_SHARED();
     for (const char* integrator : {"path", "light"}) {

@@ -34,6 +34,7 @@ class PassRenderer {
           width_(ctx.scene.settings.width),
           height_(ctx.scene.settings.height),
           filter_(parse_pixel_filter(ctx.scene.settings.filter)),
+          sampler_(parse_sampler(ctx.scene.settings.sampler)),
           camera_(ctx.scene.camera, width_, height_),
           light_tracer_(ctx) {}
 
@@ -52,11 +53,11 @@ class PassRenderer {
                 for (int y = tile.y0; y < tile.y1; ++y)
                     for (int x = tile.x0; x < tile.x1; ++x) {
                         uint64_t pixel = uint64_t(y) * uint64_t(width_) + uint64_t(x);
-                        Rng rng(s.seed, pass * pixels + pixel);
+                        SampleStream samples(sampler_, s.seed, pixel, pass, pixels);
                         Vec2 film = Vec2(float(x) + 0.5f, float(y) + 0.5f) +
-                                    sample_filter_offset(filter_, rng);
+                                    sample_filter_offset(filter_, samples.next_2d());
                         image.at(x, y) =
-                            trace_path(ctx_, camera_.generate(film), rng, s.next_event);
+                            trace_path(ctx_, camera_.generate(film), samples, s.next_event);
                     }
             },
             [](int64_t, int64_t) {});
@@ -85,6 +86,7 @@ class PassRenderer {
     IntegratorKind kind_;
     int threads_, width_, height_;
     PixelFilter filter_;
+    SamplerKind sampler_;
     CameraRays camera_;
     LightTracer light_tracer_;
 };
