@@ -40,9 +40,9 @@ render() {
     local who=$1 n=$2 threads=$3 out=$4 seed=${5:-1} start end
     start=$(date +%s.%N)
     case $who in
-        glint | glint-embree)
-            local accel=bvh
-            [[ $who == glint-embree ]] && accel=embree
+        glint | glint-bvh)
+            local accel=embree
+            [[ $who == glint-bvh ]] && accel=bvh
             "$glint" render "$obj" --integrator path --max-depth 5 --width 512 --height 512 \
                 --eye 278,273,-800 --look-at 278,273,0 --up 0,1,0 --fov 39.3077 --accel $accel \
                 --spp "$n" --threads "$threads" --seed "$seed" --quiet -o "$out" ;;
@@ -56,11 +56,11 @@ render() {
 }
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 
-# glint-embree is glint with Embree as its ray accelerator (--accel embree); it shares glint's
-# reference (the accelerators find the same hits).
-renderers=(glint glint-embree pbrt cycles)
+# glint-bvh is glint with its own BVH as the ray accelerator (--accel bvh) instead of the default
+# Embree; it shares glint's reference (the accelerators find the same hits).
+renderers=(glint glint-bvh pbrt cycles)
 for who in "${renderers[@]}"; do
-    if [[ $who == glint-embree ]]; then
+    if [[ $who == glint-bvh ]]; then
         ln -sf "$work/glint-reference.exr" "$work/$who-reference.exr"
     elif [[ ! -f $work/$who-reference.exr ]]; then
         echo "reference: $who, $reference_spp spp ($(render "$who" "$reference_spp" 2 "$work/$who-reference.exr") s)"
@@ -86,7 +86,7 @@ for ((round = 1; round <= rounds; ++round)); do
     done
 done
 echo
-echo "| renderer | threads | s per spp (512², median) | relMSE at 10 s (median) | glint / it (error ratio) |"
+echo "| renderer | threads | s per spp (512², median) | relMSE at 10 s (median) | glint's error / its error |"
 echo "|---|---|---|---|---|"
 for threads in 1 2; do
     glint_error=$(printf '%s' "${results[glint,$threads]}" | awk 'NF { print $1 }' | median)

@@ -11,7 +11,7 @@ struct RenderArgs {
     std::string scene;  // empty: the built-in default scene
     std::string output = "render.png";
     std::optional<int> width, height, spp, max_depth, light_samples;
-    std::string accelerator = "bvh";
+    std::string accelerator = "embree";
     std::optional<std::string> integrator, shading, fog_evaluation, filter, sampler;
     std::optional<uint64_t> seed;
     int threads = 0;

@@ -22,7 +22,7 @@ struct RenderStatus {
     uint32_t passes = 0;  // progressive integrators only
 };
 Image render(const Scene& scene, int threads, Progress* progress,
-             AcceleratorKind accelerator = AcceleratorKind::kBvh,
+             AcceleratorKind accelerator = AcceleratorKind::kEmbree,
              const ProgressiveOptions& progressive = {}, RenderStatus* status = nullptr);
 
 }  // namespace glint
