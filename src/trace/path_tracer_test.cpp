@@ -182,6 +182,15 @@ TEST(PathTracing, WithAndWithoutNextEventEstimationAgree) {
     EXPECT_LT(expect_same_means(with, without), 0.02);
 }
 
+// The same on the Cornell box, whose small light BSDF sampling alone finds rarely: many more
+// samples without NEE, and a looser bound on the test's power.
+TEST(PathTracing, WithAndWithoutNextEventEstimationAgreeOnTheCornellBox) {
+    GLINT_REQUIRE_SHARED();
+    Scene with = cornell(32, 16, "path"), without = cornell(32, 512, "path");
+    without.settings.next_event = false;
+    EXPECT_LT(expect_same_means(with, without), 0.06);
+}
+
 // Noise of an estimator: the mean squared difference of two renders with different seeds.
 double noise(Scene scene) {
     Image a = render(scene, 0, nullptr);
