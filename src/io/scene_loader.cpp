@@ -11,6 +11,49 @@
 
 namespace glint {
 
+namespace {
+
+// The horizontal direction (+z, −z, +x or −x from the centre) to look from: the one the
+// surfaces' summed vector area (Σ area × front normal) points to most. A closed surface sums to
+// zero — any side will do, and +z (glTF's front) is kept — while a room or a Cornell box, wound
+// to be seen from inside and open on one side, sums to the opening's direction.
+Vec3 viewing_side(const Scene& scene) {
+    glm::dvec3 sum(0.0);
+    double total = 0.0;
+    auto add = [&](Vec3 a, Vec3 b, Vec3 c) {
+        glm::dvec3 area_normal = 0.5 * glm::cross(glm::dvec3(b - a), glm::dvec3(c - a));
+        sum += area_normal;
+        total += glm::length(area_normal);
+    };
+    for (const Instance& inst : scene.instances) {
+        const Transform& t = inst.world_from_object;
+        if (inst.kind == ShapeKind::kMesh) {
+            const TriangleMesh& mesh = scene.meshes[inst.shape];
+            for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
+                add(t.point(mesh.positions[mesh.indices[i]]),
+                    t.point(mesh.positions[mesh.indices[i + 1]]),
+                    t.point(mesh.positions[mesh.indices[i + 2]]));
+        } else if (inst.kind == ShapeKind::kPolygon) {
+            const Polygon& p = scene.polygons[inst.shape];
+            Vec3 first = t.point(scene.polygon_vertices[p.first_vertex]);
+            for (uint32_t k = 1; k + 1 < p.vertex_count; ++k)
+                add(first, t.point(scene.polygon_vertices[p.first_vertex + k]),
+                    t.point(scene.polygon_vertices[p.first_vertex + k + 1]));
+        }
+    }
+    const Vec3 sides[] = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(-1, 0, 0)};
+    Vec3 best = sides[0];
+    double best_dot = 0.05 * total;  // below this the surface is (nearly) closed
+    for (Vec3 side : sides)
+        if (glm::dot(sum, glm::dvec3(side)) > best_dot) {
+            best_dot = glm::dot(sum, glm::dvec3(side));
+            best = side;
+        }
+    return best;
+}
+
+}  // namespace
+
 Camera framing_camera(const Scene& scene) {
     Bounds3 b = scene.finite_bounds();
     if (b.empty()) return Camera::look_at(Vec3(0, 0, 5), Vec3(0.0f), Vec3(0, 1, 0), 45.0f);
@@ -19,7 +62,7 @@ Camera framing_camera(const Scene& scene) {
     float fov = 45.0f;
     float distance = radius / std::sin(glm::radians(0.5f * fov));
     Camera camera =
-        Camera::look_at(center + Vec3(0.0f, 0.0f, distance), center, Vec3(0, 1, 0), fov);
+        Camera::look_at(center + distance * viewing_side(scene), center, Vec3(0, 1, 0), fov);
     camera.near_clip = std::max(1e-4f, 0.01f * radius);
     camera.far_clip = 2.0f * distance + 2.0f * radius;
     return camera;

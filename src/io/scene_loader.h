@@ -14,7 +14,9 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics);
 // The built-in default scene (scenes/default.json, compiled into the binary).
 Scene default_scene(Diagnostics& diagnostics);
 
-// A camera looking along −z at the scene's bounds, far enough back to see all of them.
+// A camera that sees the scene's whole bounds, looking at their centre horizontally from the side
+// where the most surface faces it (along −z from +z unless another side shows more: a room or a
+// Cornell box is seen through its open side).
 Camera framing_camera(const Scene& scene);
 
 }  // namespace glint

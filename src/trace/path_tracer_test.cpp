@@ -191,6 +191,21 @@ TEST(PathTracing, WithAndWithoutNextEventEstimationAgreeOnTheCornellBox) {
     EXPECT_LT(expect_same_means(with, without), 0.06);
 }
 
+// The Cornell box OBJ has no camera: the framing camera looks in through its open side, and the
+// light it sees is the MTL's.
+TEST(PathTracing, CornellBoxRendersWithoutACamera) {
+    GLINT_REQUIRE_SHARED();
+    Diagnostics diagnostics;
+    Scene scene = load_scene((test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(),
+                             diagnostics);
+    EXPECT_LT(scene.camera.eye().z, scene.finite_bounds().min.z);  // in front of the opening
+    scene.settings.width = scene.settings.height = 24;
+    scene.settings.samples_per_pixel = 4;
+    scene.settings.integrator = "path";
+    Image image = render(scene, 0, nullptr);
+    EXPECT_GT(channel_stats(image, 0).mean, 0.05);
+}
+
 // Noise of an estimator: the mean squared difference of two renders with different seeds.
 double noise(Scene scene) {
     Image a = render(scene, 0, nullptr);
