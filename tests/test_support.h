@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -52,6 +54,26 @@ inline Scene scene_from_json(const std::string& json) {
     Diagnostics diagnostics;
     load_json_scene_from_string(json, "test.json", ".", scene, diagnostics);
     return scene;
+}
+
+// The GL fog factor (linear, exp, exp²; clamped to [0, 1]) at distance d, in double precision:
+// the independent reference the rasterizer's fog is held to.
+inline double gl_fog_factor(const FogSettings& fog, double d) {
+    double f = 1.0;
+    switch (fog.mode) {
+        case FogMode::kLinear:
+            f = (fog.end - d) / (fog.end - fog.start);
+            break;
+        case FogMode::kExp:
+            f = std::exp(-d * fog.density);
+            break;
+        case FogMode::kExp2:
+            f = std::exp(-std::pow(d * fog.density, 2.0));
+            break;
+        case FogMode::kNone:
+            break;
+    }
+    return std::clamp(f, 0.0, 1.0);
 }
 
 // The InputError message of f(), or "" when it does not throw.

@@ -8,23 +8,14 @@ MAXDEPTH counts scattering events as glint and pbrt do (1: direct light only); C
 bounces after the first hit, so it gets MAXDEPTH - 1. Prints the render time in seconds.
 """
 import math
+import os
 import sys
 import time
 
 import bpy
 
-
-def read_mtl(path):
-    materials, current = {}, None
-    for line in open(path):
-        words = line.split()
-        if not words:
-            continue
-        if words[0] == "newmtl":
-            current = materials.setdefault(words[1], {})
-        elif words[0] in ("Kd", "Ke") and current is not None:
-            current[words[0]] = [float(w) for w in words[1:4]]
-    return materials
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cornell_to_pbrt import read_mtl  # noqa: E402  (the same MTL reading as the pbrt side)
 
 
 def make_material(name, kd, ke):

@@ -40,21 +40,7 @@ glm::dvec3 gl_reference(Vec3 p_float, const FogSettings& fog) {
     glm::dvec3 c = ambient * 0.1 + att * (ambient * 0.05 + diffuse * (1.5 * n_dot_l));
     if (n_dot_l > 0.0)
         c += att * specular * 1.5 * std::pow(std::max(0.0, glm::normalize(l + v).y), 16.0);
-    double range = glm::length(p - eye), f = 1.0;
-    switch (fog.mode) {
-        case FogMode::kLinear:
-            f = (fog.end - range) / (fog.end - fog.start);
-            break;
-        case FogMode::kExp:
-            f = std::exp(-range * fog.density);
-            break;
-        case FogMode::kExp2:
-            f = std::exp(-std::pow(range * fog.density, 2.0));
-            break;
-        case FogMode::kNone:
-            break;
-    }
-    f = std::clamp(f, 0.0, 1.0);
+    double f = test::gl_fog_factor(fog, glm::length(p - eye));
     return f * c + (1.0 - f) * glm::dvec3(fog.color);
 }
 

@@ -155,24 +155,6 @@ std::optional<Hit> nearest_hit(const Scene& scene, dvec3 origin, dvec3 direction
     return best;
 }
 
-double gl_fog_factor(const FogSettings& fog, double eye_plane_distance) {
-    double d = eye_plane_distance, f = 1.0;
-    switch (fog.mode) {
-        case FogMode::kLinear:
-            f = (fog.end - d) / (fog.end - fog.start);
-            break;
-        case FogMode::kExp:
-            f = std::exp(-d * fog.density);
-            break;
-        case FogMode::kExp2:
-            f = std::exp(-std::pow(d * fog.density, 2.0));
-            break;
-        case FogMode::kNone:
-            break;
-    }
-    return std::clamp(f, 0.0, 1.0);
-}
-
 // The fraction of pixels whose 8-bit value is within one level of the GL reference in every
 // channel.
 double fraction_matching_gl(const GlScene& gl, const Image& image) {
@@ -201,7 +183,7 @@ double fraction_matching_gl(const GlScene& gl, const Image& image) {
                     expected += b[k] * gl_vertex_color(m, p, dvec3(mesh.normals[i]), to_viewer);
                 }
                 dvec3 p = eye + hit->t * direction;
-                double f = gl_fog_factor(scene.fog, glm::dot(p - eye, forward));
+                double f = test::gl_fog_factor(scene.fog, glm::dot(p - eye, forward));
                 expected = f * expected + (1.0 - f) * dvec3(scene.fog.color);
             }
             bool ok = true;
