@@ -120,7 +120,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_flag("--png-linear", a.png_linear,
                  "PNG holds clamped linear values, no exposure, tone map or sRGB");
     cmd.add_flag("--dither", a.dither, "Dither before 8-bit PNG output against banding");
-    cmd.add_option("--max-depth", a.max_depth, "Maximum ray depth (reflections and refractions)");
+    cmd.add_option("--max-depth", a.max_depth,
+                   "Maximum depth: Whitted recursion; scattering events of path and light");
     cmd.add_option("--light-samples", a.light_samples, "Shadow rays per area light triangle");
     cmd.add_option("--accel", a.accelerator, "Ray accelerator: bvh, embree, brute-force")
         ->capture_default_str();
