@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+
 #include "core/math.h"
 
 namespace glint {
@@ -45,6 +47,18 @@ GLINT_HD inline float power_heuristic(float f, float g) {
 }
 
 GLINT_HD inline float luminance(Color c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+// Russian roulette, the same for every integrator: from vertex kRouletteStartDepth on, a path
+// survives with probability max(0.05, its throughput's largest component) (at most 1), and a
+// survivor's throughput is divided by that probability, so the estimate stays unbiased. `u` is
+// uniform in [0, 1); returns false when the path ends.
+inline constexpr int kRouletteStartDepth = 3;
+GLINT_HD inline bool survives_roulette(Color& throughput, float u) {
+    float survive = std::min(1.0f, std::max(0.05f, max_component(throughput)));
+    if (u >= survive) return false;
+    throughput /= survive;
+    return true;
+}
 
 // An orthonormal basis with `n` as z, to move directions into a shading frame and back.
 struct Frame {

@@ -5,6 +5,7 @@
 #include "shading/classic_shading.h"
 #include "shading/light_sample.h"
 #include "shading/material_bsdf.h"
+#include "shading/sampling.h"
 
 namespace glint {
 
@@ -102,11 +103,8 @@ void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) co
         if (!is_finite(throughput) || max_component(throughput) <= 0.0f) return;
         ray =
             Ray{offset_ray_origin(hit.position, hit.geometric_normal, s.wi), s.wi, 0.0f, kInfinity};
-        if (depth >= 3) {
-            float survive = std::min(1.0f, std::max(0.05f, max_component(throughput)));
-            if (rng.next_float() >= survive) return;
-            throughput /= survive;
-        }
+        if (depth >= kRouletteStartDepth && !survives_roulette(throughput, rng.next_float()))
+            return;
     }
 }
 

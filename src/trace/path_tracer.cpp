@@ -86,11 +86,8 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, SampleStream& 
         bsdf_pdf = s.pdf;
         ray =
             Ray{offset_ray_origin(hit.position, hit.geometric_normal, s.wi), s.wi, 0.0f, kInfinity};
-        if (depth >= 3) {
-            float survive = std::min(1.0f, std::max(0.05f, max_component(throughput)));
-            if (samples.next_1d() >= survive) break;
-            throughput /= survive;
-        }
+        if (depth >= kRouletteStartDepth && !survives_roulette(throughput, samples.next_1d()))
+            break;
     }
     return is_finite(radiance) ? radiance : Color(0.0f);
 }

@@ -36,15 +36,18 @@ class PassRenderer {
           filter_(parse_pixel_filter(ctx.scene.settings.filter)),
           sampler_(parse_sampler(ctx.scene.settings.sampler)),
           camera_(ctx.scene.camera, width_, height_),
-          light_tracer_(ctx) {}
+          light_tracer_(ctx),
+          pass_(width_, height_),
+          lanes_(kind == IntegratorKind::kLight ? kLightLanes : 0, Image(width_, height_)) {}
 
-    Image render(uint32_t pass) const {
+    // The pass's estimate; the buffers are reused from pass to pass (valid until the next call).
+    const Image& render(uint32_t pass) {
         return kind_ == IntegratorKind::kLight ? light_pass(pass) : path_pass(pass);
     }
 
   private:
-    Image path_pass(uint32_t pass) const {
-        Image image(width_, height_);
+    const Image& path_pass(uint32_t pass) {
+        Image& image = pass_;
         const RenderSettings& s = ctx_.scene.settings;
         const uint64_t pixels = uint64_t(width_) * uint64_t(height_);
         parallel_for_tiles(
@@ -64,9 +67,9 @@ class PassRenderer {
         return image;
     }
 
-    Image light_pass(uint32_t pass) const {
+    const Image& light_pass(uint32_t pass) {
         const uint64_t paths = uint64_t(width_) * uint64_t(height_);
-        std::vector<Image> lanes(kLightLanes, Image(width_, height_));
+        for (Image& lane : lanes_) std::fill(lane.pixels.begin(), lane.pixels.end(), Color(0.0f));
         std::optional<tbb::global_control> limit;
         if (threads_ > 0)
             limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads_));
@@ -74,10 +77,11 @@ class PassRenderer {
             uint64_t first = paths * uint64_t(lane) / kLightLanes,
                      last = paths * uint64_t(lane + 1) / kLightLanes;
             light_tracer_.trace(pass * paths + first, last - first, ctx_.scene.settings.seed,
-                                filter_, lanes[size_t(lane)]);
+                                filter_, lanes_[size_t(lane)]);
         });
-        Image image(width_, height_);
-        for (const Image& lane : lanes)
+        Image& image = pass_;
+        std::fill(image.pixels.begin(), image.pixels.end(), Color(0.0f));
+        for (const Image& lane : lanes_)
             for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] += lane.pixels[i];
         return image;
     }
@@ -89,6 +93,8 @@ class PassRenderer {
     SamplerKind sampler_;
     CameraRays camera_;
     LightTracer light_tracer_;
+    Image pass_;                // this pass's estimate
+    std::vector<Image> lanes_;  // light tracing: each lane's splats
 };
 
 }  // namespace
