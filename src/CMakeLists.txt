@@ -43,6 +43,7 @@ add_library(glint_lib STATIC
     trace/light_tracer.cpp
     trace/path_tracer.cpp
     trace/progressive_renderer.cpp
+    trace/mlt_renderer.cpp
     trace/renderer.cpp
     trace/sample_stream.cpp
     trace/whitted.cpp

@@ -26,6 +26,9 @@ struct RenderArgs {
     bool no_next_event = false;
     std::optional<double> checkpoint_every, preview_every;
     bool resume = false;
+    std::optional<float> mlt_large_step, mlt_sigma, patch_size, radiosity_threshold;
+    std::optional<int> mlt_bootstrap, mlt_chains;
+    std::optional<std::string> radiosity_view;
 };
 
 struct InfoArgs {

@@ -69,6 +69,26 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.filter) s.filter = *args.filter;
     if (args.sampler) s.sampler = *args.sampler;
     if (args.no_next_event) s.next_event = false;
+    if (args.mlt_large_step) s.mlt.large_step_probability = *args.mlt_large_step;
+    if (args.mlt_sigma) s.mlt.sigma = *args.mlt_sigma;
+    if (args.mlt_bootstrap) s.mlt.bootstrap_samples = *args.mlt_bootstrap;
+    if (args.mlt_chains) s.mlt.chains = *args.mlt_chains;
+    if (args.patch_size) s.radiosity.patch_size = *args.patch_size;
+    if (args.radiosity_threshold) s.radiosity.threshold = *args.radiosity_threshold;
+    if (args.radiosity_view) s.radiosity.view = *args.radiosity_view;
+}
+
+void check_method_settings(const RenderArgs& args) {
+    if (args.mlt_large_step && !(*args.mlt_large_step >= 0.0f && *args.mlt_large_step <= 1.0f))
+        throw InputError("", "--mlt-large-step", "must be between 0 and 1");
+    for (auto [value, name] :
+         {std::pair{args.mlt_sigma, "--mlt-sigma"}, std::pair{args.patch_size, "--patch-size"},
+          std::pair{args.radiosity_threshold, "--radiosity-threshold"}})
+        if (value && !(*value > 0.0f && std::isfinite(*value)))
+            throw InputError("", name, "must be a positive number");
+    for (auto [value, name] : {std::pair{args.mlt_bootstrap, "--mlt-bootstrap"},
+                               std::pair{args.mlt_chains, "--mlt-chains"}})
+        if (value && *value < 1) throw InputError("", name, "must be at least 1");
 }
 
 // Checkpoints sit next to the output (OUTPUT.checkpoint), previews too (OUTPUT.preview.png).
@@ -145,6 +165,19 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_flag("--resume", a.resume, "path/light: continue from OUTPUT.checkpoint");
     cmd.add_option("--preview-every", a.preview_every,
                    "path/light: write the running image to OUTPUT.preview.png every SECONDS");
+    cmd.add_option("--mlt-large-step", a.mlt_large_step,
+                   "mlt: probability of a large step (a whole new path), default 0.3");
+    cmd.add_option("--mlt-sigma", a.mlt_sigma,
+                   "mlt: deviation of a small step in primary sample space, default 0.01");
+    cmd.add_option("--mlt-bootstrap", a.mlt_bootstrap,
+                   "mlt: bootstrap paths that estimate the normalisation, default 100000");
+    cmd.add_option("--mlt-chains", a.mlt_chains, "mlt: Markov chains, default 256");
+    cmd.add_option("--patch-size", a.patch_size,
+                   "radiosity: longest patch edge in scene units (default: extent / 24)");
+    cmd.add_option("--radiosity-threshold", a.radiosity_threshold,
+                   "radiosity: stop when the unshot power is below this share, default 0.001");
+    cmd.add_option("--radiosity-view", a.radiosity_view,
+                   "radiosity: show the solution by raster (Gouraud) or raycast");
     cmd.add_flag("-q,--quiet", a.quiet, "No progress output");
 }
 
@@ -154,6 +187,7 @@ int run_render(const RenderArgs& args) {
         args.scene.empty() ? default_scene(diagnostics) : load_scene(args.scene, diagnostics);
     if (!args.quiet)
         for (const std::string& w : diagnostics.warnings) fmt::print(stderr, "warning: {}\n", w);
+    check_method_settings(args);
     apply_setting_overrides(args, scene.settings);
     apply_camera_overrides(args, scene);
     if (args.fog_evaluation)
@@ -200,6 +234,7 @@ int run_render(const RenderArgs& args) {
                        : "; --resume continues from " + progressive.checkpoint_path);
         return 130;
     }
+    if (!args.quiet && !status.report.empty()) fmt::print(stderr, "{}\n", status.report);
     if (!args.quiet) fmt::print(stderr, "wrote {}\n", args.output);
     return 0;
 }

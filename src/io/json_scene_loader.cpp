@@ -45,7 +45,7 @@ class JsonSceneReader {
     void read_render(const JsonValue& v) {
         v.only_keys({"width", "height", "spp", "integrator", "shading", "max_depth",
                      "light_samples", "seed", "background", "local_viewer", "next_event", "filter",
-                     "sampler"});
+                     "sampler", "mlt", "radiosity"});
         RenderSettings& s = scene_.settings;
         if (auto w = v.find("width")) s.width = int(w->as_integer(1, 1 << 16));
         if (auto h = v.find("height")) s.height = int(h->as_integer(1, 1 << 16));
@@ -60,6 +60,27 @@ class JsonSceneReader {
         s.next_event = v.get_bool("next_event", s.next_event);
         if (auto f = v.find("filter")) s.filter = f->as_string();
         if (auto f = v.find("sampler")) s.sampler = f->as_string();
+        if (auto m = v.find("mlt")) read_mlt(*m, s.mlt);
+        if (auto r = v.find("radiosity")) read_radiosity(*r, s.radiosity);
+    }
+
+    static void read_mlt(const JsonValue& v, MltSettings& m) {
+        v.only_keys({"large_step_probability", "sigma", "bootstrap_samples", "chains"});
+        m.large_step_probability = v.get_float("large_step_probability", m.large_step_probability);
+        if (!(m.large_step_probability >= 0.0f && m.large_step_probability <= 1.0f))
+            v.at("large_step_probability").fail("must be between 0 and 1");
+        m.sigma = v.get_positive("sigma", m.sigma);
+        if (auto n = v.find("bootstrap_samples"))
+            m.bootstrap_samples = int(n->as_integer(1, 1 << 30));
+        if (auto n = v.find("chains")) m.chains = int(n->as_integer(1, 1 << 24));
+    }
+
+    static void read_radiosity(const JsonValue& v, RadiositySettings& r) {
+        v.only_keys({"patch_size", "threshold", "max_shots", "view"});
+        r.patch_size = v.get_positive("patch_size", r.patch_size);
+        r.threshold = v.get_positive("threshold", r.threshold);
+        if (auto n = v.find("max_shots")) r.max_shots = int(n->as_integer(1, 1 << 30));
+        if (auto f = v.find("view")) r.view = f->as_string();
     }
 
     void read_camera(const JsonValue& v) {

@@ -7,6 +7,22 @@
 
 namespace glint {
 
+// Metropolis light transport (`mlt`); the mutations per pixel are samples_per_pixel.
+struct MltSettings {
+    float large_step_probability = 0.3f;  // share of proposals that draw a whole new path
+    float sigma = 0.01f;                  // deviation of a small step in primary sample space
+    int bootstrap_samples = 100000;       // independent paths that estimate the normalisation
+    int chains = 256;                     // Markov chains, started from bootstrap paths
+};
+
+// Progressive refinement radiosity (`radiosity`).
+struct RadiositySettings {
+    float patch_size = 0.0f;  // longest patch edge in scene units; 0: 1/24 of the scene's extent
+    float threshold = 1e-3f;  // stop when the unshot power is below this share of the emitted
+    int max_shots = 200000;   // and in any case after this many shots
+    std::string view = "raster";  // how the solution is shown: raster (Gouraud), raycast
+};
+
 struct RenderSettings {
     int width = 640;
     int height = 480;
@@ -27,8 +43,10 @@ struct RenderSettings {
     // The path tracer's next-event estimation (light sampling with MIS); off, lights are found
     // by BSDF sampling alone.
     bool next_event = true;
-    std::string filter = "box";  // reconstruction filter of path and light: box, gaussian
+    std::string filter = "box";     // reconstruction filter of path and light: box, gaussian
     std::string sampler = "sobol";  // path's camera samples: sobol, independent
+    MltSettings mlt;
+    RadiositySettings radiosity;
 };
 
 }  // namespace glint

@@ -13,10 +13,11 @@ struct NamedIntegrator {
 };
 
 constexpr NamedIntegrator kIntegrators[] = {
-    {"normals", IntegratorKind::kNormals}, {"depth", IntegratorKind::kDepth},
-    {"raycast", IntegratorKind::kRaycast}, {"whitted", IntegratorKind::kWhitted},
-    {"raster", IntegratorKind::kRaster},   {"path", IntegratorKind::kPath},
-    {"light", IntegratorKind::kLight},
+    {"normals", IntegratorKind::kNormals},     {"depth", IntegratorKind::kDepth},
+    {"raycast", IntegratorKind::kRaycast},     {"whitted", IntegratorKind::kWhitted},
+    {"raster", IntegratorKind::kRaster},       {"path", IntegratorKind::kPath},
+    {"light", IntegratorKind::kLight},         {"mlt", IntegratorKind::kMlt},
+    {"radiosity", IntegratorKind::kRadiosity},
 };
 
 }  // namespace
@@ -47,6 +48,8 @@ ImageContent integrator_content(IntegratorKind kind) {
         case IntegratorKind::kRaster:
         case IntegratorKind::kPath:
         case IntegratorKind::kLight:
+        case IntegratorKind::kMlt:
+        case IntegratorKind::kRadiosity:
             return ImageContent::kRadiance;
     }
     return ImageContent::kRadiance;
@@ -62,7 +65,9 @@ Color integrate(IntegratorKind kind, const RenderContext& context, const Ray& ra
             return Color(0.0f);  // drawn by render_raster, never per ray
         case IntegratorKind::kPath:
         case IntegratorKind::kLight:
-            return Color(0.0f);  // rendered in passes by render_progressive, never per ray
+        case IntegratorKind::kMlt:
+        case IntegratorKind::kRadiosity:
+            return Color(0.0f);  // whole-image renderers of their own, never per ray
         case IntegratorKind::kNormals:
         case IntegratorKind::kDepth:
             break;

@@ -2,6 +2,7 @@
 
 #include "core/offset.h"
 #include "core/rng.h"
+#include "film/splat.h"
 #include "shading/classic_shading.h"
 #include "shading/light_sample.h"
 #include "shading/material_bsdf.h"
@@ -45,18 +46,7 @@ void LightTracer::connect_to_camera(Vec3 x, Vec3 ng, const Splat& splat,
         1.0f / (film_area_ * cos_theta * cos_theta * cos_theta * distance * distance);
     Color value = radiance * importance;
     if (!is_finite(value)) return;
-    if (splat.filter == PixelFilter::kBox) {
-        film.at(int(px), int(py)) += value;
-        return;
-    }
-    const int r = int(std::ceil(kGaussianRadius));
-    for (int y = int(py) - r; y <= int(py) + r; ++y)
-        for (int x = int(px) - r; x <= int(px) + r; ++x) {
-            if (x < 0 || y < 0 || x >= film.width || y >= film.height) continue;
-            float w = filter_weight_1d(splat.filter, float(x) + 0.5f - px) *
-                      filter_weight_1d(splat.filter, float(y) + 0.5f - py);
-            if (w > 0.0f) film.at(x, y) += w * value;
-        }
+    add_splat(film, splat.filter, px, py, value);
 }
 
 void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) const {

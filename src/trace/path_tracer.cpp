@@ -4,6 +4,8 @@
 #include "shading/classic_shading.h"
 #include "shading/material_bsdf.h"
 #include "shading/sampling.h"
+#include "trace/mlt_sampler.h"
+#include "trace/sample_stream.h"
 
 namespace glint {
 
@@ -11,8 +13,9 @@ namespace {
 
 // Direct light at a surface point from one light chosen by power, through an unoccluded shadow
 // ray, MIS-weighted against the BSDF's own sampling of the same direction.
+template <typename Samples>
 Color next_event(const RenderContext& ctx, const Bsdf& bsdf, const Hit& hit, Vec3 wo,
-                 SampleStream& samples) {
+                 Samples& samples) {
     LightArrival light;
     float u_select = samples.next_1d();
     Vec2 u = samples.next_2d();
@@ -46,7 +49,8 @@ float emitter_pdf(const RenderContext& ctx, const Hit& hit, const Material& m, V
 
 }  // namespace
 
-Color trace_path(const RenderContext& ctx, const Ray& camera_ray, SampleStream& samples,
+template <typename Samples>
+Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& samples,
                  bool next_event_on) {
     const Scene& scene = ctx.scene;
     const int max_depth = scene.settings.max_depth;
@@ -91,5 +95,9 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, SampleStream& 
     }
     return is_finite(radiance) ? radiance : Color(0.0f);
 }
+
+template Color trace_path(const RenderContext&, const Ray&, SampleStream&, bool);
+template Color trace_path(const RenderContext&, const Ray&, MltSampler&, bool);
+template Color trace_path(const RenderContext&, const Ray&, RecordedSamples<SampleStream>&, bool);
 
 }  // namespace glint

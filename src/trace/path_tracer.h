@@ -1,7 +1,6 @@
 #pragma once
 
 #include "trace/render_context.h"
-#include "trace/sample_stream.h"
 
 namespace glint {
 
@@ -11,7 +10,11 @@ namespace glint {
 // roulette from the fourth vertex on; at most settings.max_depth bounces (0: emitters only, 1:
 // direct lighting). With `next_event` false every light is found by BSDF sampling alone (the
 // cross-check: both converge to the same image).
-Color trace_path(const RenderContext& context, const Ray& camera_ray, SampleStream& samples,
+//
+// `Samples` hands out the path's random numbers (next_1d, next_2d): a SampleStream for `path`,
+// an MltSampler for `mlt`, whose mutations move through exactly these numbers.
+template <typename Samples>
+Color trace_path(const RenderContext& context, const Ray& camera_ray, Samples& samples,
                  bool next_event);
 
 }  // namespace glint

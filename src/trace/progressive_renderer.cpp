@@ -14,6 +14,7 @@
 #include "trace/camera_rays.h"
 #include "trace/light_tracer.h"
 #include "trace/path_tracer.h"
+#include "trace/sample_stream.h"
 
 namespace glint {
 

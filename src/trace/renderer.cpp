@@ -1,5 +1,6 @@
 #include "trace/renderer.h"
 
+#include <fmt/core.h>
 #include <tbb/global_control.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 #include "raster/raster_renderer.h"
 #include "trace/camera_rays.h"
 #include "trace/integrator.h"
+#include "trace/mlt_renderer.h"
 
 namespace glint {
 
@@ -72,10 +74,21 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
     }
     std::unique_ptr<Accelerator> accelerator = make_accelerator(scene, accelerator_kind);
     RenderContext context(scene, *accelerator);
+    if (kind == IntegratorKind::kMlt) {
+        MltStatistics stats;
+        Image image = render_mlt(context, threads, progress, &stats);
+        if (status)
+            status->report = fmt::format(
+                "mlt: normalisation b = {:.6g}, {} mutations, {:.1f}% accepted, {:.2f} s",
+                stats.normalization, stats.mutations,
+                stats.mutations ? 100.0 * double(stats.accepted) / double(stats.mutations) : 0.0,
+                stats.seconds);
+        return image;
+    }
     if (kind == IntegratorKind::kPath || kind == IntegratorKind::kLight) {
         ProgressiveResult result =
             render_progressive(context, kind, threads, progress, progressive);
-        if (status) *status = {result.complete, result.passes};
+        if (status) *status = {result.complete, result.passes, ""};
         return std::move(result.image);
     }
     CameraRays camera(scene.camera, settings.width, settings.height);

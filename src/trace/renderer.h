@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 #include "accel/accelerator.h"
 #include "core/progress.h"
 #include "film/image.h"
@@ -20,6 +22,7 @@ void check_image_fits(int width, int height, int samples_per_pixel);
 struct RenderStatus {
     bool complete = true;
     uint32_t passes = 0;  // progressive integrators only
+    std::string report;   // what mlt and radiosity tell about their run (one line each)
 };
 Image render(const Scene& scene, int threads, Progress* progress,
              AcceleratorKind accelerator = AcceleratorKind::kEmbree,

@@ -1,0 +1,173 @@
+#include "trace/mlt_renderer.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "film/pixel_filter.h"
+#include "film/splat.h"
+#include "shading/sampling.h"
+#include "trace/camera_rays.h"
+#include "trace/mlt_sampler.h"
+#include "trace/path_tracer.h"
+#include "trace/sample_stream.h"
+
+namespace glint {
+
+namespace {
+
+// As many films as lanes: enough parallelism for the machines glint runs on, few enough that
+// the films stay small next to the scene.
+constexpr int kLanes = 8;
+// Progress is reported, and the lanes join, this many times.
+constexpr uint64_t kRounds = 64;
+// Stream numbers of each chain's mutations and acceptance decisions, apart from the bootstrap's.
+constexpr uint64_t kChainStreams = 1ull << 62, kAcceptStreams = 3ull << 61;
+
+// A path as a function of its primary samples: the first two place it on the film.
+class PrimaryPath {
+  public:
+    explicit PrimaryPath(const RenderContext& ctx)
+        : ctx_(ctx),
+          camera_(ctx.scene.camera, ctx.scene.settings.width, ctx.scene.settings.height),
+          width_(float(ctx.scene.settings.width)),
+          height_(float(ctx.scene.settings.height)) {}
+
+    template <typename Samples>
+    Color operator()(Samples& samples, Vec2& film) const {
+        Vec2 u = samples.next_2d();
+        film = Vec2(std::min(u.x * width_, std::nextafter(width_, 0.0f)),
+                    std::min(u.y * height_, std::nextafter(height_, 0.0f)));
+        return trace_path(ctx_, camera_.generate(film), samples, ctx_.scene.settings.next_event);
+    }
+
+  private:
+    const RenderContext& ctx_;
+    CameraRays camera_;
+    float width_, height_;
+};
+
+struct Chain {
+    MltSampler samples;
+    Rng acceptance;
+    Color radiance;
+    float contribution;  // f = luminance(radiance) > 0
+    Vec2 film;
+    uint64_t steps;  // mutations this chain makes in all
+};
+
+// Bootstrap path i: point i of one stratified sequence over the whole primary sample space (the
+// sampler of `path`, as if the film were one pixel), so the normalisation converges much faster
+// than with independent paths.
+SampleStream bootstrap_stream(const RenderSettings& s, size_t i) {
+    return SampleStream(parse_sampler(s.sampler), s.seed, 0, uint32_t(i), 1);
+}
+
+}  // namespace
+
+Image render_mlt(const RenderContext& ctx, int threads, Progress* progress,
+                 MltStatistics* statistics) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const RenderSettings& s = ctx.scene.settings;
+    const MltSettings& mlt = s.mlt;
+    std::optional<tbb::global_control> limit;
+    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const PrimaryPath path(ctx);
+    const PixelFilter filter = parse_pixel_filter(s.filter);
+
+    // 1. Bootstrap.
+    const size_t bootstrap = size_t(mlt.bootstrap_samples);
+    std::vector<double> cdf(bootstrap);
+    tbb::parallel_for(size_t(0), bootstrap, [&](size_t i) {
+        SampleStream samples = bootstrap_stream(s, i);
+        Vec2 film;
+        cdf[i] = luminance(path(samples, film));
+    });
+    for (size_t i = 1; i < bootstrap; ++i) cdf[i] += cdf[i - 1];
+    const double normalization = bootstrap > 0 ? cdf.back() / double(bootstrap) : 0.0;
+    Image image(s.width, s.height);
+    const uint64_t mutations_per_pixel = uint64_t(s.samples_per_pixel);
+    const uint64_t mutations = mutations_per_pixel * uint64_t(s.width) * uint64_t(s.height);
+    MltStatistics stats;
+    stats.normalization = normalization;
+    if (!(normalization > 0.0)) {  // no path found any light: the image is black
+        if (progress) progress->finish();
+        if (statistics) *statistics = stats;
+        return image;
+    }
+
+    // 2. Chains, each started from a bootstrap path chosen in proportion to f and reproduced
+    // from that path's own stream.
+    const size_t chain_count = size_t(mlt.chains);
+    std::vector<std::optional<Chain>> chains(chain_count);
+    tbb::parallel_for(size_t(0), chain_count, [&](size_t c) {
+        Rng own(s.seed, kChainStreams + c);
+        double target = double(own.next_float()) * cdf.back();
+        size_t index = size_t(std::upper_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
+        index = std::min(index, bootstrap - 1);
+        SampleStream stream = bootstrap_stream(s, index);
+        RecordedSamples<SampleStream> recorded(stream);
+        Vec2 film;
+        Color radiance = path(recorded, film);
+        MltSampler samples(recorded.values, own, mlt.sigma, mlt.large_step_probability);
+        uint64_t steps = mutations / chain_count + (c < mutations % chain_count ? 1 : 0);
+        chains[c].emplace(Chain{samples, Rng(s.seed, kAcceptStreams + c), radiance,
+                                luminance(radiance), film, steps});
+    });
+
+    std::vector<Image> lanes(kLanes, Image(s.width, s.height));
+    std::vector<uint64_t> accepted(kLanes, 0);
+    for (uint64_t round = 0; round < kRounds; ++round) {
+        tbb::parallel_for(0, kLanes, [&](int lane) {
+            Image& film = lanes[size_t(lane)];
+            size_t first = chain_count * size_t(lane) / kLanes,
+                   last = chain_count * size_t(lane + 1) / kLanes;
+            for (size_t c = first; c < last; ++c) {
+                Chain& chain = *chains[c];
+                uint64_t begin = chain.steps * round / kRounds,
+                         end = chain.steps * (round + 1) / kRounds;
+                for (uint64_t step = begin; step < end; ++step) {
+                    chain.samples.start_iteration();
+                    Vec2 proposed_film;
+                    Color proposed = path(chain.samples, proposed_film);
+                    float f = luminance(proposed);
+                    float a =
+                        chain.contribution > 0.0f ? std::min(1.0f, f / chain.contribution) : 1.0f;
+                    if (a > 0.0f)
+                        add_splat(film, filter, proposed_film.x, proposed_film.y,
+                                  proposed * (a / f));
+                    if (a < 1.0f)
+                        add_splat(film, filter, chain.film.x, chain.film.y,
+                                  chain.radiance * ((1.0f - a) / chain.contribution));
+                    if (chain.acceptance.next_float() < a) {
+                        chain.samples.accept();
+                        chain.radiance = proposed;
+                        chain.contribution = f;
+                        chain.film = proposed_film;
+                        ++accepted[size_t(lane)];
+                    } else {
+                        chain.samples.reject();
+                    }
+                }
+            }
+        });
+        if (progress) progress->update(int64_t(round + 1), int64_t(kRounds));
+    }
+    const float scale = float(normalization / double(mutations_per_pixel));
+    for (const Image& lane : lanes)
+        for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] += lane.pixels[i];
+    for (Color& p : image.pixels) p *= scale;
+    if (progress) progress->finish();
+    stats.mutations = mutations;
+    for (uint64_t a : accepted) stats.accepted += a;
+    stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    if (statistics) *statistics = stats;
+    return image;
+}
+
+}  // namespace glint

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstdint>
+
+#include "core/progress.h"
+#include "film/image.h"
+#include "trace/render_context.h"
+
+namespace glint {
+
+struct MltStatistics {
+    double normalization = 0.0;  // b: the mean luminance over the whole film, from the bootstrap
+    uint64_t mutations = 0;
+    uint64_t accepted = 0;
+    double seconds = 0.0;
+};
+
+// Primary-sample-space Metropolis light transport (Kelemen et al. 2002) over `path`'s paths,
+// next-event estimation included. The target function is the luminance f of a path's
+// contribution; its film position is the path's first two numbers, so the chains wander over
+// the whole image and spend their mutations where the light is.
+//
+//   1. Bootstrap: settings.mlt.bootstrap_samples independent paths give b = E[f], the
+//      normalisation that makes the image's brightness unbiased, and the chains' first states,
+//      chosen in proportion to f (so no chain needs a burn-in).
+//   2. settings.mlt.chains chains share samples_per_pixel × width × height mutations, each a
+//      large step with probability settings.mlt.large_step_probability, else a small step of
+//      deviation settings.mlt.sigma; both the proposal (weight a) and the current state
+//      (weight 1 − a) are splatted, Kelemen's expected values, scaled by b / (f · mutations per
+//      pixel).
+//
+// Chains run in a fixed number of lanes, each splatting into its own film, summed in order:
+// the image depends on the seed and the settings, not on the thread count.
+Image render_mlt(const RenderContext& context, int threads, Progress* progress,
+                 MltStatistics* statistics = nullptr);
+
+}  // namespace glint
