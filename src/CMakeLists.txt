@@ -44,6 +44,10 @@ add_library(glint_lib STATIC
     trace/path_tracer.cpp
     trace/progressive_renderer.cpp
     trace/mlt_renderer.cpp
+    trace/camera_ray_image.cpp
+    radiosity/patch_mesh.cpp
+    radiosity/radiosity_solver.cpp
+    radiosity/radiosity_view.cpp
     trace/renderer.cpp
     trace/sample_stream.cpp
     trace/whitted.cpp

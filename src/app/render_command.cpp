@@ -173,7 +173,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
                    "mlt: bootstrap paths that estimate the normalisation, default 100000");
     cmd.add_option("--mlt-chains", a.mlt_chains, "mlt: Markov chains, default 256");
     cmd.add_option("--patch-size", a.patch_size,
-                   "radiosity: longest patch edge in scene units (default: extent / 24)");
+                   "radiosity: longest patch edge in scene units (default: extent / 12)");
     cmd.add_option("--radiosity-threshold", a.radiosity_threshold,
                    "radiosity: stop when the unshot power is below this share, default 0.001");
     cmd.add_option("--radiosity-view", a.radiosity_view,

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/math.h"
+#include "core/ray.h"
 
 namespace glint {
 
@@ -34,6 +35,17 @@ GLINT_HD inline Vec3 offset_ray_origin(Vec3 p, Vec3 geometric_normal, Vec3 direc
         out[a] = std::fabs(p[a]) < kOrigin ? p[a] + kFloatScale * n[a] : stepped;
     }
     return out;
+}
+
+// The shadow ray between two surface points, each stepped off its own surface towards the
+// other. Its parameter stops short of the far end by pbrt's shadow epsilon (t < 1 − 10⁻⁴): an
+// accelerator that intersects in single precision relative to the ray's length (Embree) puts
+// the far surface itself at t ≤ 1 when the ray is long and its end lies only the tiny absolute
+// step off a surface through a coordinate plane (a light at z = 0 seen from 500 units away).
+GLINT_HD inline Ray shadow_ray_between(Vec3 from, Vec3 from_normal, Vec3 to, Vec3 to_normal) {
+    Vec3 a = offset_ray_origin(from, from_normal, to - from);
+    Vec3 b = offset_ray_origin(to, to_normal, from - to);
+    return Ray{a, b - a, 0.0f, 1.0f - 1e-4f};
 }
 
 }  // namespace glint

@@ -61,8 +61,8 @@ std::vector<RasterBatch> mesh_batches(const Scene& scene, const Instance& inst) 
 VertexInput midpoint(const VertexInput& a, const VertexInput& b) {
     Vec3 n = a.normal + b.normal;
     float len = glm::length(n);
-    return {0.5f * (a.position + b.position), len > 0.0f ? n / len : a.normal,
-            0.5f * (a.uv + b.uv)};
+    return {0.5f * (a.position + b.position), len > 0.0f ? n / len : a.normal, 0.5f * (a.uv + b.uv),
+            0.5f * (a.color + b.color)};
 }
 
 }  // namespace
@@ -89,14 +89,14 @@ void subdivide(RasterBatch& batch, int levels) {
 }
 
 std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance& inst,
-                                             Vec3 eye_world, float extent) {
+                                             Vec3 eye_world, float extent, int sphere_columns) {
     if (inst.kind == ShapeKind::kMesh) return mesh_batches(scene, inst);
     RasterBatch batch;
     batch.material = inst.material;
     switch (inst.kind) {
         case ShapeKind::kSphere: {
             const Sphere s = scene.spheres[inst.shape];
-            add_grid(batch, 64, 32, [&](float u, float v) {
+            add_grid(batch, sphere_columns, sphere_columns / 2, [&](float u, float v) {
                 // The ray tracer's parameterisation: u around from +x towards −z, v from the south
                 // pole.
                 float phi = 2.0f * kPi * u, theta = kPi * v;

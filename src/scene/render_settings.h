@@ -17,7 +17,7 @@ struct MltSettings {
 
 // Progressive refinement radiosity (`radiosity`).
 struct RadiositySettings {
-    float patch_size = 0.0f;  // longest patch edge in scene units; 0: 1/24 of the scene's extent
+    float patch_size = 0.0f;  // longest patch edge in scene units; 0: 1/12 of the scene's extent
     float threshold = 1e-3f;  // stop when the unshot power is below this share of the emitted
     int max_shots = 200000;   // and in any case after this many shots
     std::string view = "raster";  // how the solution is shown: raster (Gouraud), raycast

@@ -27,10 +27,8 @@ Color area_light_term(const RenderContext& ctx, const EmissiveTriangle& light, V
             float cos_light = -glm::dot(light.normal, w);
             if (light.two_sided) cos_light = std::fabs(cos_light);
             if (cos_surface <= 0.0f || cos_light <= 0.0f) continue;
-            // Both ends step off their surfaces; the ray's parameter runs from 0 to 1 between them.
-            Vec3 from = offset_ray_origin(p, geometric_normal, w);
-            Vec3 to = offset_ray_origin(q, light.normal, -w);
-            if (ctx.accelerator.occluded(Ray{from, to - from, 0.0f, 1.0f})) continue;
+            if (ctx.accelerator.occluded(shadow_ray_between(p, geometric_normal, q, light.normal)))
+                continue;
             sum += light.radiance * (cos_surface * cos_light / r2);
         }
     return diffuse * sum * (light.area / (kPi * float(strata * strata)));

@@ -26,8 +26,8 @@ Color next_event(const RenderContext& ctx, const Bsdf& bsdf, const Hit& hit, Vec
     Vec3 from = offset_ray_origin(hit.position, hit.geometric_normal, light.wi);
     Ray shadow{from, light.wi, 0.0f, kInfinity};
     if (light.area) {
-        Vec3 to = offset_ray_origin(light.point, light.light_normal, -light.wi);
-        shadow = Ray{from, to - from, 0.0f, 1.0f};
+        shadow =
+            shadow_ray_between(hit.position, hit.geometric_normal, light.point, light.light_normal);
     } else if (std::isfinite(light.distance)) {
         shadow.t_max = glm::length(hit.position + light.distance * light.wi - from);
     }

@@ -163,6 +163,36 @@ TEST(PathTracing, ImagesAreIdenticalForOneAndTwoThreads) {
     }
 }
 
+// A lamp mesh in the plane z = 0 lighting a wall 556 units away (the Cornell box's scale): shadow
+// rays end a tiny absolute step off the lamp, and Embree, intersecting in single precision
+// relative to the ray's length, used to find the lamp itself at t = 1 — the wall went black.
+TEST(PathTracing, ShadowRaysReachAFarLampInACoordinatePlane) {
+    Scene scene = test::scene_from_json(R"({
+        "render": {"width": 16, "height": 16, "spp": 16, "max_depth": 1, "light_samples": 4},
+        "camera": {"eye": [278, 278, 200], "look_at": [278, 278, 556], "fov": 40},
+        "materials": {"lamp": {"base_color": [0, 0, 0], "emission": [1, 1, 1]},
+                      "wall": {"base_color": [0.5, 0.5, 0.5]}},
+        "objects": [
+            {"type": "polygon", "material": "wall", "vertices": [[0, 0, 556], [0, 556, 556], [556, 556, 556], [556, 0, 556]]}]})");
+    // The lamp as a mesh: Embree intersects meshes itself (polygons through glint's routine).
+    TriangleMesh lamp;
+    lamp.positions = {Vec3(0, 0, 0), Vec3(556, 0, 0), Vec3(556, 556, 0), Vec3(0, 556, 0)};
+    lamp.indices = {0, 1, 2, 0, 2, 3};
+    scene.meshes.push_back(lamp);
+    Instance inst;
+    inst.shape = uint32_t(scene.meshes.size() - 1);
+    inst.material = 1;  // "lamp", the first material the scene defined
+    ASSERT_GT(max_component(scene.materials[1].emission), 0.0f);
+    scene.instances.push_back(inst);
+    for (const char* integrator : {"path", "raycast"}) {
+        scene.settings.integrator = integrator;
+        double bvh = channel_stats(render(scene, 0, nullptr, AcceleratorKind::kBvh), 0).mean;
+        double embree = channel_stats(render(scene, 0, nullptr, AcceleratorKind::kEmbree), 0).mean;
+        EXPECT_GT(bvh, 0.05) << integrator;
+        EXPECT_NEAR(embree, bvh, 0.02 * bvh) << integrator;
+    }
+}
+
 // Degenerate geometry (zero-area and needle triangles, a sphere of radius 1e-30, coincident
 // surfaces) and extreme materials (mirror-smooth metal, index 1 and 10 glass, huge emission,
 // shininess 1e6): every pixel stays finite.

@@ -12,7 +12,9 @@
 #include "core/error.h"
 #include "core/parallel.h"
 #include "core/rng.h"
+#include "radiosity/radiosity_view.h"
 #include "raster/raster_renderer.h"
+#include "trace/camera_ray_image.h"
 #include "trace/camera_rays.h"
 #include "trace/integrator.h"
 #include "trace/mlt_renderer.h"
@@ -23,6 +25,29 @@ namespace {
 
 std::string fmt_resolution(int width, int height) {
     return std::to_string(width) + "x" + std::to_string(height);
+}
+
+// Meshes the scene into patches, solves, and shows the solution by raster or raycast.
+Image render_radiosity(const Scene& scene, int threads, Progress* progress,
+                       AcceleratorKind accelerator_kind, RenderStatus* status) {
+    const RadiositySettings& settings = scene.settings.radiosity;
+    RadiosityView view = parse_radiosity_view(settings.view);
+    std::optional<tbb::global_control> limit;
+    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
+    const float patch_size =
+        settings.patch_size > 0.0f ? settings.patch_size : default_patch_size(scene);
+    PatchMesh mesh = build_patch_mesh(scene, patch_size);
+    Scene patches = patch_scene(mesh);
+    std::unique_ptr<Accelerator> accelerator = make_accelerator(patches, accelerator_kind);
+    RadiositySolution solution = solve_radiosity(mesh, scene, *accelerator, settings, progress);
+    if (status)
+        status->report = fmt::format(
+            "radiosity: {} patches (size {:.4g}), {} shots, residual {:.3g}{}, {:.2f} s",
+            mesh.patches.size(), patch_size, solution.shots, solution.residual,
+            solution.converged ? "" : " (stopped at max_shots)", solution.seconds);
+    return view == RadiosityView::kRaster
+               ? draw_radiosity(scene, mesh, solution)
+               : raycast_radiosity(scene, mesh, solution, *accelerator, threads);
 }
 
 }  // namespace
@@ -46,18 +71,6 @@ void check_image_fits(int width, int height, int samples_per_pixel) {
                              " MiB, more than half of this machine's memory");
 }
 
-namespace {
-
-// Sample positions within a pixel: the centre for one sample, otherwise N-rooks (Latin
-// hypercube) stratification, which stratifies both axes for any sample count.
-Vec2 sample_offset(int index, int count, const uint32_t* row_permutation, Rng& rng) {
-    if (count == 1) return Vec2(0.5f);
-    return Vec2((float(index) + rng.next_float()) / float(count),
-                (float(row_permutation[index]) + rng.next_float()) / float(count));
-}
-
-}  // namespace
-
 Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKind accelerator_kind,
              const ProgressiveOptions& progressive, RenderStatus* status) {
     if (status) *status = RenderStatus{};
@@ -72,6 +85,8 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
         if (progress) progress->finish();
         return image;
     }
+    if (kind == IntegratorKind::kRadiosity)
+        return render_radiosity(scene, threads, progress, accelerator_kind, status);
     std::unique_ptr<Accelerator> accelerator = make_accelerator(scene, accelerator_kind);
     RenderContext context(scene, *accelerator);
     if (kind == IntegratorKind::kMlt) {
@@ -91,36 +106,9 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
         if (status) *status = {result.complete, result.passes, ""};
         return std::move(result.image);
     }
-    CameraRays camera(scene.camera, settings.width, settings.height);
-    Image image(settings.width, settings.height, integrator_content(kind));
-
-    const int spp = settings.samples_per_pixel;
-    parallel_for_tiles(
-        settings.width, settings.height, 16, threads,
-        [&](const Tile& tile) {
-            std::vector<uint32_t> rows(static_cast<size_t>(spp));
-            for (int y = tile.y0; y < tile.y1; ++y) {
-                for (int x = tile.x0; x < tile.x1; ++x) {
-                    uint64_t pixel_index = uint64_t(y) * uint64_t(settings.width) + uint64_t(x);
-                    Rng rng(settings.seed, pixel_index);
-                    std::iota(rows.begin(), rows.end(), 0u);
-                    for (int i = spp - 1; i > 0; --i)
-                        std::swap(rows[size_t(i)], rows[rng.next_u32() % uint32_t(i + 1)]);
-                    Color sum(0.0f);
-                    for (int s = 0; s < spp; ++s) {
-                        Vec2 film =
-                            Vec2(float(x), float(y)) + sample_offset(s, spp, rows.data(), rng);
-                        sum += integrate(kind, context, camera.generate(film), rng);
-                    }
-                    image.at(x, y) = sum / float(spp);
-                }
-            }
-        },
-        [&](int64_t done, int64_t total) {
-            if (progress) progress->update(done, total);
-        });
-    if (progress) progress->finish();
-    return image;
+    return render_camera_rays(
+        scene, threads, progress, integrator_content(kind),
+        [&](const Ray& ray, Rng& rng) { return integrate(kind, context, ray, rng); });
 }
 
 }  // namespace glint
