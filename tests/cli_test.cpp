@@ -155,6 +155,9 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
     std::string unreadable = dir.file("locked.json", "{}");
     std::filesystem::permissions(unreadable, std::filesystem::perms::none);
     std::filesystem::create_directories(dir.path() / "folder.json");
+    std::string bad_view = dir.file(
+        "view.json", R"({"render": {"integrator": "radiosity", "radiosity": {"view": "x"}}})");
+    std::string bad_mlt = dir.file("mlt.json", R"({"render": {"mlt": {"chains": 0}}})");
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"render " + quote((dir.path() / "folder.json").string()), "is a directory"},
         {"render " + quote(wrong_type) + " --quiet", "type.json:/render/width"},
@@ -173,6 +176,14 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render -o out.bmp", "unknown image format"},
         {"render scene.txt", "unknown scene format"},
         {"render --no-such-flag", "no-such-flag"},
+        {"render --integrator mlt --mlt-large-step 2", "--mlt-large-step"},
+        {"render --integrator mlt --mlt-sigma 0", "--mlt-sigma"},
+        {"render --integrator mlt --mlt-chains 0", "--mlt-chains"},
+        {"render --integrator mlt --checkpoint-every 1", "only the path and light"},
+        {"render --integrator radiosity --radiosity-view x", "unknown radiosity view 'x'"},
+        {"render --integrator radiosity --patch-size -1", "--patch-size"},
+        {"render " + quote(bad_view), "view.json:/render/radiosity/view"},
+        {"render " + quote(bad_mlt), "mlt.json:/render/mlt/chains"},
         {"info", "scene"},
     };
     for (const auto& [args, message] : cases) {
@@ -258,6 +269,24 @@ TEST(Cli, EveryShippedSceneRenders) {
         EXPECT_TRUE(std::filesystem::exists(out)) << entry.path();
     }
     EXPECT_GE(scenes, 3);
+}
+
+// mlt and radiosity say how their run went: the normalisation and acceptance, the patches,
+// shots and residual.
+TEST(Cli, MltAndRadiosityReportTheirRun) {
+    test::TempDir dir;
+    const std::string out = quote((dir.path() / "r.png").string());
+    Result mlt = run(
+        "render --integrator mlt --width 16 --height 16 --spp 2 --mlt-bootstrap 2000 -o " + out);
+    EXPECT_EQ(mlt.status, 0) << mlt.output;
+    EXPECT_NE(mlt.output.find("mlt: normalisation b = "), std::string::npos) << mlt.output;
+    EXPECT_NE(mlt.output.find("% accepted"), std::string::npos) << mlt.output;
+    Result radiosity =
+        run("render --integrator radiosity --width 16 --height 16 --patch-size 200 -o " + out);
+    EXPECT_EQ(radiosity.status, 0) << radiosity.output;
+    EXPECT_NE(radiosity.output.find(" patches (size 200), "), std::string::npos)
+        << radiosity.output;
+    EXPECT_NE(radiosity.output.find(" shots, residual "), std::string::npos) << radiosity.output;
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "io/image_io.h"
 #include "io/json_fog.h"
 #include "io/scene_loader.h"
+#include "radiosity/radiosity_view.h"
 #include "raster/raster_renderer.h"
 #include "trace/integrator.h"
 #include "trace/renderer.h"
@@ -217,6 +218,10 @@ int run_render(const RenderArgs& args) {
         parse_sampler(*args.sampler);
     else
         parse_sampler(scene.settings.sampler, args.scene, "/render/sampler");
+    if (args.radiosity_view)
+        parse_radiosity_view(*args.radiosity_view);
+    else
+        parse_radiosity_view(scene.settings.radiosity.view, args.scene, "/render/radiosity/view");
     ProgressiveOptions progressive = progressive_options(args, scene, write_options);
 
     std::optional<InterruptGuard> interrupts;
