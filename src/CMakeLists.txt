@@ -29,6 +29,10 @@ add_library(glint_lib STATIC
     io/gltf_validate.cpp
     io/image_io.cpp
     io/json_fog.cpp
+    io/json_visibility.cpp
+    visibility/culler.cpp
+    visibility/cull_report.cpp
+    visibility/level_generator.cpp
     io/json_scene_loader.cpp
     io/json_value.cpp
     io/obj_line_index.cpp
@@ -64,7 +68,8 @@ target_link_libraries(glint_lib
     PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader
             OpenEXR::OpenEXR PkgConfig::STB embree)
 
-add_executable(glint app/main.cpp app/render_command.cpp app/info_command.cpp app/interrupt.cpp)
+add_executable(glint app/main.cpp app/render_command.cpp app/info_command.cpp app/interrupt.cpp
+                     app/level_commands.cpp)
 target_compile_definitions(glint PRIVATE GLINT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glint PRIVATE glint_lib CLI11::CLI11)
 install(TARGETS glint)

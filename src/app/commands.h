@@ -29,6 +29,24 @@ struct RenderArgs {
     std::optional<float> mlt_large_step, mlt_sigma, patch_size, radiosity_threshold;
     std::optional<int> mlt_bootstrap, mlt_chains;
     std::optional<std::string> radiosity_view;
+    std::optional<std::string> cull, stats_json;
+    bool stats = false;
+};
+
+struct GenLevelArgs {
+    int rooms = 10;
+    uint64_t seed = 1;
+    std::string output = "level.json";
+};
+
+struct WalkArgs {
+    std::string level;
+    int frames = 100;
+    std::optional<std::string> stats_json, output_pattern;
+    std::string cull = "all";
+    std::optional<int> width, height;
+    int threads = 0;
+    bool quiet = false;
 };
 
 struct InfoArgs {
@@ -37,9 +55,13 @@ struct InfoArgs {
 
 void add_render_options(CLI::App& command, RenderArgs& args);
 void add_info_options(CLI::App& command, InfoArgs& args);
+void add_gen_level_options(CLI::App& command, GenLevelArgs& args);
+void add_walk_options(CLI::App& command, WalkArgs& args);
 
 // Each returns the process exit status; InputError propagates to main.
 int run_render(const RenderArgs& args);
 int run_info(const InfoArgs& args);
+int run_gen_level(const GenLevelArgs& args);
+int run_walk(const WalkArgs& args);
 
 }  // namespace glint

@@ -17,6 +17,14 @@ int main(int argc, char** argv) {
     CLI::App* info = app.add_subcommand("info", "Print what a scene contains");
     glint::add_render_options(*render, render_args);
     glint::add_info_options(*info, info_args);
+    glint::GenLevelArgs gen_level_args;
+    glint::WalkArgs walk_args;
+    CLI::App* gen_level =
+        app.add_subcommand("gen-level", "Write a test level of rooms, portals and anti-portals");
+    CLI::App* walk =
+        app.add_subcommand("walk", "Move the camera along a level's path, culling every frame");
+    glint::add_gen_level_options(*gen_level, gen_level_args);
+    glint::add_walk_options(*walk, walk_args);
 
     try {
         app.parse(argc, argv);
@@ -33,6 +41,8 @@ int main(int argc, char** argv) {
 
     try {
         if (render->parsed()) return glint::run_render(render_args);
+        if (gen_level->parsed()) return glint::run_gen_level(gen_level_args);
+        if (walk->parsed()) return glint::run_walk(walk_args);
         return glint::run_info(info_args);
     } catch (const glint::InputError& e) {
         fmt::print(stderr, "glint: error: {}\n", e.what());

@@ -17,6 +17,7 @@
 #include "trace/integrator.h"
 #include "trace/renderer.h"
 #include "trace/sample_stream.h"
+#include "visibility/cull_report.h"
 
 namespace glint {
 
@@ -77,6 +78,7 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.patch_size) s.radiosity.patch_size = *args.patch_size;
     if (args.radiosity_threshold) s.radiosity.threshold = *args.radiosity_threshold;
     if (args.radiosity_view) s.radiosity.view = *args.radiosity_view;
+    if (args.cull) s.cull = *args.cull;
 }
 
 void check_method_settings(const RenderArgs& args) {
@@ -179,6 +181,11 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
                    "radiosity: stop when the unshot power is below this share, default 0.001");
     cmd.add_option("--radiosity-view", a.radiosity_view,
                    "radiosity: show the solution by raster (Gouraud) or raycast");
+    cmd.add_option(
+        "--cull", a.cull,
+        "raster: visibility culling, none, frustum, portals, occluders or all (default)");
+    cmd.add_flag("--stats", a.stats, "raster: print the frame's culling statistics");
+    cmd.add_option("--stats-json", a.stats_json, "raster: write the culling statistics to FILE");
     cmd.add_flag("-q,--quiet", a.quiet, "No progress output");
 }
 
@@ -222,6 +229,14 @@ int run_render(const RenderArgs& args) {
         parse_radiosity_view(*args.radiosity_view);
     else
         parse_radiosity_view(scene.settings.radiosity.view, args.scene, "/render/radiosity/view");
+    parse_cull_level(scene.settings.cull);
+    if ((args.cull || args.stats || args.stats_json) &&
+        parse_integrator(scene.settings.integrator) != IntegratorKind::kRaster)
+        throw InputError("",
+                         args.cull    ? "--cull"
+                         : args.stats ? "--stats"
+                                      : "--stats-json",
+                         "only the raster integrator culls");
     ProgressiveOptions progressive = progressive_options(args, scene, write_options);
 
     std::optional<InterruptGuard> interrupts;
@@ -240,6 +255,10 @@ int run_render(const RenderArgs& args) {
         return 130;
     }
     if (!args.quiet && !status.report.empty()) fmt::print(stderr, "{}\n", status.report);
+    if (status.cull) {
+        if (args.stats) fmt::print(stderr, "{}", format_cull_stats(*status.cull));
+        if (args.stats_json) write_cull_stats_json(*args.stats_json, {*status.cull});
+    }
     if (!args.quiet) fmt::print(stderr, "wrote {}\n", args.output);
     return 0;
 }

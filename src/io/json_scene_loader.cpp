@@ -8,6 +8,7 @@
 #include "io/image_io.h"
 #include "io/json_fog.h"
 #include "io/json_value.h"
+#include "io/json_visibility.h"
 #include "io/obj_loader.h"
 
 namespace glint {
@@ -22,7 +23,8 @@ class JsonSceneReader {
         : base_dir_(base_dir), scene_(scene), diagnostics_(diagnostics) {}
 
     void read(const JsonValue& root) {
-        root.only_keys({"render", "camera", "ambient", "fog", "materials", "lights", "objects"});
+        root.only_keys({"render", "camera", "ambient", "fog", "materials", "lights", "objects",
+                        "zones", "portals", "anti_portals", "camera_path"});
         if (auto v = root.find("render")) read_render(*v);
         if (auto v = root.find("materials")) read_materials(*v);
         scene_.ambient_light = root.get_color("ambient", scene_.ambient_light);
@@ -34,6 +36,11 @@ class JsonSceneReader {
         if (auto v = root.find("camera")) read_camera(*v);
         if (auto v = root.find("objects"))
             for (size_t i = 0; i < v->size(); ++i) read_object(v->at(i));
+        VisibilityLevel& level = scene_.level;
+        if (auto v = root.find("zones")) read_zones(*v, level);
+        if (auto v = root.find("portals")) read_portals(*v, level);
+        if (auto v = root.find("anti_portals")) read_anti_portals(*v, level);
+        if (auto v = root.find("camera_path")) read_camera_path(*v, level);
     }
 
   private:
@@ -249,6 +256,7 @@ class JsonSceneReader {
         Instance inst;
         inst.name = v.get_string("name", type);
         if (auto t = v.find("transform")) inst.world_from_object = read_transform(*t);
+        inst.dynamic = v.get_bool("dynamic", false);
         std::optional<JsonValue> material = v.find("material");
 
         if (type == "gltf" || type == "obj") {
@@ -266,7 +274,7 @@ class JsonSceneReader {
         }
         inst.material = material ? material_ref(*material) : 0;
         if (type == "sphere") {
-            v.only_keys({"type", "name", "transform", "material", "center", "radius"});
+            v.only_keys({"type", "name", "transform", "material", "center", "radius", "dynamic"});
             Sphere s;
             s.center = v.get_vec3("center", s.center);
             s.radius = v.get_positive("radius", s.radius);
@@ -274,7 +282,7 @@ class JsonSceneReader {
             inst.shape = uint32_t(scene_.spheres.size());
             scene_.spheres.push_back(s);
         } else if (type == "plane") {
-            v.only_keys({"type", "name", "transform", "material", "point", "normal"});
+            v.only_keys({"type", "name", "transform", "material", "point", "normal", "dynamic"});
             Plane p;
             p.point = v.get_vec3("point", p.point);
             Vec3 n = v.get_vec3("normal", p.normal);
@@ -284,11 +292,11 @@ class JsonSceneReader {
             inst.shape = uint32_t(scene_.planes.size());
             scene_.planes.push_back(p);
         } else if (type == "polygon") {
-            v.only_keys({"type", "name", "transform", "material", "vertices"});
+            v.only_keys({"type", "name", "transform", "material", "vertices", "dynamic"});
             inst.kind = ShapeKind::kPolygon;
             inst.shape = read_polygon(v.at("vertices"));
         } else if (type == "box") {
-            v.only_keys({"type", "name", "transform", "material", "min", "max"});
+            v.only_keys({"type", "name", "transform", "material", "min", "max", "dynamic"});
             Box b;
             b.min = v.get_vec3("min", b.min);
             b.max = v.get_vec3("max", b.max);

@@ -82,7 +82,18 @@ void RasterRenderer::prepare(const Instance& instance, RasterBatch& batch) const
         subdivide(batch, fog.vertex_tessellation);
 }
 
-const Image& RasterRenderer::render(const Camera& camera, RasterShading shading) {
+std::vector<uint32_t> RasterRenderer::triangle_counts() const {
+    std::vector<uint32_t> counts;
+    for (const PreparedInstance& prepared : instances_) {
+        uint32_t n = prepared.instance->kind == ShapeKind::kPlane ? 2 * 64 * 64 : 0;
+        for (const RasterBatch& batch : prepared.batches) n += uint32_t(batch.indices.size() / 3);
+        counts.push_back(n);
+    }
+    return counts;
+}
+
+const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
+                                    const std::vector<uint8_t>* draw) {
     const RenderSettings& settings = scene_.settings;
     const bool lit = shading == RasterShading::kPhong || shading == RasterShading::kGouraud ||
                      shading == RasterShading::kUnlit || shading == RasterShading::kAmbient;
@@ -93,7 +104,9 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading)
     const float aspect = float(settings.width) / float(settings.height);
     SceneFog scene_fog(scene_, camera, aspect);
     const SceneFog* fog = lit && scene_fog.enabled() ? &scene_fog : nullptr;
-    for (PreparedInstance& prepared : instances_) {
+    for (size_t i = 0; i < instances_.size(); ++i) {
+        PreparedInstance& prepared = instances_[i];
+        if (draw && !(*draw)[i]) continue;
         if (prepared.instance->kind != ShapeKind::kPlane) {
             for (RasterBatch& batch : prepared.batches)
                 draw_batch(*prepared.instance, batch, camera, shading, fog);

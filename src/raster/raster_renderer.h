@@ -32,8 +32,12 @@ class RasterRenderer {
   public:
     explicit RasterRenderer(const Scene& scene);
 
-    // A frame of the scene seen from `camera`; valid until the next call.
-    const Image& render(const Camera& camera, RasterShading shading);
+    // A frame of the scene seen from `camera`; valid until the next call. With `draw`, only the
+    // instances it marks (visibility culling's verdict, one entry per instance).
+    const Image& render(const Camera& camera, RasterShading shading,
+                        const std::vector<uint8_t>* draw = nullptr);
+    // The triangles each instance is drawn with (infinite planes: their grid around the eye).
+    std::vector<uint32_t> triangle_counts() const;
 
   private:
     struct PreparedInstance {

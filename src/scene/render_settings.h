@@ -45,6 +45,8 @@ struct RenderSettings {
     bool next_event = true;
     std::string filter = "box";     // reconstruction filter of path and light: box, gaussian
     std::string sampler = "sobol";  // path's camera samples: sobol, independent
+    std::string cull =
+        "all";  // raster's visibility culling: none, frustum, portals, occluders, all
     MltSettings mlt;
     RadiositySettings radiosity;
 };

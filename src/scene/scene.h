@@ -14,6 +14,7 @@
 #include "scene/render_settings.h"
 #include "scene/shapes.h"
 #include "scene/texture.h"
+#include "scene/visibility_level.h"
 
 namespace glint {
 
@@ -30,6 +31,8 @@ struct Instance {
     // where a face has none (or everywhere when override_face_materials is set).
     int32_t material = 0;
     bool override_face_materials = false;
+    // It moves: visibility culling re-assigns it to zones every frame instead of once.
+    bool dynamic = false;
 };
 
 struct SceneCounts {
@@ -61,6 +64,7 @@ struct Scene {
     std::vector<Light> lights;
     Color ambient_light{0.0f};  // the classic global ambient colour
     FogSettings fog;
+    VisibilityLevel level;  // zones, portals and anti-portals, for culling large levels
 
     Camera camera;
     bool has_camera = false;

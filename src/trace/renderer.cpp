@@ -81,7 +81,14 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
         std::optional<tbb::global_control> limit;
         if (threads > 0)
             limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
-        Image image = render_raster(scene, parse_raster_shading(settings.shading));
+        RasterRenderer renderer(scene);
+        VisibilityCuller culler(scene, renderer.triangle_counts());
+        CullStats stats;
+        const std::vector<uint8_t>& draw =
+            culler.cull(scene.camera, float(settings.width) / float(settings.height),
+                        parse_cull_level(settings.cull), &stats);
+        Image image = renderer.render(scene.camera, parse_raster_shading(settings.shading), &draw);
+        if (status) status->cull = stats;
         if (progress) progress->finish();
         return image;
     }
@@ -103,7 +110,10 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
     if (kind == IntegratorKind::kPath || kind == IntegratorKind::kLight) {
         ProgressiveResult result =
             render_progressive(context, kind, threads, progress, progressive);
-        if (status) *status = {result.complete, result.passes, ""};
+        if (status) {
+            status->complete = result.complete;
+            status->passes = result.passes;
+        }
         return std::move(result.image);
     }
     return render_camera_rays(

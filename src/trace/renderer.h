@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "accel/accelerator.h"
@@ -7,6 +8,7 @@
 #include "film/image.h"
 #include "scene/scene.h"
 #include "trace/progressive_renderer.h"
+#include "visibility/culler.h"
 
 namespace glint {
 
@@ -21,8 +23,9 @@ void check_image_fits(int width, int height, int samples_per_pixel);
 // requested stop).
 struct RenderStatus {
     bool complete = true;
-    uint32_t passes = 0;  // progressive integrators only
-    std::string report;   // what mlt and radiosity tell about their run (one line each)
+    uint32_t passes = 0;            // progressive integrators only
+    std::string report;             // what mlt and radiosity tell about their run (one line each)
+    std::optional<CullStats> cull;  // raster: the frame's visibility culling
 };
 Image render(const Scene& scene, int threads, Progress* progress,
              AcceleratorKind accelerator = AcceleratorKind::kEmbree,

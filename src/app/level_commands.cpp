@@ -1,0 +1,131 @@
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <regex>
+
+#include <tbb/global_control.h>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "io/image_io.h"
+#include "io/scene_loader.h"
+#include "raster/raster_renderer.h"
+#include "visibility/cull_report.h"
+#include "visibility/culler.h"
+#include "visibility/level_generator.h"
+
+namespace glint {
+
+namespace {
+
+// The camera at `t` in [0, 1] along the path: eye and target interpolated linearly between
+// the path's points, evenly in time per segment.
+Camera camera_on_path(const Scene& scene, float t) {
+    const std::vector<CameraPathPoint>& path = scene.level.camera_path;
+    float x = t * float(path.size() - 1);
+    size_t i = std::min(size_t(x), path.size() - 1);
+    size_t j = std::min(i + 1, path.size() - 1);
+    float u = x - float(i);
+    Vec3 eye = glm::mix(path[i].eye, path[j].eye, u);
+    Vec3 at = glm::mix(path[i].look_at, path[j].look_at, u);
+    Vec3 up(0, 1, 0);
+    if (glm::length(glm::cross(at - eye, up)) < 1e-6f * glm::length(at - eye)) up = Vec3(0, 0, 1);
+    Camera camera = Camera::look_at(eye, at, up, scene.camera.vertical_fov_degrees);
+    camera.near_clip = scene.camera.near_clip;
+    camera.far_clip = scene.camera.far_clip;
+    return camera;
+}
+
+// "frames/%04d.png" → the name of frame n; the pattern must hold exactly one %d (with an
+// optional zero-padded width).
+std::string frame_name(const std::string& pattern, int n) {
+    static const std::regex one_number("^[^%]*%0?[0-9]*d[^%]*$");
+    if (!std::regex_match(pattern, one_number))
+        throw InputError("", "-o", "expected a pattern with one %d, such as frames/%04d.png");
+    std::vector<char> buffer(pattern.size() + 32);
+    std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), n);
+    return buffer.data();
+}
+
+}  // namespace
+
+void add_gen_level_options(CLI::App& cmd, GenLevelArgs& a) {
+    cmd.add_option("--rooms", a.rooms, "Rooms in the building")->capture_default_str();
+    cmd.add_option("--seed", a.seed, "Random seed")->capture_default_str();
+    cmd.add_option("-o,--output", a.output, "Level file (.json)")->capture_default_str();
+}
+
+void add_walk_options(CLI::App& cmd, WalkArgs& a) {
+    cmd.add_option("level", a.level, "Level file with a camera_path")->required();
+    cmd.add_option("--frames", a.frames, "Frames along the path")->capture_default_str();
+    cmd.add_option("--stats-json", a.stats_json, "Write every frame's culling statistics to FILE");
+    cmd.add_option("-o,--output", a.output_pattern,
+                   "Render the frames to files named by a pattern, e.g. frames/%04d.png");
+    cmd.add_option("--cull", a.cull, "Culling: none, frustum, portals, occluders, all")
+        ->capture_default_str();
+    cmd.add_option("--width", a.width, "Frame width in pixels");
+    cmd.add_option("--height", a.height, "Frame height in pixels");
+    cmd.add_option("--threads", a.threads, "Worker threads (0: all cores)")->capture_default_str();
+    cmd.add_flag("-q,--quiet", a.quiet, "No line per frame");
+}
+
+int run_gen_level(const GenLevelArgs& args) {
+    if (args.rooms < 1 || args.rooms > 100000)
+        throw InputError("", "--rooms", "must be between 1 and 100000");
+    std::ofstream out(args.output);
+    if (!(out << generate_level(args.rooms, args.seed).dump(1) << '\n'))
+        throw InputError(args.output, "", "cannot write the level");
+    fmt::print(stderr, "wrote {} ({} rooms)\n", args.output, args.rooms);
+    return 0;
+}
+
+int run_walk(const WalkArgs& args) {
+    Diagnostics diagnostics;
+    Scene scene = load_scene(args.level, diagnostics);
+    if (scene.level.camera_path.empty())
+        throw InputError(args.level, "/camera_path", "the level has no camera path to walk");
+    if (args.frames < 1) throw InputError("", "--frames", "must be at least 1");
+    if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
+    if (args.width) scene.settings.width = *args.width;
+    if (args.height) scene.settings.height = *args.height;
+    if (scene.settings.width < 1 || scene.settings.height < 1 || scene.settings.width > 65536 ||
+        scene.settings.height > 65536)
+        throw InputError("", "--width", "the frame size must be 1..65536 on each side");
+    const CullLevel cull = parse_cull_level(args.cull);
+    if (args.output_pattern) frame_name(*args.output_pattern, 0);  // refuse a bad pattern early
+    std::optional<tbb::global_control> limit;
+    if (args.threads > 0)
+        limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+
+    RasterRenderer renderer(scene);
+    VisibilityCuller culler(scene, renderer.triangle_counts());
+    const RasterShading shading =
+        parse_raster_shading(scene.settings.shading, args.level, "/render/shading");
+    const float aspect = float(scene.settings.width) / float(scene.settings.height);
+    std::vector<CullStats> frames;
+    for (int f = 0; f < args.frames; ++f) {
+        float t = args.frames > 1 ? float(f) / float(args.frames - 1) : 0.0f;
+        Camera camera = camera_on_path(scene, t);
+        CullStats stats;
+        const std::vector<uint8_t>& draw = culler.cull(camera, aspect, cull, &stats);
+        frames.push_back(stats);
+        if (!args.quiet)
+            fmt::print(stderr,
+                       "frame {}: {} zones, {} portals, {} occluders; drawn {} objects, {} "
+                       "triangles; {:.3f} ms\n",
+                       f, stats.zones_visited, stats.portals_traversed, stats.occluders_used,
+                       stats.objects_drawn, stats.triangles_drawn, stats.milliseconds);
+        if (args.output_pattern) {
+            std::string name = frame_name(*args.output_pattern, f);
+            std::filesystem::path parent = std::filesystem::path(name).parent_path();
+            if (!parent.empty()) std::filesystem::create_directories(parent);
+            write_image(name, renderer.render(camera, shading, &draw), ImageWriteOptions{});
+        }
+    }
+    if (args.stats_json) write_cull_stats_json(*args.stats_json, frames);
+    return 0;
+}
+
+}  // namespace glint

@@ -1,0 +1,117 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/bounds.h"
+#include "scene/camera.h"
+#include "scene/scene.h"
+
+namespace glint {
+
+// How much culling a frame gets; each level includes the ones before it.
+enum class CullLevel {
+    kNone,
+    kFrustum,    // object bounds against the view frustum
+    kPortals,    // + the zones seen through open portals
+    kOccluders,  // + the best few anti-portals' occlusion volumes
+    kAll,        // + what the fog hides completely
+};
+
+CullLevel parse_cull_level(const std::string& name, const std::string& file = "",
+                           const std::string& place = "--cull");
+
+struct CullStageStats {
+    uint64_t objects_tested = 0, objects_culled = 0;
+    uint64_t triangles_tested = 0, triangles_culled = 0;
+};
+
+struct CullStats {
+    bool camera_in_zone = false;
+    bool traversal_overflow = false;  // too many portal paths: every zone was taken as visible
+    uint32_t zones_visited = 0, portals_traversed = 0, occluders_used = 0;
+    CullStageStats frustum, fog, portals, occluders;
+    uint64_t objects_drawn = 0, triangles_drawn = 0;
+    double milliseconds = 0.0;
+};
+
+// Conservative visibility for large levels (scene.level): what could be seen from a camera,
+// never hiding anything that is.
+//
+// Objects are assigned to every zone their world bounds overlap, static ones once, dynamic ones
+// (Instance::dynamic) every frame. A frame finds the zones containing the eye (none: every zone
+// is visible) and walks the portal graph from them: an open portal that survives the current
+// frustum (clipped to it) narrows it to the planes through the eye and the clipped edges plus
+// the portal's own plane, and the walk continues into the zone behind; a closed portal, a
+// portal already on the path (a loop) and one seen edge-on stop it, and an eye closer to a
+// portal's plane than to the corners of its near plane goes through without clipping (planes
+// through an eye in the portal's plane are degenerate). Then the `max_occluders` anti-portals
+// with the largest projected area among those in the view (and in a visible zone, if owned)
+// cast occlusion volumes — the planes through the eye and their edges plus their own plane,
+// minus the pyramids through their holes — that hide the objects and portals entirely inside.
+// Fog that reaches full opacity (linear end; exp and exp² at transmittance 1/512) hides what
+// lies entirely beyond, by true distance from the eye (view depth for view-depth fog).
+//
+// Plane storage is kept from frame to frame: a frame allocates nothing once the pools have
+// grown. The scene must outlive the culler; dynamic instances may move between frames.
+class VisibilityCuller {
+  public:
+    VisibilityCuller(const Scene& scene, std::vector<uint32_t> triangles_per_instance,
+                     int max_occluders = 4);
+
+    // 1 for every instance to draw; valid until the next call.
+    const std::vector<uint8_t>& cull(const Camera& camera, float aspect, CullLevel level,
+                                     CullStats* stats = nullptr);
+
+    // Of the last frame: which zones were found visible, which anti-portals were used.
+    const std::vector<uint8_t>& visible_zones() const { return zone_visible_; }
+    const std::vector<uint32_t>& used_occluders() const { return chosen_; }
+
+  private:
+    struct FrustumRef {
+        uint32_t first, count;  // planes in planes_
+    };
+    struct Occluder {
+        uint32_t first, count;              // the volume's planes in occluder_planes_
+        uint32_t holes_first, holes_count;  // in hole_ranges_
+    };
+
+    void assign_zones(size_t instance);
+    void walk(int32_t zone, FrustumRef frustum, int depth, bool use_occluders);
+    void find_visible_zones(bool use_occluders);
+    void choose_occluders(bool zones_known);
+    bool occluded(const Bounds3& box) const;
+    bool polygon_occluded(const std::vector<Vec3>& polygon) const;
+    bool in_visible_zone_frustum(size_t instance) const;
+    bool eye_over_portal(uint32_t portal) const;
+
+    const Scene& scene_;
+    const VisibilityLevel& level_;
+    std::vector<uint32_t> triangles_;
+    int max_occluders_;
+    std::vector<Bounds3> bounds_;  // world bounds per instance (empty: unbounded, a plane)
+    std::vector<uint8_t> unbounded_;
+    std::vector<std::vector<int32_t>> instance_zones_;
+    std::vector<std::vector<uint32_t>> zone_portals_;
+    std::vector<Vec4> portal_planes_;
+    float portal_epsilon_ = 0.0f;
+    float near_corner_ = 0.0f;  // distance from the eye to its near plane's corners (+ margin)
+
+    // Per frame, reused.
+    Vec3 eye_{0.0f};
+    std::vector<uint8_t> draw_, zone_visible_, portal_on_path_;
+    std::vector<Vec4> planes_;
+    std::vector<std::pair<int32_t, FrustumRef>> zone_frustums_;
+    std::vector<std::vector<Vec3>> clip_a_, clip_b_;  // per walk depth
+    std::vector<std::pair<float, uint32_t>> candidates_;
+    std::vector<uint32_t> chosen_;
+    std::vector<Occluder> occluders_;
+    std::vector<Vec4> occluder_planes_;
+    std::vector<std::pair<uint32_t, uint32_t>> hole_ranges_;  // planes of each hole pyramid
+    uint32_t steps_ = 0;
+    bool overflow_ = false;
+    CullStats* stats_ = nullptr;
+};
+
+}  // namespace glint

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <cstdint>
+
+#include <nlohmann/json.hpp>
+
+namespace glint {
+
+// A test level in glint's JSON scene format (`glint gen-level`): a building of `rooms` rooms on
+// up to 8 floors of 6 × 3 × 6 m rooms, joined by doorway portals (every room reachable; some
+// other doors shut) and by stairwell portals through the floors; walls, floors (with their
+// stairwell holes) and pillars carry anti-portals; tables, balls and pillars furnish the rooms.
+// Around it an outdoor zone with a block of large buildings whose insides hold anti-portals, a
+// row of trees behind them, linear fog, and a camera path from outdoors through the entrance,
+// along doorways and up stairwells. The same rooms and seed give the same level.
+nlohmann::ordered_json generate_level(int rooms, uint64_t seed);
+
+}  // namespace glint
