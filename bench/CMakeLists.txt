@@ -13,3 +13,7 @@ target_link_libraries(llvmpipe_bench PRIVATE glint_lib PkgConfig::OSMESA)
 # Relative MSE of a rendered image against a reference (the path-tracing comparison).
 add_executable(image_compare image_compare.cpp)
 target_link_libraries(image_compare PRIVATE glint_lib)
+
+# Visibility culling along generated levels' camera paths (zones, portals, anti-portals).
+add_executable(visibility_bench visibility_bench.cpp)
+target_link_libraries(visibility_bench PRIVATE glint_lib)

@@ -32,6 +32,7 @@ add_library(glint_lib STATIC
     io/json_visibility.cpp
     visibility/culler.cpp
     visibility/cull_report.cpp
+    visibility/debug_views.cpp
     visibility/level_generator.cpp
     io/json_scene_loader.cpp
     io/json_value.cpp

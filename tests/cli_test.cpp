@@ -1,3 +1,4 @@
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <thread>
 
@@ -158,6 +160,13 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
     std::string bad_view = dir.file(
         "view.json", R"({"render": {"integrator": "radiosity", "radiosity": {"view": "x"}}})");
     std::string bad_mlt = dir.file("mlt.json", R"({"render": {"mlt": {"chains": 0}}})");
+    std::string bad_zone = dir.file(
+        "zone.json", R"({"zones": [{"name": "a", "boxes": [{"min": [0, 0, 0], "max": [1, 1, 1]}]}],
+        "portals": [{"zones": ["a", "b"], "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0]]}]})");
+    std::string concave = dir.file(
+        "concave.json",
+        R"({"anti_portals": [{"vertices": [[0, 0, 0], [2, 0, 0], [1, 0.2, 0], [2, 2, 0], [0, 2, 0]]}]})");
+    std::string no_path = dir.file("nopath.json", R"({"objects": []})");
     const std::vector<std::pair<std::string, std::string>> cases = {
         {"render " + quote((dir.path() / "folder.json").string()), "is a directory"},
         {"render " + quote(wrong_type) + " --quiet", "type.json:/render/width"},
@@ -184,6 +193,13 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render --integrator radiosity --patch-size -1", "--patch-size"},
         {"render " + quote(bad_view), "view.json:/render/radiosity/view"},
         {"render " + quote(bad_mlt), "mlt.json:/render/mlt/chains"},
+        {"render --integrator raster --cull sometimes", "unknown culling 'sometimes'"},
+        {"render --integrator path --cull all", "only the raster integrator culls"},
+        {"render " + quote(bad_zone), "zone.json:/portals/0/zones/1: no zone is called 'b'"},
+        {"render " + quote(concave),
+         "concave.json:/anti_portals/0/vertices/2: polygon is not convex"},
+        {"walk " + quote(no_path), "nopath.json:/camera_path"},
+        {"gen-level --rooms 0", "--rooms"},
         {"info", "scene"},
     };
     for (const auto& [args, message] : cases) {
@@ -269,6 +285,44 @@ TEST(Cli, EveryShippedSceneRenders) {
         EXPECT_TRUE(std::filesystem::exists(out)) << entry.path();
     }
     EXPECT_GE(scenes, 3);
+}
+
+// gen-level writes a level that loads and depends on the seed; walk culls along its camera path,
+// reports every frame (as JSON too) and renders the frames; render --stats reports one frame.
+TEST(Cli, GeneratedLevelsWalkAndReportTheirCulling) {
+    test::TempDir dir;
+    const std::string level = (dir.path() / "level.json").string(),
+                      again = (dir.path() / "again.json").string(),
+                      other = (dir.path() / "other.json").string();
+    ASSERT_EQ(run("gen-level --rooms 14 --seed 4 -o " + quote(level)).status, 0);
+    ASSERT_EQ(run("gen-level --rooms 14 --seed 4 -o " + quote(again)).status, 0);
+    ASSERT_EQ(run("gen-level --rooms 14 --seed 5 -o " + quote(other)).status, 0);
+    auto read = [](const std::string& path) {
+        std::ifstream in(path);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(read(level), read(again));
+    EXPECT_NE(read(level), read(other));
+
+    const std::string stats = (dir.path() / "walk.json").string();
+    const std::string frames = (dir.path() / "frames" / "%02d.png").string();
+    Result walk = run("walk " + quote(level) + " --frames 4 --width 32 --height 24 --stats-json " +
+                      quote(stats) + " -o " + quote(frames));
+    ASSERT_EQ(walk.status, 0) << walk.output;
+    EXPECT_NE(walk.output.find("frame 3: "), std::string::npos) << walk.output;
+    for (int f = 0; f < 4; ++f)
+        EXPECT_TRUE(std::filesystem::exists(dir.path() / "frames" / fmt::format("{:02d}.png", f)));
+    nlohmann::json report = nlohmann::json::parse(read(stats));
+    ASSERT_EQ(report.size(), 4u);
+    EXPECT_GT(report[0]["triangles_drawn"].get<uint64_t>(), 0u);
+    EXPECT_TRUE(report[0].contains("portals"));
+    EXPECT_EQ(run("walk " + quote(level) + " --frames 2 -o frame.png").status, 2);  // no %d
+
+    Result render = run("render " + quote(level) + " --width 32 --height 24 --stats -o " +
+                        quote((dir.path() / "l.png").string()));
+    EXPECT_EQ(render.status, 0) << render.output;
+    EXPECT_NE(render.output.find("zones visited"), std::string::npos) << render.output;
+    EXPECT_NE(render.output.find("occluders  tested"), std::string::npos) << render.output;
 }
 
 // mlt and radiosity say how their run went: the normalisation and acceptance, the patches,

@@ -29,8 +29,8 @@ struct RenderArgs {
     std::optional<float> mlt_large_step, mlt_sigma, patch_size, radiosity_threshold;
     std::optional<int> mlt_bootstrap, mlt_chains;
     std::optional<std::string> radiosity_view;
-    std::optional<std::string> cull, stats_json;
-    bool stats = false;
+    std::optional<std::string> cull, stats_json, map;
+    bool stats = false, overlay = false;
 };
 
 struct GenLevelArgs {

@@ -79,6 +79,8 @@ void apply_setting_overrides(const RenderArgs& args, RenderSettings& s) {
     if (args.radiosity_threshold) s.radiosity.threshold = *args.radiosity_threshold;
     if (args.radiosity_view) s.radiosity.view = *args.radiosity_view;
     if (args.cull) s.cull = *args.cull;
+    s.level_overlay = args.overlay;
+    s.level_map = args.map.has_value();
 }
 
 void check_method_settings(const RenderArgs& args) {
@@ -186,6 +188,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
         "raster: visibility culling, none, frustum, portals, occluders or all (default)");
     cmd.add_flag("--stats", a.stats, "raster: print the frame's culling statistics");
     cmd.add_option("--stats-json", a.stats_json, "raster: write the culling statistics to FILE");
+    cmd.add_flag("--overlay", a.overlay,
+                 "raster: draw the portals and anti-portals over the image");
+    cmd.add_option("--map", a.map, "raster: write a top-down map of the level's culling to FILE");
     cmd.add_flag("-q,--quiet", a.quiet, "No progress output");
 }
 
@@ -230,13 +235,15 @@ int run_render(const RenderArgs& args) {
     else
         parse_radiosity_view(scene.settings.radiosity.view, args.scene, "/render/radiosity/view");
     parse_cull_level(scene.settings.cull);
-    if ((args.cull || args.stats || args.stats_json) &&
-        parse_integrator(scene.settings.integrator) != IntegratorKind::kRaster)
-        throw InputError("",
-                         args.cull    ? "--cull"
-                         : args.stats ? "--stats"
-                                      : "--stats-json",
-                         "only the raster integrator culls");
+    if ((args.cull || args.stats || args.stats_json || args.overlay || args.map) &&
+        parse_integrator(scene.settings.integrator) != IntegratorKind::kRaster) {
+        const char* flag = args.cull      ? "--cull"
+                           : args.stats   ? "--stats"
+                           : args.overlay ? "--overlay"
+                           : args.map     ? "--map"
+                                          : "--stats-json";
+        throw InputError("", flag, "only the raster integrator culls");
+    }
     ProgressiveOptions progressive = progressive_options(args, scene, write_options);
 
     std::optional<InterruptGuard> interrupts;
@@ -259,6 +266,7 @@ int run_render(const RenderArgs& args) {
         if (args.stats) fmt::print(stderr, "{}", format_cull_stats(*status.cull));
         if (args.stats_json) write_cull_stats_json(*args.stats_json, {*status.cull});
     }
+    if (status.level_map) write_image(*args.map, *status.level_map, ImageWriteOptions{});
     if (!args.quiet) fmt::print(stderr, "wrote {}\n", args.output);
     return 0;
 }

@@ -45,8 +45,10 @@ struct RenderSettings {
     bool next_event = true;
     std::string filter = "box";     // reconstruction filter of path and light: box, gaussian
     std::string sampler = "sobol";  // path's camera samples: sobol, independent
-    std::string cull =
-        "all";  // raster's visibility culling: none, frustum, portals, occluders, all
+    // The rasterizer's visibility culling: none, frustum, portals, occluders, all.
+    std::string cull = "all";
+    bool level_overlay = false;  // raster: portals and anti-portals blended over the frame
+    bool level_map = false;      // raster: also make a top-down map of the level (RenderStatus)
     MltSettings mlt;
     RadiositySettings radiosity;
 };

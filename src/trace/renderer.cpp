@@ -18,6 +18,7 @@
 #include "trace/camera_rays.h"
 #include "trace/integrator.h"
 #include "trace/mlt_renderer.h"
+#include "visibility/debug_views.h"
 
 namespace glint {
 
@@ -84,11 +85,16 @@ Image render(const Scene& scene, int threads, Progress* progress, AcceleratorKin
         RasterRenderer renderer(scene);
         VisibilityCuller culler(scene, renderer.triangle_counts());
         CullStats stats;
+        const float aspect = float(settings.width) / float(settings.height);
         const std::vector<uint8_t>& draw =
-            culler.cull(scene.camera, float(settings.width) / float(settings.height),
-                        parse_cull_level(settings.cull), &stats);
+            culler.cull(scene.camera, aspect, parse_cull_level(settings.cull), &stats);
         Image image = renderer.render(scene.camera, parse_raster_shading(settings.shading), &draw);
-        if (status) status->cull = stats;
+        if (settings.level_overlay) draw_level_overlay(image, scene.camera, scene.level, culler);
+        if (status) {
+            status->cull = stats;
+            if (settings.level_map)
+                status->level_map = level_map(scene.level, scene.camera, aspect, culler);
+        }
         if (progress) progress->finish();
         return image;
     }

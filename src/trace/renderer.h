@@ -23,9 +23,10 @@ void check_image_fits(int width, int height, int samples_per_pixel);
 // requested stop).
 struct RenderStatus {
     bool complete = true;
-    uint32_t passes = 0;            // progressive integrators only
-    std::string report;             // what mlt and radiosity tell about their run (one line each)
-    std::optional<CullStats> cull;  // raster: the frame's visibility culling
+    uint32_t passes = 0;             // progressive integrators only
+    std::string report;              // what mlt and radiosity tell about their run (one line each)
+    std::optional<CullStats> cull;   // raster: the frame's visibility culling
+    std::optional<Image> level_map;  // raster with settings.level_map
 };
 Image render(const Scene& scene, int threads, Progress* progress,
              AcceleratorKind accelerator = AcceleratorKind::kEmbree,

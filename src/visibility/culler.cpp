@@ -88,10 +88,46 @@ VisibilityCuller::VisibilityCuller(const Scene& scene, std::vector<uint32_t> tri
     bounds_.resize(n);
     unbounded_.assign(n, 0);
     instance_zones_.resize(n);
-    for (size_t i = 0; i < n; ++i) {
+    zone_instances_.resize(level_.zones.size());
+    for (uint32_t i = 0; i < n; ++i) {
         unbounded_[i] = scene.instances[i].kind == ShapeKind::kPlane;
-        if (!unbounded_[i]) assign_zones(i);
+        if (unbounded_[i]) {
+            unbounded_list_.push_back(i);
+            continue;
+        }
+        assign_zones(i);
+        if (scene.instances[i].dynamic) {
+            dynamic_.push_back(i);
+        } else if (instance_zones_[i].empty()) {
+            free_instances_.push_back(i);
+        } else {
+            for (int32_t z : instance_zones_[i]) zone_instances_[size_t(z)].push_back(i);
+            ++zoned_objects_;
+            zoned_triangles_ += triangles_[i];
+        }
     }
+    seen_.assign(n, 0);
+    // Anti-portals by the zones they lie in (an owned one in its owner only): a frame looks
+    // only at those of the visible zones and those in none.
+    zone_anti_portals_.resize(level_.zones.size());
+    for (uint32_t a = 0; a < level_.anti_portals.size(); ++a) {
+        const AntiPortal& occluder = level_.anti_portals[a];
+        if (occluder.zone >= 0) {
+            zone_anti_portals_[size_t(occluder.zone)].push_back(a);
+            continue;
+        }
+        const Bounds3 box = polygon_bounds(occluder.vertices);
+        bool placed = false;
+        for (size_t z = 0; z < level_.zones.size(); ++z)
+            for (const Bounds3& zone_box : level_.zones[z].boxes)
+                if (overlaps(box, zone_box)) {
+                    zone_anti_portals_[z].push_back(a);
+                    placed = true;
+                    break;
+                }
+        if (!placed) free_anti_portals_.push_back(a);
+    }
+    anti_portal_seen_.assign(level_.anti_portals.size(), 0);
     zone_portals_.resize(level_.zones.size());
     Bounds3 everything = scene.finite_bounds();
     float size = everything.empty() ? 1.0f : glm::length(everything.extent());
@@ -212,20 +248,30 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
     occluders_.clear();
     occluder_planes_.clear();
     hole_ranges_.clear();
-    for (uint32_t a = 0; a < level_.anti_portals.size(); ++a) {
+    auto consider = [&](uint32_t a) {
+        if (anti_portal_seen_[a] == frame_) return;
+        anti_portal_seen_[a] = frame_;
         const AntiPortal& occluder = level_.anti_portals[a];
-        if (zones_known && occluder.zone >= 0 && !zone_visible_[size_t(occluder.zone)]) continue;
         const Bounds3 box = polygon_bounds(occluder.vertices);
         bool outside = false;
         for (int k = 0; k < 6 && !outside; ++k) outside = box_outside(planes_[size_t(k)], box);
-        if (outside) continue;
+        if (outside) return;
         const std::vector<Vec3>& v = occluder.vertices;
         Vec3 normal = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
         Vec3 to_centre = polygon_centroid(v) - eye_;
         float d2 = glm::dot(to_centre, to_centre);
         float facing = std::fabs(glm::dot(normal, to_centre)) / std::sqrt(d2);
-        if (std::fabs(glm::dot(normal, v[0] - eye_)) <= portal_epsilon_) continue;  // edge-on
+        if (std::fabs(glm::dot(normal, v[0] - eye_)) <= portal_epsilon_) return;  // edge-on
         candidates_.push_back({polygon_area(v) * facing / d2, a});
+    };
+    if (zones_known) {
+        for (size_t z = 0; z < level_.zones.size(); ++z)
+            if (zone_visible_[z])
+                for (uint32_t a : zone_anti_portals_[z]) consider(a);
+        for (uint32_t a : free_anti_portals_) consider(a);
+    } else {
+        for (uint32_t a = 0; a < level_.anti_portals.size(); ++a)
+            if (level_.anti_portals[a].zone < 0) consider(a);
     }
     const size_t keep = std::min(candidates_.size(), size_t(std::max(0, max_occluders_)));
     std::partial_sort(candidates_.begin(), candidates_.begin() + ptrdiff_t(keep), candidates_.end(),
@@ -315,6 +361,34 @@ bool VisibilityCuller::in_visible_zone_frustum(size_t i) const {
     return false;
 }
 
+// One object's verdict for this frame, each stage counted in the statistics.
+void VisibilityCuller::evaluate(size_t i, bool through_zones) {
+    const Bounds3& box = bounds_[i];
+    const uint32_t tris = triangles_[i];
+    bool culled = false;
+    for (int k = 0; k < 6 && !culled; ++k) culled = box_outside(planes_[size_t(k)], box);
+    count(stats_->frustum, tris, culled);
+    if (!culled && std::isfinite(fog_horizon_)) {
+        float d = kInfinity;
+        if (scene_.fog.distance == FogDistance::kViewDepth)
+            for (int c = 0; c < 8; ++c)
+                d = std::min(d, -Vec3(view_from_world_ * Vec4(box.corner(c), 1.0f)).z);
+        else
+            d = distance_to_box(eye_, box);
+        culled = d >= fog_horizon_;
+        count(stats_->fog, tris, culled);
+    }
+    if (!culled && through_zones) {
+        culled = !in_visible_zone_frustum(i);
+        count(stats_->portals, tris, culled);
+    }
+    if (!culled && !occluders_.empty()) {
+        culled = occluded(box);
+        count(stats_->occluders, tris, culled);
+    }
+    draw_[i] = culled ? 0 : 1;
+}
+
 const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float aspect,
                                                    CullLevel level, CullStats* stats) {
     const auto start = std::chrono::steady_clock::now();
@@ -322,16 +396,18 @@ const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float a
     stats_ = stats ? stats : &local;
     *stats_ = CullStats{};
     const size_t n = scene_.instances.size();
-    draw_.assign(n, 1);
     chosen_.clear();
     occluders_.clear();
     std::fill(zone_visible_.begin(), zone_visible_.end(), uint8_t(1));
     eye_ = camera.eye();
-    for (size_t i = 0; i < n; ++i)
-        if (scene_.instances[i].dynamic && !unbounded_[i]) assign_zones(i);
+    for (uint32_t i : dynamic_) assign_zones(i);
+    draw_.assign(n, level == CullLevel::kNone ? 1 : 0);
     if (level != CullLevel::kNone) {
-        const Mat4 clip_from_world = camera.clip_from_view(aspect) * camera.view_from_world();
-        const std::array<Vec4, 6> view = frustum_planes(clip_from_world);
+        ++frame_;
+        for (uint32_t i : unbounded_list_) draw_[i] = 1;
+        view_from_world_ = camera.view_from_world();
+        const std::array<Vec4, 6> view =
+            frustum_planes(camera.clip_from_view(aspect) * view_from_world_);
         planes_.assign(view.begin(), view.end());
         // An eye nearer a portal's plane than the near plane's corners could see past a
         // clipped portal: such portals are passed through unclipped.
@@ -340,40 +416,43 @@ const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float a
             camera.near_clip * std::sqrt(1.0f + t * t * (1.0f + aspect * aspect)) + portal_epsilon_;
         const bool zones = level >= CullLevel::kPortals && !level_.zones.empty();
         if (zones) find_visible_zones(false);
+        const bool through_zones = zones && stats_->camera_in_zone && !stats_->traversal_overflow;
         if (level >= CullLevel::kOccluders) {
-            choose_occluders(zones);
+            choose_occluders(through_zones);
             if (zones && !occluders_.empty()) find_visible_zones(true);
         }
-        const float horizon = level >= CullLevel::kAll ? fog_horizon(scene_.fog) : kInfinity;
-        const bool view_depth = scene_.fog.distance == FogDistance::kViewDepth;
-        const Mat4 view_from_world = camera.view_from_world();
-        for (size_t i = 0; i < n; ++i) {
-            if (unbounded_[i]) continue;
-            const Bounds3& box = bounds_[i];
-            const uint32_t tris = triangles_[i];
-            bool outside = false;
-            for (int k = 0; k < 6 && !outside; ++k) outside = box_outside(view[size_t(k)], box);
-            count(stats_->frustum, tris, outside);
-            bool culled = outside;
-            if (!culled && std::isfinite(horizon)) {
-                float d = kInfinity;
-                if (view_depth)
-                    for (int c = 0; c < 8; ++c)
-                        d = std::min(d, -Vec3(view_from_world * Vec4(box.corner(c), 1.0f)).z);
-                else
-                    d = distance_to_box(eye_, box);
-                culled = d >= horizon;
-                count(stats_->fog, tris, culled);
+        fog_horizon_ = level >= CullLevel::kAll ? fog_horizon(scene_.fog) : kInfinity;
+        if (through_zones) {
+            // Only the objects of visible zones are looked at; the rest are culled in bulk.
+            uint64_t objects = 0, triangles = 0;
+            for (size_t z = 0; z < level_.zones.size(); ++z) {
+                if (!zone_visible_[z]) continue;
+                for (uint32_t i : zone_instances_[z]) {
+                    if (seen_[i] == frame_) continue;
+                    seen_[i] = frame_;
+                    ++objects;
+                    triangles += triangles_[i];
+                    evaluate(i, true);
+                }
             }
-            if (!culled && zones && stats_->camera_in_zone && !instance_zones_[i].empty()) {
-                culled = !in_visible_zone_frustum(i);
-                count(stats_->portals, tris, culled);
+            CullStageStats& portals = stats_->portals;
+            portals.objects_tested += zoned_objects_ - objects;
+            portals.objects_culled += zoned_objects_ - objects;
+            portals.triangles_tested += zoned_triangles_ - triangles;
+            portals.triangles_culled += zoned_triangles_ - triangles;
+            for (uint32_t i : free_instances_) evaluate(i, false);
+            for (uint32_t i : dynamic_) {
+                bool any = instance_zones_[i].empty();
+                for (int32_t z : instance_zones_[i]) any = any || zone_visible_[size_t(z)];
+                if (any) {
+                    evaluate(i, !instance_zones_[i].empty());
+                } else {
+                    count(stats_->portals, triangles_[i], true);
+                }
             }
-            if (!culled && !occluders_.empty()) {
-                culled = occluded(box);
-                count(stats_->occluders, tris, culled);
-            }
-            draw_[i] = culled ? 0 : 1;
+        } else {
+            for (size_t i = 0; i < n; ++i)
+                if (!unbounded_[i]) evaluate(i, false);
         }
     }
     for (size_t i = 0; i < n; ++i)

@@ -85,6 +85,7 @@ class VisibilityCuller {
     bool polygon_occluded(const std::vector<Vec3>& polygon) const;
     bool in_visible_zone_frustum(size_t instance) const;
     bool eye_over_portal(uint32_t portal) const;
+    void evaluate(size_t instance, bool through_zones);
 
     const Scene& scene_;
     const VisibilityLevel& level_;
@@ -93,6 +94,12 @@ class VisibilityCuller {
     std::vector<Bounds3> bounds_;  // world bounds per instance (empty: unbounded, a plane)
     std::vector<uint8_t> unbounded_;
     std::vector<std::vector<int32_t>> instance_zones_;
+    std::vector<std::vector<uint32_t>> zone_instances_;  // static instances per zone
+    std::vector<uint32_t> free_instances_;               // static, bounded, in no zone
+    std::vector<uint32_t> dynamic_, unbounded_list_;
+    uint64_t zoned_objects_ = 0, zoned_triangles_ = 0;
+    std::vector<std::vector<uint32_t>> zone_anti_portals_;
+    std::vector<uint32_t> free_anti_portals_;
     std::vector<std::vector<uint32_t>> zone_portals_;
     std::vector<Vec4> portal_planes_;
     float portal_epsilon_ = 0.0f;
@@ -109,6 +116,10 @@ class VisibilityCuller {
     std::vector<Occluder> occluders_;
     std::vector<Vec4> occluder_planes_;
     std::vector<std::pair<uint32_t, uint32_t>> hole_ranges_;  // planes of each hole pyramid
+    std::vector<uint32_t> seen_, anti_portal_seen_;           // the last frame that looked at each
+    uint32_t frame_ = 0;
+    Mat4 view_from_world_{1.0f};
+    float fog_horizon_ = kInfinity;
     uint32_t steps_ = 0;
     bool overflow_ = false;
     CullStats* stats_ = nullptr;

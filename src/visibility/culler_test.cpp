@@ -6,6 +6,7 @@
 #include "raster/raster_renderer.h"
 #include "test_support.h"
 #include "visibility/culler.h"
+#include "visibility/debug_views.h"
 
 // Exact visible-zone sets on small hand-made levels (an L-shaped corridor, a portal behind the
 // camera, one seen edge-on, a shut door, an anti-portal hiding a portal, an occluder with a
@@ -189,6 +190,32 @@ TEST(Visibility, ADynamicObjectIsReassignedAsItMoves) {
     EXPECT_EQ(level.drawn(eye, target)[0], 1);
     ball.world_from_object = Transform::translate(Vec3(0, 0, 0));
     EXPECT_EQ(level.drawn(eye, target)[0], 0);
+}
+
+// The debug views: the portal in front of the camera is tinted green in the frame; on the map the
+// zones found visible are green and the others dark.
+TEST(Visibility, DebugViewsShowPortalsAndVisibleZones) {
+    std::string json = kCorridor;
+    json.replace(json.find("[8, 3, 12]]}"), std::string("[8, 3, 12]]}").size(),
+                 "[8, 3, 12]], \"open\": false}");
+    Level level(json);
+    const Vec3 eye(9, 1.5f, 0.5f), target(9, 1.5f, 2);
+    Camera camera = Camera::look_at(eye, target, Vec3(0, 1, 0), 60.0f);
+    level.culler->cull(camera, 1.0f, CullLevel::kOccluders);
+    Image frame(32, 32);
+    draw_level_overlay(frame, camera, level.scene.level, *level.culler);
+    // The open portal fills the view; the shut one far behind it only its middle.
+    Color side = frame.at(4, 16), middle = frame.at(16, 16);
+    EXPECT_GT(side.y, 0.2f);
+    EXPECT_GT(side.y, 2.0f * side.x);
+    EXPECT_GT(middle.x, side.x + 0.2f);
+    Image map = level_map(level.scene.level, camera, 1.0f, *level.culler, 200);
+    // The map spans x 0..10, z 0..20 (the camera inside): scale (200 − 8) / 20 = 9.6, offset 4.
+    auto at = [&](float x, float z) { return map.at(int(4 + x * 9.6f), int(4 + z * 9.6f)); };
+    Color a = at(5, 1), c = at(9, 18);  // A is visible; C, behind a shut door, is not
+    EXPECT_EQ(level.zones_seen(eye, target), Names({"A", "B"}));
+    EXPECT_GT(a.y, 0.3f);
+    EXPECT_LT(c.y, 0.1f);
 }
 
 }  // namespace
