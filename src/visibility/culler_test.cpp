@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <memory>
 #include <set>
 
@@ -77,6 +78,9 @@ TEST(Visibility, AShutDoorStopsTheWalk) {
                  "[8, 3, 2]], \"open\": false}");
     Level level(json);
     EXPECT_EQ(level.zones_seen(Vec3(9, 1.5f, 1), Vec3(9, 1.5f, 20)), Names({"A"}));
+    // Doors switch: opened between frames, the walk goes through.
+    level.scene.level.portals[0].open = true;
+    EXPECT_EQ(level.zones_seen(Vec3(9, 1.5f, 1), Vec3(9, 1.5f, 20)), Names({"A", "B", "C"}));
 }
 
 TEST(Visibility, ACameraInTheDoorwayGoesThroughUnclipped) {
@@ -180,16 +184,33 @@ TEST(Visibility, ADynamicObjectIsReassignedAsItMoves) {
     json.replace(json.find("[8, 3, 12]]}"), std::string("[8, 3, 12]]}").size(),
                  "[8, 3, 12]], \"open\": false}");
     json.insert(json.size() - 1, R"(, "objects": [
-        {"type": "sphere", "name": "ball", "center": [9, 0.5, 15], "radius": 0.4, "dynamic": true}])");
+        {"type": "sphere", "name": "ball", "center": [9, 0.5, 15], "radius": 0.4, "dynamic": true},
+        {"type": "box", "name": "the shut door", "min": [8, 0, 11.95], "max": [10, 3, 12.05]}])");
     Level level(json);
     const Vec3 eye(9, 1.5f, 0.5f), target(9, 1, 10);  // from A, through A's door, up B
     EXPECT_EQ(level.zones_seen(eye, target), Names({"A", "B"}));
     Instance& ball = level.scene.instances[0];
-    EXPECT_EQ(level.drawn(eye, target)[0], 0);
+    level.scene.settings.width = level.scene.settings.height = 32;
+    level.scene.settings.background = Color(0.5f);  // the unlit ball shows dark against it
+    RasterRenderer renderer(level.scene);
+    const Camera camera = Camera::look_at(eye, target, Vec3(0, 1, 0), 60.0f);
+    // Each position: the verdict, and the culled frame equal to the unculled one.
+    auto check = [&](uint8_t expected) {
+        const std::vector<uint8_t> draw = level.culler->cull(camera, 1.0f, CullLevel::kOccluders);
+        EXPECT_EQ(draw[0], expected);
+        Image culled = renderer.render(camera, RasterShading::kPhong, &draw);
+        Image all = renderer.render(camera, RasterShading::kPhong);
+        EXPECT_EQ(0, std::memcmp(culled.pixels.data(), all.pixels.data(),
+                                 all.pixels.size() * sizeof(Color)));
+        return all;
+    };
+    Image hidden = check(0);
     ball.world_from_object = Transform::translate(Vec3(0, 0, -8));  // now at z = 7, in B
-    EXPECT_EQ(level.drawn(eye, target)[0], 1);
+    Image seen = check(1);
+    EXPECT_NE(0, std::memcmp(hidden.pixels.data(), seen.pixels.data(),
+                             seen.pixels.size() * sizeof(Color)));  // the ball is in the picture
     ball.world_from_object = Transform::translate(Vec3(0, 0, 0));
-    EXPECT_EQ(level.drawn(eye, target)[0], 0);
+    check(0);
 }
 
 // The debug views: the portal in front of the camera is tinted green in the frame; on the map the
