@@ -18,6 +18,7 @@
 #include "core/diagnostics.h"
 #include "io/json_scene_loader.h"
 #include "raster/raster_renderer.h"
+#include "visibility/camera_path.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
 
@@ -29,19 +30,6 @@ using Clock = std::chrono::steady_clock;
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-Camera camera_at(const Scene& scene, float t) {
-    const auto& path = scene.level.camera_path;
-    float x = t * float(path.size() - 1);
-    size_t i = std::min(size_t(x), path.size() - 1), j = std::min(i + 1, path.size() - 1);
-    float u = x - float(i);
-    Vec3 eye = glm::mix(path[i].eye, path[j].eye, u),
-         at = glm::mix(path[i].look_at, path[j].look_at, u);
-    Camera camera = Camera::look_at(eye, at, Vec3(0, 1, 0), scene.camera.vertical_fov_degrees);
-    camera.near_clip = scene.camera.near_clip;
-    camera.far_clip = scene.camera.far_clip;
-    return camera;
 }
 
 // The same scene with every instance unlit in a colour of its own: instance i is red = i + 1.
@@ -93,7 +81,7 @@ int main(int argc, char** argv) {
         std::vector<double> cull_ms, ratio, frame_all, frame_none;
         double worst = 0.0;
         for (int f = 0; f < frames; ++f) {
-            Camera camera = camera_at(scene, frames > 1 ? float(f) / float(frames - 1) : 0.0f);
+            Camera camera = camera_on_path(scene, frames > 1 ? float(f) / float(frames - 1) : 0.0f);
             CullStats stats;
             for (int repeat = 0; repeat < 5; ++repeat) {  // warm, then the median of the rest
                 culler.cull(camera, aspect, CullLevel::kAll, &stats);

@@ -30,6 +30,7 @@ add_library(glint_lib STATIC
     io/image_io.cpp
     io/json_fog.cpp
     io/json_visibility.cpp
+    visibility/camera_path.cpp
     visibility/culler.cpp
     visibility/cull_report.cpp
     visibility/debug_views.cpp

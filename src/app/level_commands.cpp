@@ -12,6 +12,7 @@
 #include "io/image_io.h"
 #include "io/scene_loader.h"
 #include "raster/raster_renderer.h"
+#include "visibility/camera_path.h"
 #include "visibility/cull_report.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
@@ -19,24 +20,6 @@
 namespace glint {
 
 namespace {
-
-// The camera at `t` in [0, 1] along the path: eye and target interpolated linearly between
-// the path's points, evenly in time per segment.
-Camera camera_on_path(const Scene& scene, float t) {
-    const std::vector<CameraPathPoint>& path = scene.level.camera_path;
-    float x = t * float(path.size() - 1);
-    size_t i = std::min(size_t(x), path.size() - 1);
-    size_t j = std::min(i + 1, path.size() - 1);
-    float u = x - float(i);
-    Vec3 eye = glm::mix(path[i].eye, path[j].eye, u);
-    Vec3 at = glm::mix(path[i].look_at, path[j].look_at, u);
-    Vec3 up(0, 1, 0);
-    if (glm::length(glm::cross(at - eye, up)) < 1e-6f * glm::length(at - eye)) up = Vec3(0, 0, 1);
-    Camera camera = Camera::look_at(eye, at, up, scene.camera.vertical_fov_degrees);
-    camera.near_clip = scene.camera.near_clip;
-    camera.far_clip = scene.camera.far_clip;
-    return camera;
-}
 
 // "frames/%04d.png" → the name of frame n; the pattern must hold exactly one %d (with an
 // optional zero-padded width).
