@@ -6,16 +6,10 @@
 
 #include <optional>
 
-#include <algorithm>
-#include <numeric>
-
 #include "core/error.h"
-#include "core/parallel.h"
-#include "core/rng.h"
 #include "radiosity/radiosity_view.h"
 #include "raster/raster_renderer.h"
 #include "trace/camera_ray_image.h"
-#include "trace/camera_rays.h"
 #include "trace/integrator.h"
 #include "trace/mlt_renderer.h"
 #include "visibility/debug_views.h"
