@@ -46,20 +46,25 @@ class PatchBuilder {
             return WorldVertex{v[0].position + a * e0 + b * e1,
                                (1.0f - a - b) * v[0].uv + a * v[1].uv + b * v[2].uv};
         };
+        out_.sources.push_back(
+            {{v[0].position, v[1].position, v[2].position}, n, uint32_t(out_.cells.size())});
         for (int j = 0; j < n; ++j)
             for (int i = 0; i + j < n; ++i) {
-                add_patch(at(i, j), at(i + 1, j), at(i, j + 1), m, material_index);
+                out_.cells.push_back(
+                    add_patch(at(i, j), at(i + 1, j), at(i, j + 1), m, material_index));
                 if (i + j + 1 < n)
-                    add_patch(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), m, material_index);
+                    out_.cells.push_back(
+                        add_patch(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1), m, material_index));
             }
     }
 
   private:
-    void add_patch(WorldVertex a, WorldVertex b, WorldVertex c, const Material& m,
-                   int32_t material_index) {
+    // The new patch triangle's index, or −1 when rounding left it no area.
+    int32_t add_patch(WorldVertex a, WorldVertex b, WorldVertex c, const Material& m,
+                      int32_t material_index) {
         Vec3 cross = glm::cross(b.position - a.position, c.position - a.position);
         float twice_area = glm::length(cross);
-        if (!(twice_area > 0.0f)) return;
+        if (!(twice_area > 0.0f)) return -1;
         const uint32_t triangle = uint32_t(out_.front.size());
         out_.triangles.insert(out_.triangles.end(), {a.position, b.position, c.position});
         Vec2 uv = (a.uv + b.uv + c.uv) / 3.0f;
@@ -79,7 +84,7 @@ class PatchBuilder {
         out_.patches.push_back(p);
         if (m.one_sided) {  // its back is invisible: nothing to light there
             out_.back.push_back(-1);
-            return;
+            return int32_t(triangle);
         }
         Patch q = p;
         std::swap(q.corners[1], q.corners[2]);
@@ -88,6 +93,7 @@ class PatchBuilder {
         q.back = true;
         out_.back.push_back(int32_t(out_.patches.size()));
         out_.patches.push_back(q);
+        return int32_t(triangle);
     }
 
     const Scene& scene_;

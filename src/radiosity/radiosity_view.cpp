@@ -1,5 +1,8 @@
 #include "radiosity/radiosity_view.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/error.h"
 #include "raster/frame_buffer.h"
 #include "raster/rasterizer.h"
@@ -9,15 +12,40 @@ namespace glint {
 
 namespace {
 
-// Shows each vertex's colour, interpolated: Gouraud shading of a solution that is already light.
-struct VertexColorShader {
+// Draws each tessellated triangle whole — they share their edges exactly, so there are no cracks
+// where neighbours were split into different grids — and finds, per pixel, the patch under it
+// from the triangle's own coordinates: the vertex attributes carry (u, v) = the corner's grid
+// coordinates in uv and the triangle's number in colour.x, as custom attributes do in a GPU
+// shader. The colour is then the patch's corner radiances interpolated, as Gouraud shading of
+// the patches would give.
+struct PatchLookupShader {
     static constexpr int kVaryings = 3;
     Mat4 clip_from_world;
+    const PatchMesh* mesh;
+    const RadiositySolution* solution;
+    bool back;  // this pass draws the back sides (the triangles wound the other way)
     ClipVertex vertex(const VertexInput& in) const {
-        return {clip_from_world * Vec4(in.position, 1.0f), {{in.color.x, in.color.y, in.color.z}}};
+        return {clip_from_world * Vec4(in.position, 1.0f), {{in.uv.x, in.uv.y, in.color.x}}};
     }
     Color pixel(const Fragment& f) const {
-        return Color(f.varyings.v[0], f.varyings.v[1], f.varyings.v[2]);
+        const PatchMesh::Source& source = mesh->sources[size_t(std::lround(f.varyings.v[2]))];
+        const int n = source.n;
+        const float x = std::clamp(f.varyings.v[0], 0.0f, 1.0f) * float(n);
+        const float y = std::clamp(f.varyings.v[1], 0.0f, 1.0f) * float(n);
+        int j = std::clamp(int(y), 0, n - 1), i = std::clamp(int(x), 0, n - 1 - j);
+        float fx = x - float(i), fy = y - float(j);
+        const bool upper = fx + fy > 1.0f && i + j + 1 < n;
+        // Weights of the cell's corners in the order the patch has them.
+        float w[3] = {1.0f - fx - fy, fx, fy};
+        if (upper) w[0] = 1.0f - fy, w[1] = fx + fy - 1.0f, w[2] = 1.0f - fx;
+        int32_t triangle = mesh->cells[source.first_cell + cell_index(n, i, j, upper)];
+        if (triangle < 0) return Color(0.0f);
+        int32_t patch = back ? mesh->back[size_t(triangle)] : mesh->front[size_t(triangle)];
+        if (patch < 0) return Color(0.0f);
+        const auto& c = solution->corner_radiance[size_t(patch)];
+        if (back) std::swap(w[1], w[2]);  // the back patch winds the other way
+        return std::max(w[0], 0.0f) * c[0] + std::max(w[1], 0.0f) * c[1] +
+               std::max(w[2], 0.0f) * c[2];
     }
 };
 
@@ -48,22 +76,29 @@ Color radiosity_at(const PatchMesh& mesh, const RadiositySolution& solution, con
 Image draw_radiosity(const Scene& scene, const PatchMesh& mesh, const RadiositySolution& solution) {
     const RenderSettings& s = scene.settings;
     std::vector<VertexInput> vertices;
-    vertices.reserve(3 * mesh.patches.size());
-    for (size_t i = 0; i < mesh.patches.size(); ++i) {
-        const Patch& p = mesh.patches[i];
+    vertices.reserve(3 * mesh.sources.size());
+    const Vec2 grid[3] = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
+    for (size_t t = 0; t < mesh.sources.size(); ++t)
         for (int k = 0; k < 3; ++k)
             vertices.push_back(
-                {p.corners[k], p.normal, Vec2(0.0f), solution.corner_radiance[i][size_t(k)]});
+                {mesh.sources[t].corners[k], Vec3(0, 0, 1), grid[k], Color(float(t), 0, 0)});
+    // Front sides first, then back sides (wound the other way) of the surfaces that have them:
+    // the depth test keeps the first of equal depths, so at a silhouette edge the unlit inside of
+    // a closed object never shows through the lit face in front of it.
+    std::vector<uint32_t> front, back;
+    for (uint32_t t = 0; t < mesh.sources.size(); ++t) {
+        front.insert(front.end(), {3 * t, 3 * t + 1, 3 * t + 2});
+        back.insert(back.end(), {3 * t, 3 * t + 2, 3 * t + 1});
     }
-    std::vector<uint32_t> indices(vertices.size());
-    for (uint32_t i = 0; i < indices.size(); ++i) indices[i] = i;
     FrameBuffer target(s.width, s.height, s.background);
     Rasterizer rasterizer(target);
     const float aspect = float(s.width) / float(s.height);
-    // Each patch faces one way; the patch of the other side is drawn where that side is seen.
-    rasterizer.draw(
-        VertexColorShader{scene.camera.clip_from_view(aspect) * scene.camera.view_from_world()},
-        DrawMesh{&vertices, &indices}, CullMode::kBack);
+    const Mat4 clip_from_world =
+        scene.camera.clip_from_view(aspect) * scene.camera.view_from_world();
+    rasterizer.draw(PatchLookupShader{clip_from_world, &mesh, &solution, false},
+                    DrawMesh{&vertices, &front}, CullMode::kBack);
+    rasterizer.draw(PatchLookupShader{clip_from_world, &mesh, &solution, true},
+                    DrawMesh{&vertices, &back}, CullMode::kBack);
     return std::move(target.color);
 }
 

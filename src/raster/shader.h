@@ -17,7 +17,7 @@ struct VertexInput {
     Vec3 position;  // object space
     Vec3 normal;    // object space, unit (the face normal where the mesh has none)
     Vec2 uv;
-    Color color{1.0f};  // a colour per vertex (GL's gl_Color): radiosity's solution
+    Color color{1.0f};  // a colour per vertex (GL's gl_Color), or three values a shader wants
 };
 
 struct ClipVertex {
