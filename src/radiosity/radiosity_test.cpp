@@ -5,6 +5,7 @@
 #include "accel/accelerator.h"
 #include "core/offset.h"
 #include "core/rng.h"
+#include "io/scene_loader.h"
 #include "radiosity/patch_mesh.h"
 #include "radiosity/radiosity_solver.h"
 #include "radiosity/radiosity_view.h"
@@ -248,6 +249,38 @@ TEST(Radiosity, RasterAndRaycastViewsAgree) {
         close += max_component(glm::abs(raster.pixels[i] - raycast.pixels[i])) <=
                  0.01f * max_component(raycast.pixels[i]) + 1e-4f;
     EXPECT_GT(close, int(0.97 * double(raster.pixels.size())));
+}
+
+// The raster view draws each tessellated triangle whole, so neighbouring faces split into
+// different patch grids leave no cracks between them. Drawn patch by patch, the T-junctions where
+// the tall block's faces meet (8 and 5 steps along the same edge) let the unlit inside of the
+// block through: a dotted black outline in the README's view of the Cornell box.
+TEST(Radiosity, TJunctionsBetweenPatchGridsLeaveNoCracks) {
+    GLINT_REQUIRE_SHARED();
+    Diagnostics diagnostics;
+    Scene scene = load_scene((test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(),
+                             diagnostics);
+    Camera camera =
+        Camera::look_at(Vec3(278, 273, -800), Vec3(278, 273, 0), Vec3(0, 1, 0), 39.3077f);
+    camera.near_clip = scene.camera.near_clip;
+    camera.far_clip = scene.camera.far_clip;
+    camera.aspect = scene.camera.aspect;
+    scene.camera = camera;
+    scene.settings.width = scene.settings.height = 512;
+    scene.settings.integrator = "radiosity";
+    scene.settings.radiosity.max_shots = 64;  // the lamp's patches and a few more: cracks do not
+                                              // depend on convergence
+    Image raster = render(scene, 0, nullptr);
+    scene.settings.radiosity.view = "raycast";
+    Image raycast = render(scene, 0, nullptr);
+    // Black in the raster view inside a region the ray tracer sees lit all around.
+    auto lit = [&](int x, int y) { return max_component(raycast.at(x, y)) > 0.02f; };
+    int dark = 0;
+    for (int y = 1; y + 1 < raster.height; ++y)
+        for (int x = 1; x + 1 < raster.width; ++x)
+            dark += max_component(raster.at(x, y)) < 0.002f && lit(x, y) && lit(x - 1, y) &&
+                    lit(x + 1, y) && lit(x, y - 1) && lit(x, y + 1);
+    EXPECT_EQ(dark, 0);
 }
 
 TEST(Radiosity, ImagesAreIdenticalForOneAndTwoThreads) {
