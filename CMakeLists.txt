@@ -23,8 +23,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 add_subdirectory(src)
+
+if(GLINT_BUILD_TESTS OR GLINT_BUILD_BENCH)
+    add_subdirectory(tests/support)
+endif()
 
 if(GLINT_BUILD_TESTS)
     enable_testing()

@@ -1,19 +1,19 @@
 add_executable(ray_bench ray_bench.cpp)
-target_link_libraries(ray_bench PRIVATE glint_lib)
+target_link_libraries(ray_bench PRIVATE glint_render glint_test_support)
 target_compile_definitions(ray_bench PRIVATE GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
 add_executable(raster_bench raster_bench.cpp)
-target_link_libraries(raster_bench PRIVATE glint_lib)
+target_link_libraries(raster_bench PRIVATE glint_render glint_test_support)
 
 # The rasterizer's anchor: Mesa's llvmpipe through OSMesa (Debian's libosmesa6-dev).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(llvmpipe_bench llvmpipe_bench.cpp)
-target_link_libraries(llvmpipe_bench PRIVATE glint_lib PkgConfig::OSMESA)
+target_link_libraries(llvmpipe_bench PRIVATE glint_render glint_test_support PkgConfig::OSMESA)
 
 # Relative MSE of a rendered image against a reference (the path-tracing comparison).
 add_executable(image_compare image_compare.cpp)
-target_link_libraries(image_compare PRIVATE glint_lib)
+target_link_libraries(image_compare PRIVATE glint_render glint_test_support)
 
 # Visibility culling along generated levels' camera paths (zones, portals, anti-portals).
 add_executable(visibility_bench visibility_bench.cpp)
-target_link_libraries(visibility_bench PRIVATE glint_lib)
+target_link_libraries(visibility_bench PRIVATE glint_render glint_test_support)

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "scene/camera.h"
-#include "scene/procedural_mesh.h"
+#include "support/bumpy_torus.h"
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "raster/raster_renderer.h"
-#include "scene/procedural_mesh.h"
+#include "support/bumpy_torus.h"
 
 namespace {
 

@@ -19,7 +19,7 @@
 #include "accel/embree_accelerator.h"
 #include "core/rng.h"
 #include "io/obj_loader.h"
-#include "scene/procedural_mesh.h"
+#include "support/bumpy_torus.h"
 #include "trace/camera_rays.h"
 
 namespace {

@@ -6,13 +6,24 @@ add_executable(glint_tests
     gltf_conformance_test.cpp
     obj_conformance_test.cpp
 )
-target_include_directories(glint_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_definitions(glint_tests PRIVATE
     GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLINT_EXE="$<TARGET_FILE:glint>")
-target_link_libraries(glint_tests PRIVATE glint_lib nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+target_link_libraries(glint_tests PRIVATE glint_app glint_test_support nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                                           PkgConfig::STB GTest::gtest_main)
 add_dependencies(glint_tests glint)
 include(GoogleTest)
 gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# The layer check itself: it must reject an include that runs up a layer and accept the same file
+# where that layer is allowed.
+set(layer_fixture "${CMAKE_CURRENT_SOURCE_DIR}/data/layer_check/trace")
+add_test(NAME LayerCheck.RejectsAnIncludeFromAHigherLayer
+         COMMAND "${CMAKE_COMMAND}" "-DLAYER_DIR=${layer_fixture}" -DALLOWED=core,scene
+                 -P "${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake")
+set_tests_properties(LayerCheck.RejectsAnIncludeFromAHigherLayer PROPERTIES
+                     PASS_REGULAR_EXPRESSION "trace/upward.cpp: #include \"render/renderer.h\"")
+add_test(NAME LayerCheck.AcceptsIncludesOfAllowedLayers
+         COMMAND "${CMAKE_COMMAND}" "-DLAYER_DIR=${layer_fixture}" -DALLOWED=core,scene,render
+                 -P "${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake")

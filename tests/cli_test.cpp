@@ -14,7 +14,7 @@
 #include <thread>
 
 #include "io/image_io.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 // End-to-end tests of the glint binary: exit status, messages, output files.
 

@@ -7,7 +7,7 @@
 #include "io/gltf_loader.h"
 #include "io/json_scene_loader.h"
 #include "io/obj_loader.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 // Every input the fuzzers (scripts/fuzz.sh) found crashing or hanging, kept in tests/data/fuzz/
 // and fed to its loader the way the fuzz harness feeds it: it must load or throw InputError. Run

@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "io/gltf_loader.h"
 #include "io/scene_loader.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 // Loader conformance over the third-party glTF files in ../shared/assets.
 

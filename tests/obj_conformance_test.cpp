@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "io/obj_loader.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 // Every OBJ file of the third-party corpora in ../shared/assets either loads or fails with a
 // message naming it; the deliberately malformed ones fail.

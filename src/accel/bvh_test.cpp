@@ -9,8 +9,8 @@
 #include "accel/bvh_accelerator.h"
 #include "accel/embree_accelerator.h"
 #include "core/rng.h"
-#include "scene/procedural_mesh.h"
-#include "test_support.h"
+#include "support/bumpy_torus.h"
+#include "support/test_support.h"
 
 namespace glint {
 namespace {

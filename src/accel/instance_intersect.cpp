@@ -4,18 +4,9 @@
 
 namespace glint {
 
-int32_t instance_material(const Scene& scene, const Instance& inst, uint32_t primitive) {
-    if (inst.kind == ShapeKind::kMesh && !inst.override_face_materials) {
-        const auto& faces = scene.meshes[inst.shape].face_materials;
-        if (!faces.empty() && faces[primitive] >= 0) return faces[primitive];
-    }
-    return inst.material;
-}
-
 bool visible_side(const Scene& scene, const Instance& inst, const Ray& object_ray,
                   const ShapeHit& hit) {
-    if (!scene.materials[size_t(instance_material(scene, inst, hit.primitive))].one_sided)
-        return true;
+    if (!scene.materials[size_t(scene.material_of(inst, hit.primitive))].one_sided) return true;
     return glm::dot(object_ray.direction, hit.geometric_normal) < 0.0f;
 }
 

@@ -8,9 +8,6 @@ namespace glint {
 
 // Pieces every accelerator shares, so that they agree exactly.
 
-// The material a primitive of an instance shows: the mesh face's own unless overridden.
-int32_t instance_material(const Scene& scene, const Instance& instance, uint32_t primitive);
-
 // Back faces of one-sided materials are not hits. The sign of d·n is the same in object and
 // world space (the normal moves by the inverse transpose), so the test needs no transform.
 bool visible_side(const Scene& scene, const Instance& instance, const Ray& object_ray,

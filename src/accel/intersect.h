@@ -1,6 +1,7 @@
 #pragma once
 
 #include "accel/shape_hit.h"
+#include "core/frame.h"
 #include "core/ray.h"
 #include "scene/shapes.h"
 
@@ -96,13 +97,6 @@ GLINT_HD inline bool intersect_sphere(const Ray& ray, const Sphere& s, ShapeHit&
     hit.uv = Vec2((phi < 0.0f ? phi + 2.0f * kPi : phi) / (2.0f * kPi),
                   std::acos(glm::clamp(-n.y / s.radius, -1.0f, 1.0f)) / kPi);
     return true;
-}
-
-// Two axes spanning the plane perpendicular to unit n, for planar uv coordinates.
-GLINT_HD inline void tangent_frame(Vec3 n, Vec3& tangent, Vec3& bitangent) {
-    Vec3 helper = std::fabs(n.y) < 0.999f ? Vec3(0.0f, 1.0f, 0.0f) : Vec3(1.0f, 0.0f, 0.0f);
-    tangent = glm::normalize(glm::cross(helper, n));
-    bitangent = glm::cross(n, tangent);
 }
 
 // t = ((P1 − e)·n) / (d·n)

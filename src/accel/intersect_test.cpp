@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/rng.h"
-#include "scene/procedural_mesh.h"
+#include "support/bumpy_torus.h"
 
 namespace glint {
 namespace {

@@ -51,7 +51,7 @@ Hit make_world_hit(const Scene& scene, uint32_t instance, const Ray& world_ray,
     const Instance& inst = scene.instances[instance];
     Hit hit;
     hit.instance = instance;
-    hit.material = instance_material(scene, inst, sh.primitive);
+    hit.material = scene.material_of(inst, sh.primitive);
     hit.t = sh.t;
     Ray object_ray{inst.world_from_object.inverse_point(world_ray.origin),
                    inst.world_from_object.inverse_vector(world_ray.direction), world_ray.t_min,

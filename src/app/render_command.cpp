@@ -12,10 +12,10 @@
 #include "io/image_io.h"
 #include "io/json_fog.h"
 #include "io/scene_loader.h"
-#include "radiosity/radiosity_view.h"
 #include "raster/raster_renderer.h"
+#include "render/radiosity_views.h"
+#include "render/renderer.h"
 #include "trace/integrator.h"
-#include "trace/renderer.h"
 #include "trace/sample_stream.h"
 #include "visibility/cull_report.h"
 

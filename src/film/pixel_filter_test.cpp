@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/rng.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace glint {
 namespace {

@@ -6,7 +6,7 @@
 #include <cstring>
 
 #include "core/error.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace glint {
 namespace {

@@ -6,7 +6,7 @@
 #include <stb/stb_image.h>
 
 #include "film/tone_map.h"
-#include "test_support.h"
+#include "support/test_support.h"
 
 namespace glint {
 namespace {

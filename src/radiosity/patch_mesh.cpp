@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "raster/scene_geometry.h"
+#include "scene/tessellation.h"
 #include "shading/classic_shading.h"
 
 namespace glint {
@@ -120,12 +120,12 @@ PatchMesh build_patch_mesh(const Scene& scene, float patch_size) {
     for (const Instance& inst : scene.instances) {
         const Transform& t = inst.world_from_object;
         const bool flip = t.flips_handedness();
-        for (const RasterBatch& batch :
+        for (const TriangleBatch& batch :
              tessellate_instance(scene, inst, center, extent, kSphereColumns))
             for (size_t i = 0; i + 2 < batch.indices.size(); i += 3) {
                 WorldVertex v[3];
                 for (int k = 0; k < 3; ++k) {
-                    const VertexInput& in = batch.vertices[batch.indices[i + size_t(k)]];
+                    const SurfaceVertex& in = batch.vertices[batch.indices[i + size_t(k)]];
                     v[k] = {t.point(in.position), in.uv};
                 }
                 if (flip) std::swap(v[1], v[2]);  // a mirroring transform reverses the winding

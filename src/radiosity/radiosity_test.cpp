@@ -7,11 +7,11 @@
 #include "core/rng.h"
 #include "io/scene_loader.h"
 #include "radiosity/patch_mesh.h"
+#include "radiosity/radiosity_lookup.h"
 #include "radiosity/radiosity_solver.h"
-#include "radiosity/radiosity_view.h"
+#include "render/renderer.h"
 #include "shading/sampling.h"
-#include "trace/physical_test_scenes.h"
-#include "trace/renderer.h"
+#include "support/physical_test_scenes.h"
 
 // Radiosity against closed forms (form factors of parallel and perpendicular squares, the white
 // furnace, a point light over a floor), against its own energy bookkeeping and an independent

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "film/tone_map.h"
-#include "test_support.h"
+#include "render/renderer.h"
+#include "support/test_support.h"
 #include "trace/camera_rays.h"
-#include "trace/renderer.h"
 
 // The rasterizer's fog against the GL equations, against itself per vertex and per pixel, and
 // against the ray tracer's.

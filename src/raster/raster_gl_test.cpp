@@ -3,9 +3,9 @@
 #include <optional>
 
 #include "film/tone_map.h"
-#include "test_support.h"
+#include "render/renderer.h"
+#include "support/test_support.h"
 #include "trace/camera_rays.h"
-#include "trace/renderer.h"
 
 // Gouraud shading against what a fixed-function OpenGL 2.1 program draws: a ground grid and a
 // tessellated sphere under one attenuated point light, with GL-style materials, the local and

@@ -29,7 +29,7 @@ RasterShading parse_raster_shading(const std::string& name, const std::string& f
 namespace {
 
 template <typename S>
-void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const RasterBatch& batch,
+void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const TriangleBatch& batch,
                CullMode cull, const SceneFog* fog) {
     DrawMesh mesh{&batch.vertices, &batch.indices};
     if (fog)
@@ -67,11 +67,11 @@ RasterRenderer::RasterRenderer(const Scene& scene)
         PreparedInstance& prepared = instances_.emplace_back(PreparedInstance{&inst, {}});
         if (inst.kind == ShapeKind::kPlane) continue;
         prepared.batches = tessellate_instance(scene, inst, Vec3(0.0f), 0.0f);
-        for (RasterBatch& batch : prepared.batches) prepare(inst, batch);
+        for (TriangleBatch& batch : prepared.batches) prepare(inst, batch);
     }
 }
 
-void RasterRenderer::prepare(const Instance& instance, RasterBatch& batch) const {
+void RasterRenderer::prepare(const Instance& instance, TriangleBatch& batch) const {
     // A mirroring transform turns counter-clockwise into clockwise: re-wind so that the front
     // face stays the one the normal points to.
     if (instance.world_from_object.flips_handedness())
@@ -86,7 +86,7 @@ std::vector<uint32_t> RasterRenderer::triangle_counts() const {
     std::vector<uint32_t> counts;
     for (const PreparedInstance& prepared : instances_) {
         uint32_t n = prepared.instance->kind == ShapeKind::kPlane ? 2 * 64 * 64 : 0;
-        for (const RasterBatch& batch : prepared.batches) n += uint32_t(batch.indices.size() / 3);
+        for (const TriangleBatch& batch : prepared.batches) n += uint32_t(batch.indices.size() / 3);
         counts.push_back(n);
     }
     return counts;
@@ -108,11 +108,11 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
         PreparedInstance& prepared = instances_[i];
         if (draw && !(*draw)[i]) continue;
         if (prepared.instance->kind != ShapeKind::kPlane) {
-            for (RasterBatch& batch : prepared.batches)
+            for (TriangleBatch& batch : prepared.batches)
                 draw_batch(*prepared.instance, batch, camera, shading, fog);
             continue;
         }
-        for (RasterBatch& batch :
+        for (TriangleBatch& batch :
              tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
             prepare(*prepared.instance, batch);
             draw_batch(*prepared.instance, batch, camera, shading, fog);
@@ -122,8 +122,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     return target_.color;
 }
 
-void RasterRenderer::draw_batch(const Instance& instance, RasterBatch& batch, const Camera& camera,
-                                RasterShading shading, const SceneFog* fog) {
+void RasterRenderer::draw_batch(const Instance& instance, TriangleBatch& batch,
+                                const Camera& camera, RasterShading shading, const SceneFog* fog) {
     const float aspect = float(scene_.settings.width) / float(scene_.settings.height);
     const Transform& t = instance.world_from_object;
     const Mat4 view_from_world = camera.view_from_world();

@@ -7,8 +7,8 @@
 #include "film/image.h"
 #include "raster/frame_buffer.h"
 #include "raster/rasterizer.h"
-#include "raster/scene_geometry.h"
 #include "scene/scene.h"
+#include "scene/tessellation.h"
 #include "shading/fog_context.h"
 #include "shading/mip_texture.h"
 
@@ -42,11 +42,11 @@ class RasterRenderer {
   private:
     struct PreparedInstance {
         const Instance* instance;
-        std::vector<RasterBatch> batches;  // empty for planes
+        std::vector<TriangleBatch> batches;  // empty for planes
     };
-    void draw_batch(const Instance& instance, RasterBatch& batch, const Camera& camera,
+    void draw_batch(const Instance& instance, TriangleBatch& batch, const Camera& camera,
                     RasterShading shading, const SceneFog* fog);
-    void prepare(const Instance& instance, RasterBatch& batch) const;
+    void prepare(const Instance& instance, TriangleBatch& batch) const;
 
     const Scene& scene_;
     std::vector<MipTexture> mips_;

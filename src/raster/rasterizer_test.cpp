@@ -9,9 +9,9 @@
 #include "core/rng.h"
 
 #include "raster/raster_renderer.h"
-#include "test_support.h"
+#include "render/renderer.h"
+#include "support/test_support.h"
 #include "trace/camera_rays.h"
-#include "trace/renderer.h"
 
 namespace glint {
 namespace {

@@ -3,6 +3,7 @@
 #include <concepts>
 
 #include "core/math.h"
+#include "scene/tessellation.h"
 
 namespace glint {
 
@@ -13,12 +14,8 @@ struct Varyings {
     float v[kMaxVaryings];
 };
 
-struct VertexInput {
-    Vec3 position;  // object space
-    Vec3 normal;    // object space, unit (the face normal where the mesh has none)
-    Vec2 uv;
-    Color color{1.0f};  // a colour per vertex (GL's gl_Color), or three values a shader wants
-};
+// The vertex stage reads the tessellated surface's vertices as they are.
+using VertexInput = SurfaceVertex;
 
 struct ClipVertex {
     Vec4 position;  // clip space (OpenGL convention: visible when −w ≤ x, y, z ≤ w)

@@ -25,6 +25,14 @@ uint32_t Scene::add_polygon(const std::vector<Vec3>& vertices) {
     return uint32_t(polygons.size() - 1);
 }
 
+int32_t Scene::material_of(const Instance& inst, uint32_t primitive) const {
+    if (inst.kind == ShapeKind::kMesh && !inst.override_face_materials) {
+        const std::vector<int32_t>& faces = meshes[inst.shape].face_materials;
+        if (!faces.empty() && faces[primitive] >= 0) return faces[primitive];
+    }
+    return inst.material;
+}
+
 SceneCounts Scene::counts() const {
     SceneCounts c;
     c.objects = instances.size();

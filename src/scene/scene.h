@@ -14,6 +14,7 @@
 #include "scene/render_settings.h"
 #include "scene/shapes.h"
 #include "scene/texture.h"
+#include "scene/triangulate.h"
 #include "scene/visibility_level.h"
 
 namespace glint {
@@ -75,9 +76,39 @@ struct Scene {
     int32_t add_material(Material m);
     uint32_t add_polygon(const std::vector<Vec3>& vertices);  // computes the normal
     SceneCounts counts() const;
+    // The material a primitive (triangle, or 0 for an analytic shape) of an instance shows: the
+    // mesh face's own unless the instance overrides it or the face has none.
+    int32_t material_of(const Instance& instance, uint32_t primitive) const;
+    // Calls f(instance, material, a, b, c) for every world-space triangle of the meshes and of the
+    // triangulated polygons, in instance order; spheres, planes and boxes are left out.
+    template <typename F>
+    void for_each_world_triangle(F&& f) const;
     // World bounds of every finite object; infinite planes are left out.
     Bounds3 finite_bounds() const;
     Bounds3 object_bounds(const Instance& instance) const;  // object space
 };
+
+template <typename F>
+void Scene::for_each_world_triangle(F&& f) const {
+    for (const Instance& inst : instances) {
+        const Transform& t = inst.world_from_object;
+        if (inst.kind == ShapeKind::kMesh) {
+            const TriangleMesh& mesh = meshes[inst.shape];
+            for (uint32_t tri = 0; tri < mesh.triangle_count(); ++tri) {
+                const uint32_t* idx = &mesh.indices[3 * size_t(tri)];
+                f(inst, material_of(inst, tri), t.point(mesh.positions[idx[0]]),
+                  t.point(mesh.positions[idx[1]]), t.point(mesh.positions[idx[2]]));
+            }
+        } else if (inst.kind == ShapeKind::kPolygon) {
+            const Polygon& p = polygons[inst.shape];
+            std::vector<Vec3> v(polygon_vertices.begin() + p.first_vertex,
+                                polygon_vertices.begin() + p.first_vertex + p.vertex_count);
+            std::vector<uint32_t> tris = triangulate_polygon(v, p.normal);
+            for (size_t k = 0; k < tris.size(); k += 3)
+                f(inst, inst.material, t.point(v[tris[k]]), t.point(v[tris[k + 1]]),
+                  t.point(v[tris[k + 2]]));
+        }
+    }
+}
 
 }  // namespace glint

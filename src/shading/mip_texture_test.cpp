@@ -2,9 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include "render/renderer.h"
 #include "shading/classic_shading.h"
-#include "test_support.h"
-#include "trace/renderer.h"
+#include "support/test_support.h"
 
 namespace glint {
 namespace {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/frame.h"
 #include "core/math.h"
 
 namespace glint {
@@ -59,23 +60,5 @@ GLINT_HD inline bool survives_roulette(Color& throughput, float u) {
     throughput /= survive;
     return true;
 }
-
-// An orthonormal basis with `n` as z, to move directions into a shading frame and back.
-struct Frame {
-    Vec3 x, y, z;
-
-    GLINT_HD static Frame from_z(Vec3 n) {
-        // Duff et al. 2017, "Building an orthonormal basis, revisited": branch-free, continuous
-        // except where n.z changes sign.
-        float sign = std::copysign(1.0f, n.z);
-        float a = -1.0f / (sign + n.z), b = n.x * n.y * a;
-        return {Vec3(1.0f + sign * n.x * n.x * a, sign * b, -sign * n.x),
-                Vec3(b, sign + n.y * n.y * a, -n.y), n};
-    }
-    GLINT_HD Vec3 to_local(Vec3 v) const {
-        return Vec3(glm::dot(v, x), glm::dot(v, y), glm::dot(v, z));
-    }
-    GLINT_HD Vec3 to_world(Vec3 v) const { return v.x * x + v.y * y + v.z * z; }
-};
 
 }  // namespace glint

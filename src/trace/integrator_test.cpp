@@ -4,9 +4,9 @@
 
 #include <cstring>
 
-#include "test_support.h"
+#include "render/renderer.h"
+#include "support/test_support.h"
 #include "trace/camera_rays.h"
-#include "trace/renderer.h"
 
 namespace glint {
 namespace {

@@ -2,11 +2,11 @@
 
 #include <cstring>
 
+#include "render/renderer.h"
 #include "shading/sampling.h"
+#include "support/physical_test_scenes.h"
 #include "trace/mlt_renderer.h"
 #include "trace/mlt_sampler.h"
-#include "trace/physical_test_scenes.h"
-#include "trace/renderer.h"
 
 // Metropolis light transport: the primary-sample mutations against their distributions, and
 // the images against `path` — brightness (the bootstrap's normalisation), regions (where the

@@ -3,10 +3,10 @@
 #include <cstring>
 
 #include "io/scene_loader.h"
-#include "scene/procedural_mesh.h"
-#include "test_support.h"
-#include "trace/physical_test_scenes.h"
-#include "trace/renderer.h"
+#include "render/renderer.h"
+#include "support/bumpy_torus.h"
+#include "support/physical_test_scenes.h"
+#include "support/test_support.h"
 
 // The physically based integrators against closed forms and against each other: the white
 // furnace, path tracing with and without next-event estimation, and light tracing, on the

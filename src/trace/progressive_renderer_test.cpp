@@ -7,8 +7,8 @@
 
 #include "accel/accelerator.h"
 #include "film/checkpoint.h"
-#include "test_support.h"
-#include "trace/renderer.h"
+#include "render/renderer.h"
+#include "support/test_support.h"
 
 namespace glint {
 namespace {

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "io/scene_loader.h"
-#include "test_support.h"
+#include "render/renderer.h"
+#include "support/test_support.h"
 #include "trace/camera_rays.h"
-#include "trace/renderer.h"
 
 namespace glint {
 namespace {

@@ -4,7 +4,7 @@
 
 #include "core/rng.h"
 #include "raster/raster_renderer.h"
-#include "test_support.h"
+#include "support/test_support.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
 

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "raster/raster_renderer.h"
-#include "test_support.h"
+#include "support/test_support.h"
 #include "visibility/culler.h"
 #include "visibility/debug_views.h"
 

@@ -1,4 +1,4 @@
-#include "trace/renderer.h"
+#include "render/renderer.h"
 
 #include <fmt/core.h>
 #include <tbb/global_control.h>
@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "core/error.h"
-#include "radiosity/radiosity_view.h"
 #include "raster/raster_renderer.h"
+#include "render/radiosity_views.h"
 #include "trace/camera_ray_image.h"
 #include "trace/integrator.h"
 #include "trace/mlt_renderer.h"

@@ -1,17 +1,17 @@
-#include "raster/scene_geometry.h"
+#include "scene/tessellation.h"
 
 #include <functional>
 #include <map>
 
-#include "accel/intersect.h"
+#include "core/frame.h"
 #include "scene/triangulate.h"
 
 namespace glint {
 
 namespace {
 
-void add_grid(RasterBatch& out, int nu, int nv,
-              const std::function<VertexInput(float, float)>& at) {
+void add_grid(TriangleBatch& out, int nu, int nv,
+              const std::function<SurfaceVertex(float, float)>& at) {
     uint32_t base = uint32_t(out.vertices.size());
     for (int j = 0; j <= nv; ++j)
         for (int i = 0; i <= nu; ++i)
@@ -24,19 +24,16 @@ void add_grid(RasterBatch& out, int nu, int nv,
         }
 }
 
-std::vector<RasterBatch> mesh_batches(const Scene& scene, const Instance& inst) {
+std::vector<TriangleBatch> mesh_batches(const Scene& scene, const Instance& inst) {
     const TriangleMesh& mesh = scene.meshes[inst.shape];
-    std::map<int32_t, RasterBatch> batches;
+    std::map<int32_t, TriangleBatch> batches;
     if (mesh.face_materials.empty() || inst.override_face_materials) {  // one batch: size it once
         batches[inst.material].vertices.reserve(3 * mesh.triangle_count());
         batches[inst.material].indices.reserve(3 * mesh.triangle_count());
     }
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-        int32_t material = inst.material;
-        if (!inst.override_face_materials && !mesh.face_materials.empty() &&
-            mesh.face_materials[t] >= 0)
-            material = mesh.face_materials[t];
-        RasterBatch& batch = batches[material];
+        int32_t material = scene.material_of(inst, uint32_t(t));
+        TriangleBatch& batch = batches[material];
         batch.material = material;
         const uint32_t* idx = &mesh.indices[3 * t];
         Vec3 face = glm::cross(mesh.positions[idx[1]] - mesh.positions[idx[0]],
@@ -53,12 +50,12 @@ std::vector<RasterBatch> mesh_batches(const Scene& scene, const Instance& inst) 
                                       mesh.uvs.empty() ? Vec2(0.0f) : mesh.uvs[i]});
         }
     }
-    std::vector<RasterBatch> out;
+    std::vector<TriangleBatch> out;
     for (auto& [material, batch] : batches) out.push_back(std::move(batch));
     return out;
 }
 
-VertexInput midpoint(const VertexInput& a, const VertexInput& b) {
+SurfaceVertex midpoint(const SurfaceVertex& a, const SurfaceVertex& b) {
     Vec3 n = a.normal + b.normal;
     float len = glm::length(n);
     return {0.5f * (a.position + b.position), len > 0.0f ? n / len : a.normal, 0.5f * (a.uv + b.uv),
@@ -67,19 +64,19 @@ VertexInput midpoint(const VertexInput& a, const VertexInput& b) {
 
 }  // namespace
 
-void subdivide(RasterBatch& batch, int levels) {
+void subdivide(TriangleBatch& batch, int levels) {
     for (int level = 0; level < levels; ++level) {
-        RasterBatch finer;
+        TriangleBatch finer;
         finer.material = batch.material;
         for (size_t t = 0; t + 2 < batch.indices.size(); t += 3) {
-            const VertexInput& a = batch.vertices[batch.indices[t]];
-            const VertexInput& b = batch.vertices[batch.indices[t + 1]];
-            const VertexInput& c = batch.vertices[batch.indices[t + 2]];
-            VertexInput ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-            const VertexInput* children[4][3] = {
+            const SurfaceVertex& a = batch.vertices[batch.indices[t]];
+            const SurfaceVertex& b = batch.vertices[batch.indices[t + 1]];
+            const SurfaceVertex& c = batch.vertices[batch.indices[t + 2]];
+            SurfaceVertex ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+            const SurfaceVertex* children[4][3] = {
                 {&a, &ab, &ca}, {&ab, &b, &bc}, {&ca, &bc, &c}, {&ab, &bc, &ca}};
             for (const auto& child : children)
-                for (const VertexInput* v : child) {
+                for (const SurfaceVertex* v : child) {
                     finer.indices.push_back(uint32_t(finer.vertices.size()));
                     finer.vertices.push_back(*v);
                 }
@@ -88,10 +85,10 @@ void subdivide(RasterBatch& batch, int levels) {
     }
 }
 
-std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance& inst,
-                                             Vec3 eye_world, float extent, int sphere_columns) {
+std::vector<TriangleBatch> tessellate_instance(const Scene& scene, const Instance& inst,
+                                               Vec3 eye_world, float extent, int sphere_columns) {
     if (inst.kind == ShapeKind::kMesh) return mesh_batches(scene, inst);
-    RasterBatch batch;
+    TriangleBatch batch;
     batch.material = inst.material;
     switch (inst.kind) {
         case ShapeKind::kSphere: {
@@ -102,7 +99,7 @@ std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance&
                 float phi = 2.0f * kPi * u, theta = kPi * v;
                 Vec3 n(std::sin(theta) * std::cos(phi), -std::cos(theta),
                        -std::sin(theta) * std::sin(phi));
-                return VertexInput{s.center + s.radius * n, n, Vec2(u, v)};
+                return SurfaceVertex{s.center + s.radius * n, n, Vec2(u, v)};
             });
             // ∂p/∂u × ∂p/∂v points outwards: the grid is counter-clockwise seen from outside.
             break;
@@ -116,7 +113,7 @@ std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance&
             add_grid(batch, 64, 64, [&](float u, float v) {
                 Vec3 q = center + (2.0f * u - 1.0f) * extent * t + (2.0f * v - 1.0f) * extent * b;
                 Vec3 local = q - p.point;
-                return VertexInput{q, p.normal, Vec2(glm::dot(local, t), glm::dot(local, b))};
+                return SurfaceVertex{q, p.normal, Vec2(glm::dot(local, t), glm::dot(local, b))};
             });
             // t × b = n: the grid (u along t, v along b) winds counter-clockwise about the normal.
             break;
@@ -146,7 +143,7 @@ std::vector<RasterBatch> tessellate_instance(const Scene& scene, const Instance&
                         q[axis] = side ? box.max[axis] : box.min[axis];
                         q[ua] = box.min[ua] + u * (box.max[ua] - box.min[ua]);
                         q[va] = box.min[va] + v * (box.max[va] - box.min[va]);
-                        return VertexInput{q, n, Vec2(u, v)};
+                        return SurfaceVertex{q, n, Vec2(u, v)};
                     });
                     // e_ua × e_va = e_axis: counter-clockwise about +axis; flip the −axis face.
                     if (!side) {

@@ -1,9 +1,10 @@
-#include "radiosity/radiosity_view.h"
+#include "render/radiosity_views.h"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
+#include "radiosity/radiosity_lookup.h"
 #include "raster/frame_buffer.h"
 #include "raster/rasterizer.h"
 #include "trace/camera_ray_image.h"
@@ -56,21 +57,6 @@ RadiosityView parse_radiosity_view(const std::string& name, const std::string& f
     if (name == "raster") return RadiosityView::kRaster;
     if (name == "raycast") return RadiosityView::kRaycast;
     throw InputError(file, place, "unknown radiosity view '" + name + "' (raster, raycast)");
-}
-
-Color radiosity_at(const PatchMesh& mesh, const RadiositySolution& solution, const Hit& hit) {
-    int32_t index = hit.front_face ? mesh.front[hit.primitive] : mesh.back[hit.primitive];
-    if (index < 0) return Color(0.0f);  // the back of a one-sided surface
-    const Patch& p = mesh.patches[size_t(index)];
-    // Barycentric coordinates of the hit by sub-triangle areas (the hit lies in the plane).
-    Vec3 n = glm::cross(p.corners[1] - p.corners[0], p.corners[2] - p.corners[0]);
-    float inv = 1.0f / glm::dot(n, n);
-    float b1 = glm::dot(glm::cross(hit.position - p.corners[0], p.corners[2] - p.corners[0]), n),
-          b2 = glm::dot(glm::cross(p.corners[1] - p.corners[0], hit.position - p.corners[0]), n);
-    b1 = std::clamp(b1 * inv, 0.0f, 1.0f);
-    b2 = std::clamp(b2 * inv, 0.0f, 1.0f - b1);
-    const auto& c = solution.corner_radiance[size_t(index)];
-    return (1.0f - b1 - b2) * c[0] + b1 * c[1] + b2 * c[2];
 }
 
 Image draw_radiosity(const Scene& scene, const PatchMesh& mesh, const RadiositySolution& solution) {

@@ -6,9 +6,9 @@
 
 #include "film/image.h"
 #include "io/scene_loader.h"
-#include "scene/procedural_mesh.h"
 #include "scene/scene.h"
-#include "test_support.h"
+#include "support/bumpy_torus.h"
+#include "support/test_support.h"
 
 // Scenes and statistics shared by the tests of the physically based integrators.
 

@@ -1,4 +1,4 @@
-#include "scene/procedural_mesh.h"
+#include "support/bumpy_torus.h"
 
 #include <cmath>
 
