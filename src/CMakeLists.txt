@@ -40,7 +40,7 @@ glint_layer(accel USES core scene
 glint_layer(trace USES core scene film shading accel
     SOURCES trace/camera_ray_image.cpp trace/camera_rays.cpp trace/direct_lighting.cpp
             trace/integrator.cpp trace/light_tracer.cpp trace/mlt_renderer.cpp
-            trace/path_tracer.cpp trace/progressive_renderer.cpp trace/sample_stream.cpp
+            trace/path_tracer.cpp trace/progressive_renderer.cpp
             trace/whitted.cpp)
 
 glint_layer(raster USES core scene film shading
@@ -55,7 +55,8 @@ glint_layer(visibility USES core scene film
             visibility/debug_views.cpp visibility/level_generator.cpp)
 
 glint_layer(render USES core scene film io shading accel trace raster radiosity visibility
-    SOURCES render/radiosity_views.cpp render/renderer.cpp)
+    SOURCES render/method.cpp render/radiosity_views.cpp render/raster_view.cpp
+            render/ray_methods.cpp render/render_options.cpp render/renderer.cpp)
 
 glint_layer(app USES core scene film io render trace raster radiosity visibility
     SOURCES app/info_command.cpp app/interrupt.cpp app/level_commands.cpp app/render_command.cpp

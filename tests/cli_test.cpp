@@ -160,6 +160,8 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
     std::string bad_view = dir.file(
         "view.json", R"({"render": {"integrator": "radiosity", "radiosity": {"view": "x"}}})");
     std::string bad_mlt = dir.file("mlt.json", R"({"render": {"mlt": {"chains": 0}}})");
+    std::string unknown_key =
+        dir.file("key.json", R"({"render": {"spp": 2, "mlt": {"sigmma": 0.1}}})");
     std::string bad_zone = dir.file(
         "zone.json", R"({"zones": [{"name": "a", "boxes": [{"min": [0, 0, 0], "max": [1, 1, 1]}]}],
         "portals": [{"zones": ["a", "b"], "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0]]}]})");
@@ -176,10 +178,16 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render " + quote(wrong_type), "type.json:/render/width: expected an integer"},
         {"render " + quote(bad_obj), "bad.obj:3: vertex index 7"},
         {"render --integrator bogus", "unknown integrator 'bogus'"},
-        {"render --width 0", "resolution"},
-        {"render --width 70000 --height 10", "outside"},
+        {"render --width 0", "--width: must be between 1 and 65536, got 0"},
+        {"render --width 70000 --height 10", "--width: must be between 1 and 65536"},
         {"render --width 60000 --height 60000", "memory"},
-        {"render --spp 0", "samples per pixel"},
+        {"render --spp 0", "--spp: must be between 1 and"},
+        {"render --spp many", "--spp: expected an integer, got 'many'"},
+        {"render --integrator path --light-samples 4",
+         "--light-samples: not used by integrator 'path'"},
+        {"render --integrator raster --mlt-sigma 0.1", "--mlt-sigma: not used by integrator"},
+        {"render " + quote(unknown_key),
+         "key.json:/render/mlt/sigmma: unknown member 'sigmma' (expected one of: "},
         {"render --eye 1,2", "--eye"},
         {"render --fov 200", "--fov"},
         {"render -o out.bmp", "unknown image format"},
@@ -194,7 +202,8 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render " + quote(bad_view), "view.json:/render/radiosity/view"},
         {"render " + quote(bad_mlt), "mlt.json:/render/mlt/chains"},
         {"render --integrator raster --cull sometimes", "unknown culling 'sometimes'"},
-        {"render --integrator path --cull all", "only the raster integrator culls"},
+        {"render --integrator path --cull all", "--cull: not used by integrator 'path'"},
+        {"render --integrator path --stats", "--stats: only the raster integrator culls"},
         {"render " + quote(bad_zone), "zone.json:/portals/0/zones/1: no zone is called 'b'"},
         {"render " + quote(concave),
          "concave.json:/anti_portals/0/vertices/2: polygon is not convex"},
@@ -213,6 +222,24 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         EXPECT_EQ(r.status, 2);
         EXPECT_NE(r.output.find("locked.json"), std::string::npos);
     }
+}
+
+// A scene file may be rendered several ways: its keys the chosen method does not read are warned
+// about by place, not dropped silently, and the render goes on.
+TEST(Cli, SceneFileKeysTheMethodDoesNotReadAreWarnedAbout) {
+    test::TempDir dir;
+    std::string scene = dir.file("m.json", R"({"render": {"width": 16, "height": 16,
+        "integrator": "mlt", "mlt": {"sigma": 0.02}, "shading": "gouraud"},
+        "objects": [{"type": "sphere"}]})");
+    Result r = run("render " + quote(scene) + " --integrator normals -o " +
+                   quote((dir.path() / "m.png").string()));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("m.json:/render/mlt/sigma: not used by integrator 'normals'"),
+              std::string::npos)
+        << r.output;
+    EXPECT_NE(r.output.find("m.json:/render/shading: not used by integrator 'normals'"),
+              std::string::npos)
+        << r.output;
 }
 
 TEST(Cli, MissingTextureWarnsAndStillRenders) {

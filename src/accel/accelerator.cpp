@@ -7,14 +7,6 @@
 
 namespace glint {
 
-AcceleratorKind parse_accelerator(const std::string& name) {
-    if (name == "bvh") return AcceleratorKind::kBvh;
-    if (name == "embree") return AcceleratorKind::kEmbree;
-    if (name == "brute-force") return AcceleratorKind::kBruteForce;
-    throw InputError("", "--accel",
-                     "unknown accelerator '" + name + "' (bvh, embree, brute-force)");
-}
-
 std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, AcceleratorKind kind) {
     switch (kind) {
         case AcceleratorKind::kBvh:

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "accel/hit.h"
+#include "core/named_values.h"
 #include "core/ray.h"
 #include "scene/scene.h"
 
@@ -22,7 +23,10 @@ class Accelerator {
 
 enum class AcceleratorKind { kBvh, kEmbree, kBruteForce };
 
-AcceleratorKind parse_accelerator(const std::string& name);  // "bvh", "embree", "brute-force"
+inline constexpr NamedValue<AcceleratorKind> kAcceleratorNames[] = {
+    {"bvh", AcceleratorKind::kBvh},
+    {"embree", AcceleratorKind::kEmbree},
+    {"brute-force", AcceleratorKind::kBruteForce}};
 std::unique_ptr<Accelerator> make_accelerator(const Scene& scene, AcceleratorKind kind);
 
 }  // namespace glint

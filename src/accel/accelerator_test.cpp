@@ -12,7 +12,7 @@ namespace {
 class EveryAccelerator : public ::testing::TestWithParam<AcceleratorKind> {};
 
 TEST_P(EveryAccelerator, OneSidedMaterialHidesBackFacesOnly) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "materials": {"one": {"one_sided": true}},
         "objects": [{"type": "polygon", "material": "one",
                      "vertices": [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]}]})");
@@ -24,7 +24,7 @@ TEST_P(EveryAccelerator, OneSidedMaterialHidesBackFacesOnly) {
 }
 
 TEST_P(EveryAccelerator, InstanceTransformMovesAndScalesShapes) {
-    Scene scene = test::scene_from_json(R"({"objects": [{"type": "sphere", "radius": 1,
+    test::SceneJob scene = test::scene_from_json(R"({"objects": [{"type": "sphere", "radius": 1,
         "transform": {"translate": [0, 0, -10], "scale": [2, 1, 1]}}]})");
     auto accel = make_accelerator(scene, GetParam());
     const Accelerator& bf = *accel;
@@ -44,7 +44,7 @@ TEST_P(EveryAccelerator, InstanceTransformMovesAndScalesShapes) {
 }
 
 TEST_P(EveryAccelerator, OccludedAgreesWithIntersectAndHonoursTMax) {
-    Scene scene = test::scene_from_json(R"({"objects": [
+    test::SceneJob scene = test::scene_from_json(R"({"objects": [
         {"type": "sphere", "center": [0, 0, -5], "radius": 1},
         {"type": "plane", "point": [0, -2, 0], "normal": [0, 1, 0]},
         {"type": "box", "min": [3, -1, -6], "max": [5, 1, -4]}]})");

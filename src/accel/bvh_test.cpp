@@ -17,7 +17,7 @@ namespace {
 
 // Several meshes, instanced with rotations and scales, plus analytic shapes.
 Scene test_scene() {
-    Scene scene = test::scene_from_json(R"({"objects": [
+    test::SceneJob scene = test::scene_from_json(R"({"objects": [
         {"type": "sphere", "center": [3, 0, 0], "radius": 0.5},
         {"type": "box", "min": [-4, -1, -1], "max": [-3, 1, 0], "transform": {"rotate": {"axis": [1, 1, 0], "degrees": 20}}},
         {"type": "polygon", "vertices": [[0, 2, 0], [1, 2, 0], [1, 3, 1], [0, 3, 1]]},

@@ -4,16 +4,24 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace glint {
+
+struct RenderOption;
+
+// A flag of the option table (render/render_options.h) and what the command line gave it.
+struct TableFlag {
+    const RenderOption* option;
+    CLI::Option* cli;
+    std::string word;  // the value; empty for a switch
+};
 
 struct RenderArgs {
     std::string scene;  // empty: the built-in default scene
     std::string output = "render.png";
-    std::optional<int> width, height, spp, max_depth, light_samples;
-    std::string accelerator = "embree";
-    std::optional<std::string> integrator, shading, fog_evaluation, filter, sampler;
-    std::optional<uint64_t> seed;
+    std::vector<TableFlag> table_flags;  // the render settings, one per flag of the table
+    std::optional<std::string> fog_evaluation;
     int threads = 0;
     float exposure = 0.0f;
     std::string tone_map = "clamp";
@@ -23,13 +31,9 @@ struct RenderArgs {
     std::optional<std::string> eye, look_at, up;
     std::optional<float> fov;
     bool quiet = false;
-    bool no_next_event = false;
     std::optional<double> checkpoint_every, preview_every;
     bool resume = false;
-    std::optional<float> mlt_large_step, mlt_sigma, patch_size, radiosity_threshold;
-    std::optional<int> mlt_bootstrap, mlt_chains;
-    std::optional<std::string> radiosity_view;
-    std::optional<std::string> cull, stats_json, map;
+    std::optional<std::string> stats_json, map;
     bool stats = false, overlay = false;
 };
 

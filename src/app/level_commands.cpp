@@ -5,13 +5,14 @@
 #include <optional>
 #include <regex>
 
-#include <tbb/global_control.h>
-
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/named_values.h"
+#include "core/thread_limit.h"
 #include "io/image_io.h"
 #include "io/scene_loader.h"
 #include "raster/raster_renderer.h"
+#include "render/render_options.h"
 #include "visibility/camera_path.h"
 #include "visibility/cull_report.h"
 #include "visibility/culler.h"
@@ -66,27 +67,26 @@ int run_gen_level(const GenLevelArgs& args) {
 
 int run_walk(const WalkArgs& args) {
     Diagnostics diagnostics;
-    Scene scene = load_scene(args.level, diagnostics);
+    RenderSection section;
+    Scene scene = load_scene(args.level, diagnostics, &section);
+    RenderSettings settings = read_render_settings(section);
     if (scene.level.camera_path.empty())
         throw InputError(args.level, "/camera_path", "the level has no camera path to walk");
     if (args.frames < 1) throw InputError("", "--frames", "must be at least 1");
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
-    if (args.width) scene.settings.width = *args.width;
-    if (args.height) scene.settings.height = *args.height;
-    if (scene.settings.width < 1 || scene.settings.height < 1 || scene.settings.width > 65536 ||
-        scene.settings.height > 65536)
+    if (args.width) settings.width = *args.width;
+    if (args.height) settings.height = *args.height;
+    if (settings.width < 1 || settings.height < 1 || settings.width > 65536 ||
+        settings.height > 65536)
         throw InputError("", "--width", "the frame size must be 1..65536 on each side");
-    const CullLevel cull = parse_cull_level(args.cull);
+    const CullLevel cull = parse_named(kCullLevelNames, args.cull, "culling", "", "--cull");
     if (args.output_pattern) frame_name(*args.output_pattern, 0);  // refuse a bad pattern early
-    std::optional<tbb::global_control> limit;
-    if (args.threads > 0)
-        limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(args.threads));
+    ThreadLimit threads(args.threads);
 
-    RasterRenderer renderer(scene);
+    RasterRenderer renderer(scene, settings.raster());
     VisibilityCuller culler(scene, renderer.triangle_counts());
-    const RasterShading shading =
-        parse_raster_shading(scene.settings.shading, args.level, "/render/shading");
-    const float aspect = float(scene.settings.width) / float(scene.settings.height);
+    const RasterShading shading = settings.shading;
+    const float aspect = float(settings.width) / float(settings.height);
     std::vector<CullStats> frames;
     for (int f = 0; f < args.frames; ++f) {
         float t = args.frames > 1 ? float(f) / float(args.frames - 1) : 0.0f;

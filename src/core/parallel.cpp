@@ -1,6 +1,5 @@
 #include "core/parallel.h"
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -11,7 +10,7 @@
 
 namespace glint {
 
-void parallel_for_tiles(int width, int height, int tile_size, int threads,
+void parallel_for_tiles(int width, int height, int tile_size,
                         const std::function<void(const Tile&)>& body,
                         const std::function<void(int64_t, int64_t)>& on_tile_done) {
     std::vector<Tile> tiles;
@@ -19,9 +18,6 @@ void parallel_for_tiles(int width, int height, int tile_size, int threads,
         for (int x = 0; x < width; x += tile_size)
             tiles.push_back(
                 {x, y, std::min(x + tile_size, width), std::min(y + tile_size, height)});
-
-    std::optional<tbb::global_control> limit;
-    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
 
     const int64_t total = int64_t(width) * height;
     std::atomic<int64_t> done{0};

@@ -6,13 +6,6 @@
 
 namespace glint {
 
-PixelFilter parse_pixel_filter(const std::string& name, const std::string& file,
-                               const std::string& place) {
-    if (name == "box") return PixelFilter::kBox;
-    if (name == "gaussian") return PixelFilter::kGaussian;
-    throw InputError(file, place, "unknown filter '" + name + "' (box, gaussian)");
-}
-
 namespace {
 
 constexpr int kTable = 1024;

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/math.h"
+#include "core/named_values.h"
 
 namespace glint {
 
@@ -14,8 +15,8 @@ namespace glint {
 //   gaussian: σ = 0.5 pixel, truncated at a radius of 1.5 pixels, normalised.
 enum class PixelFilter { kBox, kGaussian };
 
-PixelFilter parse_pixel_filter(const std::string& name, const std::string& file = "",
-                               const std::string& place = "--filter");
+inline constexpr NamedValue<PixelFilter> kPixelFilterNames[] = {
+    {"box", PixelFilter::kBox}, {"gaussian", PixelFilter::kGaussian}};
 
 inline constexpr float kGaussianSigma = 0.5f, kGaussianRadius = 1.5f;
 

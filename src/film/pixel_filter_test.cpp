@@ -41,8 +41,12 @@ TEST(PixelFilter, SampledOffsetsFollowTheFilter) {
 }
 
 TEST(PixelFilter, UnknownNamesAreErrors) {
-    EXPECT_NE(test::input_error_of([] { parse_pixel_filter("mitchell"); }).find("unknown filter"),
-              std::string::npos);
+    std::string error = test::input_error_of(
+        [] { parse_named(kPixelFilterNames, "mitchell", "filter", "f.json", "/render/filter"); });
+    EXPECT_NE(
+        error.find("f.json:/render/filter: unknown filter 'mitchell' (available: box, gaussian)"),
+        std::string::npos)
+        << error;
 }
 
 }  // namespace

@@ -7,13 +7,6 @@
 
 namespace glint {
 
-ToneMap parse_tone_map(const std::string& name) {
-    if (name == "clamp") return ToneMap::kClamp;
-    if (name == "reinhard") return ToneMap::kReinhard;
-    if (name == "aces") return ToneMap::kAces;
-    throw InputError("", "--tonemap", "unknown tone map '" + name + "' (clamp, reinhard, aces)");
-}
-
 float srgb_encode(float v) {
     v = std::clamp(v, 0.0f, 1.0f);
     return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;

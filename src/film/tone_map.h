@@ -4,13 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "core/named_values.h"
 #include "film/image.h"
 
 namespace glint {
 
 enum class ToneMap { kClamp, kReinhard, kAces };
 
-ToneMap parse_tone_map(const std::string& name);  // throws InputError for unknown names
+inline constexpr NamedValue<ToneMap> kToneMapNames[] = {
+    {"clamp", ToneMap::kClamp}, {"reinhard", ToneMap::kReinhard}, {"aces", ToneMap::kAces}};
 
 // The sRGB transfer function (IEC 61966-2-1) of a linear value in [0, 1].
 float srgb_encode(float linear);

@@ -72,7 +72,8 @@ FogSettings read_fog(const JsonValue& v) {
     if (auto m = v.find("mode")) fog.mode = choice(*m, kModes);
     if (auto d = v.find("distance")) fog.distance = choice(*d, kDistances);
     if (auto e = v.find("evaluation"))
-        fog.evaluation = parse_fog_evaluation(e->as_string(), e->file(), e->pointer());
+        fog.evaluation = parse_named(kFogEvaluationNames, e->as_string(), "fog evaluation",
+                                     e->file(), e->pointer());
     fog.start = v.get_float("start", fog.start);
     fog.end = v.get_float("end", fog.end);
     fog.density = non_negative(v, "density", fog.density);
@@ -89,15 +90,6 @@ FogSettings read_fog(const JsonValue& v) {
     if (auto h = v.find("height")) fog.height = read_height_fog(*h);
     fog.apply_to_background = v.get_bool("background", fog.apply_to_background);
     return fog;
-}
-
-FogEvaluation parse_fog_evaluation(const std::string& name, const std::string& file,
-                                   const std::string& place) {
-    if (name == "vertex") return FogEvaluation::kVertex;
-    if (name == "coordinate") return FogEvaluation::kCoordinate;
-    if (name == "pixel") return FogEvaluation::kPixel;
-    throw InputError(file, place,
-                     "unknown fog evaluation '" + name + "' (vertex, coordinate, pixel)");
 }
 
 }  // namespace glint

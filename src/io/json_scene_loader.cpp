@@ -19,8 +19,9 @@ namespace fs = std::filesystem;
 
 class JsonSceneReader {
   public:
-    JsonSceneReader(const std::string& base_dir, Scene& scene, Diagnostics& diagnostics)
-        : base_dir_(base_dir), scene_(scene), diagnostics_(diagnostics) {}
+    JsonSceneReader(const std::string& base_dir, Scene& scene, Diagnostics& diagnostics,
+                    RenderSection* render)
+        : base_dir_(base_dir), scene_(scene), diagnostics_(diagnostics), render_(render) {}
 
     void read(const JsonValue& root) {
         root.only_keys({"render", "camera", "ambient", "fog", "materials", "lights", "objects",
@@ -50,44 +51,9 @@ class JsonSceneReader {
     }
 
     void read_render(const JsonValue& v) {
-        v.only_keys({"width", "height", "spp", "integrator", "shading", "max_depth",
-                     "light_samples", "seed", "background", "local_viewer", "next_event", "filter",
-                     "sampler", "mlt", "radiosity"});
-        RenderSettings& s = scene_.settings;
-        if (auto w = v.find("width")) s.width = int(w->as_integer(1, 1 << 16));
-        if (auto h = v.find("height")) s.height = int(h->as_integer(1, 1 << 16));
-        if (auto n = v.find("spp")) s.samples_per_pixel = int(n->as_integer(1, 1 << 20));
-        if (auto d = v.find("max_depth")) s.max_depth = int(d->as_integer(0, 1024));
-        if (auto n = v.find("light_samples")) s.light_samples = int(n->as_integer(1, 4096));
-        if (auto seed = v.find("seed")) s.seed = uint64_t(seed->as_integer(0, INT64_MAX));
-        if (auto i = v.find("integrator")) s.integrator = i->as_string();
-        if (auto sh = v.find("shading")) s.shading = sh->as_string();
-        s.background = v.get_color("background", s.background);
-        s.local_viewer = v.get_bool("local_viewer", s.local_viewer);
-        s.next_event = v.get_bool("next_event", s.next_event);
-        if (auto f = v.find("filter")) s.filter = f->as_string();
-        if (auto f = v.find("sampler")) s.sampler = f->as_string();
-        if (auto m = v.find("mlt")) read_mlt(*m, s.mlt);
-        if (auto r = v.find("radiosity")) read_radiosity(*r, s.radiosity);
-    }
-
-    static void read_mlt(const JsonValue& v, MltSettings& m) {
-        v.only_keys({"large_step_probability", "sigma", "bootstrap_samples", "chains"});
-        m.large_step_probability = v.get_float("large_step_probability", m.large_step_probability);
-        if (!(m.large_step_probability >= 0.0f && m.large_step_probability <= 1.0f))
-            v.at("large_step_probability").fail("must be between 0 and 1");
-        m.sigma = v.get_positive("sigma", m.sigma);
-        if (auto n = v.find("bootstrap_samples"))
-            m.bootstrap_samples = int(n->as_integer(1, 1 << 30));
-        if (auto n = v.find("chains")) m.chains = int(n->as_integer(1, 1 << 24));
-    }
-
-    static void read_radiosity(const JsonValue& v, RadiositySettings& r) {
-        v.only_keys({"patch_size", "threshold", "max_shots", "view"});
-        r.patch_size = v.get_positive("patch_size", r.patch_size);
-        r.threshold = v.get_positive("threshold", r.threshold);
-        if (auto n = v.find("max_shots")) r.max_shots = int(n->as_integer(1, 1 << 30));
-        if (auto f = v.find("view")) r.view = f->as_string();
+        if (!v.is_object()) v.fail("expected an object");
+        scene_.background = v.get_color("background", scene_.background);
+        if (render_) *render_ = RenderSection{v.raw(), v.file()};
     }
 
     void read_camera(const JsonValue& v) {
@@ -331,6 +297,7 @@ class JsonSceneReader {
     std::string base_dir_;
     Scene& scene_;
     Diagnostics& diagnostics_;
+    RenderSection* render_;
     std::map<std::string, int32_t> named_materials_;
 };
 
@@ -338,17 +305,18 @@ class JsonSceneReader {
 
 void load_json_scene_from_string(const std::string& text, const std::string& source_name,
                                  const std::string& base_dir, Scene& scene,
-                                 Diagnostics& diagnostics) {
+                                 Diagnostics& diagnostics, RenderSection* render) {
     nlohmann::json document = parse_json(text, source_name);
     JsonValue root(document, source_name);
     if (!root.is_object()) root.fail("a scene file must hold a JSON object");
-    JsonSceneReader(base_dir, scene, diagnostics).read(root);
+    JsonSceneReader(base_dir, scene, diagnostics, render).read(root);
 }
 
-void load_json_scene(const std::string& path, Scene& scene, Diagnostics& diagnostics) {
+void load_json_scene(const std::string& path, Scene& scene, Diagnostics& diagnostics,
+                     RenderSection* render) {
     std::string text = read_file(path);
     std::string base = fs::path(path).parent_path().string();
-    load_json_scene_from_string(text, path, base.empty() ? "." : base, scene, diagnostics);
+    load_json_scene_from_string(text, path, base.empty() ? "." : base, scene, diagnostics, render);
 }
 
 }  // namespace glint

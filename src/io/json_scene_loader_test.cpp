@@ -11,7 +11,7 @@ using test::input_error_of;
 using test::scene_from_json;
 
 TEST(JsonScene, ReadsEveryPartOfTheFormat) {
-    Scene scene = scene_from_json(R"({
+    test::SceneJob scene = scene_from_json(R"({
         "render": {"width": 320, "height": 200, "spp": 8, "integrator": "depth", "max_depth": 3,
                    "seed": 17, "background": [0.1, 0.2, 0.3]},
         "camera": {"eye": [0, 1, 5], "look_at": [0, 1, 0], "up": [0, 1, 0], "fov": 50,
@@ -35,9 +35,9 @@ TEST(JsonScene, ReadsEveryPartOfTheFormat) {
     })");
     EXPECT_EQ(scene.settings.width, 320);
     EXPECT_EQ(scene.settings.samples_per_pixel, 8);
-    EXPECT_EQ(scene.settings.integrator, "depth");
+    EXPECT_EQ(scene.settings.method, Method::kDepth);
     EXPECT_EQ(scene.settings.seed, 17u);
-    EXPECT_FLOAT_EQ(scene.settings.background.z, 0.3f);
+    EXPECT_FLOAT_EQ(scene.background.z, 0.3f);
     EXPECT_TRUE(scene.has_camera);
     EXPECT_FLOAT_EQ(scene.camera.near_clip, 0.5f);
     EXPECT_EQ(scene.camera.eye(), Vec3(0, 1, 5));

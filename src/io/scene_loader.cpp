@@ -68,13 +68,13 @@ Camera framing_camera(const Scene& scene) {
     return camera;
 }
 
-Scene load_scene(const std::string& path, Diagnostics& diagnostics) {
+Scene load_scene(const std::string& path, Diagnostics& diagnostics, RenderSection* render) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
     Scene scene;
     if (ext == ".json") {
-        load_json_scene(path, scene, diagnostics);
+        load_json_scene(path, scene, diagnostics, render);
     } else if (ext == ".gltf" || ext == ".glb") {
         load_gltf(path, ImportOptions{}, scene, diagnostics);
     } else if (ext == ".obj") {
@@ -90,10 +90,10 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics) {
     return scene;
 }
 
-Scene default_scene(Diagnostics& diagnostics) {
+Scene default_scene(Diagnostics& diagnostics, RenderSection* render) {
     Scene scene;
     load_json_scene_from_string(kDefaultSceneJson, "<built-in default scene>", ".", scene,
-                                diagnostics);
+                                diagnostics, render);
     return scene;
 }
 

@@ -6,10 +6,16 @@
 #include "accel/accelerator.h"
 #include "core/progress.h"
 #include "radiosity/patch_mesh.h"
-#include "scene/render_settings.h"
 #include "scene/scene.h"
 
 namespace glint {
+
+// Progressive refinement radiosity (`radiosity`).
+struct RadiositySettings {
+    float patch_size = 0.0f;  // longest patch edge in scene units; 0: 1/12 of the scene's extent
+    float threshold = 1e-3f;  // stop when the unshot power is below this share of the emitted
+    int max_shots = 200000;   // and in any case after this many shots
+};
 
 struct RadiositySolution {
     std::vector<Color> radiance;                        // per patch, emission included

@@ -65,13 +65,13 @@ double perpendicular_rectangles(double l, double w, double h) {
 // A unit square emitter and a black receiver: everything the receiver absorbs is what the
 // emitter sends it, so absorbed / emitted is the form factor from the emitter to the receiver.
 double measured_form_factor(const std::string& receiver_vertices, float patch_size) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "materials": {"lamp": {"base_color": [0, 0, 0], "emission": [1, 1, 1]},
                       "black": {"base_color": [0, 0, 0], "one_sided": true}},
         "objects": [
             {"type": "polygon", "material": "lamp", "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]},
             {"type": "polygon", "material": "black", "vertices": )" +
-                                        receiver_vertices + "}]}");
+                                                 receiver_vertices + "}]}");
     auto solved = solve(scene, patch_size);
     const Solved& s = *solved;
     EXPECT_GT(s.solution.emitted.x, 0.0);
@@ -97,7 +97,7 @@ TEST(Radiosity, PerpendicularSquaresSharingAnEdgeHaveTheAnalyticFormFactor) {
 TEST(Radiosity, WhiteFurnaceGivesEmissionOverOneMinusAlbedo) {
     const Color emission(0.3f, 0.6f, 1.0f);
     const float albedo = 0.7f;
-    Scene scene = test::furnace_scene(albedo, emission, "radiosity");
+    test::SceneJob scene = test::furnace_scene(albedo, emission, "radiosity");
     auto solved = solve(scene, 0.5f);
     const Solved& s = *solved;
     ASSERT_TRUE(s.solution.converged);
@@ -131,7 +131,7 @@ std::string open_room(const std::string& extra = "") {
 // ((1 − ρ)/ρ of what each patch reflects) and the escaped power counted independently, by
 // cosine-distributed rays from every patch that leave the room.
 TEST(Radiosity, EmittedPowerIsAbsorbedOrEscapes) {
-    Scene scene = test::scene_from_json(open_room());
+    test::SceneJob scene = test::scene_from_json(open_room());
     auto solved = solve(scene, 0.1f);
     const Solved& s = *solved;
     double absorbed = 0.0, escaped = 0.0;
@@ -169,11 +169,11 @@ TEST(Radiosity, EmittedPowerIsAbsorbedOrEscapes) {
 // issue, and the mean within 2 %.
 TEST(Radiosity, CornellBoxMatchesPathTracing) {
     GLINT_REQUIRE_SHARED();
-    Scene path = test::cornell(64, 256, "path");
+    test::SceneJob path = test::cornell(64, 256, "path");
     path.settings.max_depth = 64;
     Image reference = render(path, 0, nullptr);
-    Scene scene = test::cornell(64, 16, "radiosity");
-    scene.settings.radiosity.view = "raycast";
+    test::SceneJob scene = test::cornell(64, 16, "radiosity");
+    scene.settings.radiosity_view = RadiosityView::kRaycast;
     scene.settings.radiosity.patch_size = 70.0f;
     Image image = render(scene, 0, nullptr);
     double error = 0.0, sum = 0.0, reference_sum = 0.0;
@@ -197,11 +197,11 @@ TEST(Radiosity, PointLightLightsLikeThePathTracer) {
         "materials": {"floor": {"base_color": [0.5, 0.5, 0.5]}},
         "lights": [{"type": "point", "position": [0.2, 1, 0.1], "intensity": 2}],
         "objects": [{"type": "polygon", "material": "floor", "vertices": [[-1, 0, 1], [1, 0, 1], [1, 0, -1], [-1, 0, -1]]}]})";
-    Scene path = test::scene_from_json(json);
-    path.settings.integrator = "path";
-    Scene radiosity = test::scene_from_json(json);
-    radiosity.settings.integrator = "radiosity";
-    radiosity.settings.radiosity.view = "raycast";
+    test::SceneJob path = test::scene_from_json(json);
+    path.settings.method = Method::kPath;
+    test::SceneJob radiosity = test::scene_from_json(json);
+    radiosity.settings.method = Method::kRadiosity;
+    radiosity.settings.radiosity_view = RadiosityView::kRaycast;
     radiosity.settings.radiosity.patch_size = 0.05f;
     double a = test::channel_stats(render(path, 0, nullptr), 0).mean;
     double b = test::channel_stats(render(radiosity, 0, nullptr), 0).mean;
@@ -212,7 +212,7 @@ TEST(Radiosity, PointLightLightsLikeThePathTracer) {
 // A wall splits a closed box; the lamp is on one side. Two-sided surfaces have a patch per side,
 // so the other half of the box stays dark, the wall's own far side included.
 TEST(Radiosity, AWallLitOnOneSideStaysDarkOnTheOther) {
-    Scene scene = test::scene_from_json(open_room(R"(,
+    test::SceneJob scene = test::scene_from_json(open_room(R"(,
         {"type": "polygon", "material": "wall", "vertices": [[0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]]},
         {"type": "polygon", "material": "wall", "vertices": [[0, 0, 2], [0, 1, 2], [1, 1, 2], [1, 0, 2]]},
         {"type": "polygon", "material": "wall", "vertices": [[0, 0, 1], [1, 0, 1], [1, 0, 2], [0, 0, 2]]},
@@ -237,12 +237,12 @@ TEST(Radiosity, AWallLitOnOneSideStaysDarkOnTheOther) {
 
 // The rasterizer's Gouraud view and the ray-cast lookup show the same solution.
 TEST(Radiosity, RasterAndRaycastViewsAgree) {
-    Scene scene = test::scene_from_json(open_room());
+    test::SceneJob scene = test::scene_from_json(open_room());
     scene.settings.width = scene.settings.height = 64;
     scene.settings.samples_per_pixel = 1;
     scene.settings.radiosity.patch_size = 0.2f;
     Image raster = render(scene, 0, nullptr);
-    scene.settings.radiosity.view = "raycast";
+    scene.settings.radiosity_view = RadiosityView::kRaycast;
     Image raycast = render(scene, 0, nullptr);
     int close = 0;
     for (size_t i = 0; i < raster.pixels.size(); ++i)
@@ -258,8 +258,9 @@ TEST(Radiosity, RasterAndRaycastViewsAgree) {
 TEST(Radiosity, TJunctionsBetweenPatchGridsLeaveNoCracks) {
     GLINT_REQUIRE_SHARED();
     Diagnostics diagnostics;
-    Scene scene = load_scene((test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(),
-                             diagnostics);
+    test::SceneJob scene;
+    static_cast<Scene&>(scene) = load_scene(
+        (test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(), diagnostics);
     Camera camera =
         Camera::look_at(Vec3(278, 273, -800), Vec3(278, 273, 0), Vec3(0, 1, 0), 39.3077f);
     camera.near_clip = scene.camera.near_clip;
@@ -267,11 +268,11 @@ TEST(Radiosity, TJunctionsBetweenPatchGridsLeaveNoCracks) {
     camera.aspect = scene.camera.aspect;
     scene.camera = camera;
     scene.settings.width = scene.settings.height = 512;
-    scene.settings.integrator = "radiosity";
+    scene.settings.method = Method::kRadiosity;
     scene.settings.radiosity.max_shots = 64;  // the lamp's patches and a few more: cracks do not
                                               // depend on convergence
     Image raster = render(scene, 0, nullptr);
-    scene.settings.radiosity.view = "raycast";
+    scene.settings.radiosity_view = RadiosityView::kRaycast;
     Image raycast = render(scene, 0, nullptr);
     // Black in the raster view inside a region the ray tracer sees lit all around.
     auto lit = [&](int x, int y) { return max_component(raycast.at(x, y)) > 0.02f; };
@@ -284,14 +285,14 @@ TEST(Radiosity, TJunctionsBetweenPatchGridsLeaveNoCracks) {
 }
 
 TEST(Radiosity, ImagesAreIdenticalForOneAndTwoThreads) {
-    Scene scene = test::scene_from_json(open_room());
+    test::SceneJob scene = test::scene_from_json(open_room());
     scene.settings.radiosity.patch_size = 0.2f;
-    for (const char* view : {"raster", "raycast"}) {
-        scene.settings.radiosity.view = view;
+    for (RadiosityView view : {RadiosityView::kRaster, RadiosityView::kRaycast}) {
+        scene.settings.radiosity_view = view;
         Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
         EXPECT_EQ(
             0, std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)))
-            << view;
+            << name_of(kRadiosityViewNames, view);
     }
 }
 

@@ -13,7 +13,7 @@ namespace {
 
 // A lit ground quad seen at an angle, under one attenuated point light with GL-style material
 // terms; each test gives the fog.
-Scene grid_scene(const std::string& fog_json) {
+test::SceneJob grid_scene(const std::string& fog_json) {
     std::string json = R"({
         "render": {"width": 96, "height": 64, "integrator": "raster", "shading": "phong"},
         "camera": {"eye": [0, 2, 6], "look_at": [0, 0, -4], "fov": 50, "near": 0.1, "far": 100},
@@ -50,7 +50,7 @@ TEST(RasterFog, MatchesTheGlEquationsInEightBits) {
           R"({"mode": "exp", "density": 0.08, "color": [0.6, 0.65, 0.7]})",
           R"({"mode": "exp2", "density": 0.06, "color": [0.6, 0.65, 0.7]})"}) {
         SCOPED_TRACE(fog_json);
-        Scene scene = grid_scene(fog_json);
+        test::SceneJob scene = grid_scene(fog_json);
         Image image = render(scene, 0, nullptr);
         std::vector<uint8_t> bytes = to_linear_rgb8(image);
         CameraRays rays(scene.camera, 96, 64);
@@ -86,7 +86,7 @@ double mean_difference(const Image& a, const Image& b) {
 TEST(RasterFog, VertexFogWithTessellationConvergesToPixelFog) {
     // Exp² fog over a ground quad of two huge triangles: per-vertex fog is far off, and each level
     // of tessellation brings it closer to the per-pixel result.
-    Scene scene = grid_scene(R"({"mode": "exp2", "density": 0.05, "color": [1, 1, 1]})");
+    test::SceneJob scene = grid_scene(R"({"mode": "exp2", "density": 0.05, "color": [1, 1, 1]})");
     Image pixel = render(scene, 0, nullptr);
     double previous = 1e9;
     for (int level : {0, 2, 4}) {
@@ -100,12 +100,12 @@ TEST(RasterFog, VertexFogWithTessellationConvergesToPixelFog) {
 }
 
 TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {
-    Scene scene =
+    test::SceneJob scene =
         grid_scene(R"({"mode": "exp", "density": 0.05, "color": [0.5, 0.6, 0.7], "background": true,
         "height": {"density": 0.1, "falloff": 0.8, "height": 0.5, "inscattering": [0.7, 0.7, 0.8]}})");
-    scene.settings.background = Color(0.1f, 0.2f, 0.4f);
+    scene.background = Color(0.1f, 0.2f, 0.4f);
     Image drawn = render(scene, 0, nullptr);
-    scene.settings.integrator = "raycast";
+    scene.settings.method = Method::kRaycast;
     Image traced = render(scene, 0, nullptr);
     size_t agree = 0;
     for (size_t i = 0; i < drawn.pixels.size(); ++i) {

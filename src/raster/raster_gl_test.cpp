@@ -69,7 +69,7 @@ TriangleMesh grid_mesh(int nu, int nv,
 }
 
 struct GlScene {
-    Scene scene;
+    test::SceneJob scene;
     std::vector<const GlMaterial*> materials;  // per mesh
 };
 
@@ -158,7 +158,7 @@ std::optional<Hit> nearest_hit(const Scene& scene, dvec3 origin, dvec3 direction
 // The fraction of pixels whose 8-bit value is within one level of the GL reference in every
 // channel.
 double fraction_matching_gl(const GlScene& gl, const Image& image) {
-    const Scene& scene = gl.scene;
+    const test::SceneJob& scene = gl.scene;
     const int width = scene.settings.width, height = scene.settings.height;
     std::vector<uint8_t> bytes = to_linear_rgb8(image);
     CameraRays rays(scene.camera, width, height);

@@ -6,26 +6,6 @@
 
 namespace glint {
 
-RasterShading parse_raster_shading(const std::string& name, const std::string& file,
-                                   const std::string& place) {
-    struct Named {
-        const char* name;
-        RasterShading shading;
-    };
-    static const Named kNames[] = {{"phong", RasterShading::kPhong},
-                                   {"gouraud", RasterShading::kGouraud},
-                                   {"unlit", RasterShading::kUnlit},
-                                   {"ambient", RasterShading::kAmbient},
-                                   {"normals", RasterShading::kNormals},
-                                   {"depth", RasterShading::kDepth},
-                                   {"uv", RasterShading::kUv}};
-    for (const Named& n : kNames)
-        if (name == n.name) return n.shading;
-    throw InputError(
-        file, place,
-        "unknown shading '" + name + "' (phong, gouraud, unlit, ambient, normals, depth, uv)");
-}
-
 namespace {
 
 template <typename S>
@@ -57,9 +37,10 @@ void fog_background(FrameBuffer& target, const SceneFog& fog) {
 
 }  // namespace
 
-RasterRenderer::RasterRenderer(const Scene& scene)
+RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& settings)
     : scene_(scene),
-      target_(scene.settings.width, scene.settings.height, Color(0.0f)),
+      settings_(settings),
+      target_(settings.width, settings.height, Color(0.0f)),
       rasterizer_(target_) {
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
@@ -94,10 +75,10 @@ std::vector<uint32_t> RasterRenderer::triangle_counts() const {
 
 const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
                                     const std::vector<uint8_t>* draw) {
-    const RenderSettings& settings = scene_.settings;
+    const RasterSettings& settings = settings_;
     const bool lit = shading == RasterShading::kPhong || shading == RasterShading::kGouraud ||
                      shading == RasterShading::kUnlit || shading == RasterShading::kAmbient;
-    target_.clear(lit ? settings.background : Color(0.0f));
+    target_.clear(lit ? scene_.background : Color(0.0f));
     target_.color.content = shading == RasterShading::kNormals ? ImageContent::kNormal
                             : shading == RasterShading::kDepth ? ImageContent::kDepth
                                                                : ImageContent::kRadiance;
@@ -124,21 +105,20 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
 
 void RasterRenderer::draw_batch(const Instance& instance, TriangleBatch& batch,
                                 const Camera& camera, RasterShading shading, const SceneFog* fog) {
-    const float aspect = float(scene_.settings.width) / float(scene_.settings.height);
+    const float aspect = float(settings_.width) / float(settings_.height);
     const Transform& t = instance.world_from_object;
     const Mat4 view_from_world = camera.view_from_world();
     const Material& material = scene_.materials[size_t(batch.material)];
-    ShaderUniforms u{camera.clip_from_view(aspect) * view_from_world * t.matrix,
-                     t.matrix,
-                     Mat3(glm::transpose(t.inverse)),
-                     view_from_world,
-                     camera.eye(),
-                     &material,
-                     &scene_,
-                     &mips_,
-                     scene_.settings.local_viewer
-                         ? Vec3(0.0f)
-                         : glm::normalize(Vec3(camera.world_from_view[2]))};
+    ShaderUniforms u{
+        camera.clip_from_view(aspect) * view_from_world * t.matrix,
+        t.matrix,
+        Mat3(glm::transpose(t.inverse)),
+        view_from_world,
+        camera.eye(),
+        &material,
+        &scene_,
+        &mips_,
+        settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2]))};
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;
@@ -167,8 +147,8 @@ void RasterRenderer::draw_batch(const Instance& instance, TriangleBatch& batch,
     }
 }
 
-Image render_raster(const Scene& scene, RasterShading shading) {
-    RasterRenderer renderer(scene);
+Image render_raster(const Scene& scene, const RasterSettings& settings, RasterShading shading) {
+    RasterRenderer renderer(scene, settings);
     return renderer.render(scene.camera, shading);
 }
 

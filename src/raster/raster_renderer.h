@@ -6,6 +6,7 @@
 
 #include "film/image.h"
 #include "raster/frame_buffer.h"
+#include "raster/raster_settings.h"
 #include "raster/rasterizer.h"
 #include "scene/scene.h"
 #include "scene/tessellation.h"
@@ -13,13 +14,6 @@
 #include "shading/mip_texture.h"
 
 namespace glint {
-
-enum class RasterShading { kPhong, kGouraud, kUnlit, kAmbient, kNormals, kDepth, kUv };
-
-// "phong" (per-pixel lighting), "gouraud" (per-vertex), "unlit", "ambient", "normals", "depth",
-// "uv"; throws InputError naming `place` for anything else.
-RasterShading parse_raster_shading(const std::string& name, const std::string& file = "",
-                                   const std::string& place = "--shading");
 
 // Draws every instance of a scene with the software rasterizer: one draw call per instance and
 // material, unlit materials with the unlit shader, one-sided materials back-face culled. No
@@ -30,7 +24,7 @@ RasterShading parse_raster_shading(const std::string& name, const std::string& f
 // exception. The scene must outlive the renderer.
 class RasterRenderer {
   public:
-    explicit RasterRenderer(const Scene& scene);
+    RasterRenderer(const Scene& scene, const RasterSettings& settings);
 
     // A frame of the scene seen from `camera`; valid until the next call. With `draw`, only the
     // instances it marks (visibility culling's verdict, one entry per instance).
@@ -49,6 +43,7 @@ class RasterRenderer {
     void prepare(const Instance& instance, TriangleBatch& batch) const;
 
     const Scene& scene_;
+    RasterSettings settings_;
     std::vector<MipTexture> mips_;
     std::vector<PreparedInstance> instances_;
     FrameBuffer target_;
@@ -56,6 +51,6 @@ class RasterRenderer {
 };
 
 // One frame from the scene's own camera.
-Image render_raster(const Scene& scene, RasterShading shading);
+Image render_raster(const Scene& scene, const RasterSettings& settings, RasterShading shading);
 
 }  // namespace glint

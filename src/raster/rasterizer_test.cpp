@@ -115,15 +115,15 @@ TEST(Rasterizer, CornersSharingAPostTransformCacheEntryKeepTheirOwnVertices) {
 // The raster depth shader and the ray tracer's depth integrator see the same distances, also
 // for a floor that reaches behind the camera (its triangles are clipped at the near plane).
 TEST(RasterScene, NearPlaneClippingAndDepthMatchTheRayTracer) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 64, "height": 48},
         "camera": {"eye": [0, 1, 0], "look_at": [0, 0.2, -3], "fov": 70, "near": 0.05, "far": 100},
         "objects": [{"type": "polygon", "vertices": [[-20, 0, 20], [20, 0, 20], [20, 0, -20], [-20, 0, -20]]},
                     {"type": "sphere", "center": [0.5, 0.5, -3], "radius": 0.5}]})");
-    scene.settings.integrator = "depth";
+    scene.settings.method = Method::kDepth;
     Image traced = render(scene, 1, nullptr);
-    scene.settings.integrator = "raster";
-    scene.settings.shading = "depth";
+    scene.settings.method = Method::kRaster;
+    scene.settings.shading = RasterShading::kDepth;
     Image drawn = render(scene, 1, nullptr);
     int compared = 0;
     for (size_t i = 0; i < traced.pixels.size(); ++i) {
@@ -142,7 +142,7 @@ TEST(RasterScene, NearPlaneClippingAndDepthMatchTheRayTracer) {
 TEST(RasterScene, TextureCoordinatesArePerspectiveCorrectAtAGrazingAngle) {
     // A long floor quad with uv = its (x, z) mapped to [0, 1]², seen nearly edge-on: the
     // interpolated uv at each pixel must equal the uv of the point the pixel's ray hits.
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 64, "height": 32, "integrator": "raster", "shading": "uv"},
         "camera": {"eye": [0.5, 0.3, 1.2], "look_at": [0.5, 0, -6], "fov": 30, "near": 0.01, "far": 100}})");
     TriangleMesh floor;
@@ -177,8 +177,8 @@ const char* kLitQuad = R"({
     "objects": [{"type": "polygon", "material": "m", "vertices": [[-1, 0, 1], [1, 0, 1], [1, 0, -1], [-1, 0, -1]]}]})";
 
 TEST(RasterScene, PerPixelLightingOfAFlatQuadMatchesTheClosedForm) {
-    Scene scene = test::scene_from_json(kLitQuad);
-    scene.settings.shading = "phong";
+    test::SceneJob scene = test::scene_from_json(kLitQuad);
+    scene.settings.shading = RasterShading::kPhong;
     Image image = render(scene, 1, nullptr);
     CameraRays rays(scene.camera, 48, 48);
     const Vec3 light(0.2f, 0.3f, -0.1f), eye(0, 2.5f, 0.001f), n(0, 1, 0);
@@ -204,10 +204,10 @@ TEST(RasterScene, PerPixelLightingOfAFlatQuadMatchesTheClosedForm) {
 }
 
 TEST(RasterScene, GouraudMatchesPerPixelAtVerticesAndDiffersInsideNearALight) {
-    Scene scene = test::scene_from_json(kLitQuad);
-    scene.settings.shading = "phong";
+    test::SceneJob scene = test::scene_from_json(kLitQuad);
+    scene.settings.shading = RasterShading::kPhong;
     Image phong = render(scene, 1, nullptr);
-    scene.settings.shading = "gouraud";
+    scene.settings.shading = RasterShading::kGouraud;
     Image gouraud = render(scene, 1, nullptr);
     // Pixel nearest the quad's corner (−1, 0, 1) seen from above, and the centre under the light.
     CameraRays rays(scene.camera, 48, 48);
@@ -223,17 +223,17 @@ TEST(RasterScene, GouraudMatchesPerPixelAtVerticesAndDiffersInsideNearALight) {
 }
 
 TEST(RasterScene, PerPixelRasterAgreesWithRaycastOnADiffuseScene) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 80, "height": 60},
         "camera": {"eye": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 45, "near": 0.1, "far": 50},
         "lights": [{"type": "point", "position": [1, 3, 3], "intensity": 6}],
         "objects": [{"type": "polygon", "vertices": [[-2, 0, 2], [2, 0, 2], [2, 0, -2], [-2, 0, -2]],
                      "material": {"base_color": [0.6, 0.6, 0.6]}},
                     {"type": "box", "min": [-0.3, 0, -0.3], "max": [0.3, 0.6, 0.3], "material": {"base_color": [0.2, 0.5, 0.8]}}]})");
-    scene.settings.integrator = "raycast";
+    scene.settings.method = Method::kRaycast;
     Image traced = render(scene, 1, nullptr);
-    scene.settings.integrator = "raster";
-    scene.settings.shading = "phong";
+    scene.settings.method = Method::kRaster;
+    scene.settings.shading = RasterShading::kPhong;
     Image drawn = render(scene, 1, nullptr);
     size_t agree = 0, lit = 0;
     for (size_t i = 0; i < traced.pixels.size(); ++i) {
@@ -252,7 +252,7 @@ TEST(RasterScene, PerPixelRasterAgreesWithRaycastOnADiffuseScene) {
 
 TEST(RasterScene, OutputIsIdenticalForOneAndTwoThreads) {
     Diagnostics diagnostics;
-    Scene scene = test::scene_from_json(kLitQuad);
+    test::SceneJob scene = test::scene_from_json(kLitQuad);
     scene.settings.width = 200;
     scene.settings.height = 150;
     Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
@@ -266,9 +266,9 @@ TEST(RasterScene, OutputIsIdenticalForOneAndTwoThreads) {
 // reversed normals, which point away from the light: dark, although the vertex normals face
 // this viewer and the light.
 TEST(RasterScene, TwoSidedLightingPicksTheSideByWinding) {
-    for (const char* shading : {"phong", "gouraud"}) {
-        SCOPED_TRACE(shading);
-        Scene scene = test::scene_from_json(R"({
+    for (RasterShading shading : {RasterShading::kPhong, RasterShading::kGouraud}) {
+        SCOPED_TRACE(name_of(kRasterShadingNames, shading));
+        test::SceneJob scene = test::scene_from_json(R"({
             "render": {"width": 32, "height": 32, "integrator": "raster"},
             "camera": {"eye": [0, 0, 3], "look_at": [0, 0, 0], "fov": 60, "near": 0.1, "far": 10},
             "lights": [{"type": "point", "position": [0, 0, -2], "intensity": 4}]})");
@@ -291,22 +291,24 @@ TEST(RasterScene, TwoSidedLightingPicksTheSideByWinding) {
 // A renderer kept between frames (its buffers and prepared geometry reused) draws each frame as
 // a fresh one would, whatever it drew before.
 TEST(RasterScene, FramesOfAKeptRendererEqualFreshRenders) {
-    Scene scene = test::scene_from_json(kLitQuad);
+    test::SceneJob scene = test::scene_from_json(kLitQuad);
     Camera elsewhere = Camera::look_at(Vec3(2, 1, 2), Vec3(0.0f), Vec3(0, 1, 0), 50.0f);
-    RasterRenderer renderer(scene);
+    RasterRenderer renderer(scene, scene.settings.raster());
     renderer.render(elsewhere, RasterShading::kPhong);
     renderer.render(scene.camera, RasterShading::kNormals);
     Image kept = renderer.render(scene.camera, RasterShading::kPhong);
-    Image fresh = render_raster(scene, RasterShading::kPhong);
+    Image fresh = render_raster(scene, scene.settings.raster(), RasterShading::kPhong);
     EXPECT_EQ(0, std::memcmp(kept.pixels.data(), fresh.pixels.data(),
                              kept.pixels.size() * sizeof(Color)));
     EXPECT_EQ(kept.content, ImageContent::kRadiance);
 }
 
 TEST(RasterScene, UnknownShadingIsAnError) {
-    EXPECT_NE(
-        test::input_error_of([] { parse_raster_shading("toon"); }).find("unknown shading 'toon'"),
-        std::string::npos);
+    std::string error =
+        test::input_error_of([] { test::scene_from_json(R"({"render": {"shading": "toon"}})"); });
+    EXPECT_NE(error.find("test.json:/render/shading: unknown shading 'toon' (available: phong, "),
+              std::string::npos)
+        << error;
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
-#include "core/error.h"
+#include <fmt/core.h>
+
 #include "radiosity/radiosity_lookup.h"
 #include "raster/frame_buffer.h"
 #include "raster/rasterizer.h"
@@ -52,15 +54,8 @@ struct PatchLookupShader {
 
 }  // namespace
 
-RadiosityView parse_radiosity_view(const std::string& name, const std::string& file,
-                                   const std::string& place) {
-    if (name == "raster") return RadiosityView::kRaster;
-    if (name == "raycast") return RadiosityView::kRaycast;
-    throw InputError(file, place, "unknown radiosity view '" + name + "' (raster, raycast)");
-}
-
-Image draw_radiosity(const Scene& scene, const PatchMesh& mesh, const RadiositySolution& solution) {
-    const RenderSettings& s = scene.settings;
+Image draw_radiosity(const Scene& scene, int width, int height, const PatchMesh& mesh,
+                     const RadiositySolution& solution) {
     std::vector<VertexInput> vertices;
     vertices.reserve(3 * mesh.sources.size());
     const Vec2 grid[3] = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
@@ -76,9 +71,9 @@ Image draw_radiosity(const Scene& scene, const PatchMesh& mesh, const RadiosityS
         front.insert(front.end(), {3 * t, 3 * t + 1, 3 * t + 2});
         back.insert(back.end(), {3 * t, 3 * t + 2, 3 * t + 1});
     }
-    FrameBuffer target(s.width, s.height, s.background);
+    FrameBuffer target(width, height, scene.background);
     Rasterizer rasterizer(target);
-    const float aspect = float(s.width) / float(s.height);
+    const float aspect = float(width) / float(height);
     const Mat4 clip_from_world =
         scene.camera.clip_from_view(aspect) * scene.camera.view_from_world();
     rasterizer.draw(PatchLookupShader{clip_from_world, &mesh, &solution, false},
@@ -88,16 +83,35 @@ Image draw_radiosity(const Scene& scene, const PatchMesh& mesh, const RadiosityS
     return std::move(target.color);
 }
 
-Image raycast_radiosity(const Scene& scene, const PatchMesh& mesh,
-                        const RadiositySolution& solution, const Accelerator& patches,
-                        int threads) {
-    return render_camera_rays(scene, threads, nullptr, ImageContent::kRadiance,
+Image raycast_radiosity(const Scene& scene, const TraceSettings& settings, const PatchMesh& mesh,
+                        const RadiositySolution& solution, const Accelerator& patches) {
+    return render_camera_rays(scene, settings, nullptr, ImageContent::kRadiance,
                               [&](const Ray& ray, Rng&) {
                                   Hit hit;
-                                  if (!patches.intersect(ray, hit))
-                                      return scene.settings.background;
+                                  if (!patches.intersect(ray, hit)) return scene.background;
                                   return radiosity_at(mesh, solution, hit);
                               });
+}
+
+Image render_radiosity_view(const RenderRequest& request, RenderStatus& status) {
+    const Scene& scene = request.scene;
+    const RadiositySettings& settings = request.settings.radiosity;
+    const float patch_size =
+        settings.patch_size > 0.0f ? settings.patch_size : default_patch_size(scene);
+    PatchMesh mesh = build_patch_mesh(scene, patch_size);
+    Scene patches = patch_scene(mesh);
+    std::unique_ptr<Accelerator> accelerator =
+        make_accelerator(patches, request.settings.accelerator);
+    RadiositySolution solution =
+        solve_radiosity(mesh, scene, *accelerator, settings, request.progress);
+    status.report =
+        fmt::format("radiosity: {} patches (size {:.4g}), {} shots, residual {:.3g}{}, {:.2f} s",
+                    mesh.patches.size(), patch_size, solution.shots, solution.residual,
+                    solution.converged ? "" : " (stopped at max_shots)", solution.seconds);
+    return request.settings.radiosity_view == RadiosityView::kRaster
+               ? draw_radiosity(scene, request.settings.width, request.settings.height, mesh,
+                                solution)
+               : raycast_radiosity(scene, request.settings.trace(), mesh, solution, *accelerator);
 }
 
 }  // namespace glint

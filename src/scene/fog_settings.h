@@ -1,6 +1,7 @@
 #pragma once
 
 #include "core/math.h"
+#include "core/named_values.h"
 
 namespace glint {
 
@@ -21,6 +22,11 @@ enum class FogEvaluation {
     kCoordinate,  // distance per vertex, interpolated; factor per pixel (OpenGL's fog coordinate)
     kPixel,       // exact distance and factor per pixel (table fog)
 };
+
+inline constexpr NamedValue<FogEvaluation> kFogEvaluationNames[] = {
+    {"vertex", FogEvaluation::kVertex},
+    {"coordinate", FogEvaluation::kCoordinate},
+    {"pixel", FogEvaluation::kPixel}};
 
 // One layer of exponential height fog: density·e^(−falloff·(h − height)).
 struct HeightFogLayer {

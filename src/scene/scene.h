@@ -11,7 +11,6 @@
 #include "scene/light.h"
 #include "scene/material.h"
 #include "scene/mesh.h"
-#include "scene/render_settings.h"
 #include "scene/shapes.h"
 #include "scene/texture.h"
 #include "scene/triangulate.h"
@@ -64,12 +63,14 @@ struct Scene {
     std::vector<Texture> textures;
     std::vector<Light> lights;
     Color ambient_light{0.0f};  // the classic global ambient colour
+    // Linear RGB radiance of rays that leave the scene: a light for the physically based
+    // integrators, the clear colour for the others.
+    Color background{0.0f};
     FogSettings fog;
     VisibilityLevel level;  // zones, portals and anti-portals, for culling large levels
 
     Camera camera;
     bool has_camera = false;
-    RenderSettings settings;
 
     Scene();
 

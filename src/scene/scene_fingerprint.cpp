@@ -1,38 +1,10 @@
 #include "scene/scene_fingerprint.h"
 
-#include <string>
-#include <type_traits>
-#include <vector>
+#include "core/fnv1a.h"
 
 namespace glint {
 
 namespace {
-
-class Fnv1a {
-  public:
-    void bytes(const void* data, size_t size) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        for (size_t i = 0; i < size; ++i) hash_ = (hash_ ^ p[i]) * 0x100000001B3ull;
-    }
-    template <typename T>
-    void value(const T& v) {
-        static_assert(std::is_trivially_copyable_v<T>);
-        bytes(&v, sizeof v);
-    }
-    template <typename T>
-    void values(const std::vector<T>& v) {
-        value(v.size());
-        if (!v.empty()) bytes(v.data(), v.size() * sizeof(T));
-    }
-    void text(const std::string& s) {
-        value(s.size());
-        bytes(s.data(), s.size());
-    }
-    uint64_t hash() const { return hash_; }
-
-  private:
-    uint64_t hash_ = 0xCBF29CE484222325ull;
-};
 
 void add_material(Fnv1a& h, const Material& m) {
     for (const Color& c : {m.base_color, m.ambient, m.diffuse, m.specular, m.emission}) h.value(c);
@@ -76,16 +48,7 @@ uint64_t scene_fingerprint(const Scene& scene) {
     h.value(scene.camera.world_from_view);
     h.value(scene.camera.vertical_fov_degrees);
     h.value(scene.camera.aspect);
-    const RenderSettings& s = scene.settings;
-    h.value(s.width);
-    h.value(s.height);
-    h.text(s.integrator);
-    h.value(s.max_depth);
-    h.value(s.seed);
-    h.value(s.background);
-    h.value(s.next_event);
-    h.text(s.filter);
-    h.text(s.sampler);
+    h.value(scene.background);
     return h.hash();
 }
 

@@ -6,9 +6,8 @@
 
 namespace glint {
 
-// A 64-bit hash (FNV-1a) of everything a physically based image depends on: geometry,
-// materials, textures, lights, camera and the render settings except the sample count (a
-// resumed render may ask for more samples than the one that wrote the checkpoint).
+// A 64-bit hash (FNV-1a) of everything in the scene a physically based image depends on:
+// geometry, materials, textures, lights, background and camera. A checkpoint adds the settings.
 uint64_t scene_fingerprint(const Scene& scene);
 
 }  // namespace glint

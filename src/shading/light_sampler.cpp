@@ -55,7 +55,7 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
                 break;
         }
     }
-    add(Kind::kBackground, 0, 4.0 * kPi * area * luminance(scene.settings.background));
+    add(Kind::kBackground, 0, 4.0 * kPi * area * luminance(scene.background));
     for (double p : power) total_power_ += p;
     double running = 0.0;
     for (double p : power) {
@@ -110,7 +110,7 @@ bool LightSampler::sample_arrival(Vec3 p, float u_select, Vec2 u, LightArrival& 
         case Kind::kBackground:
             out.wi = sample_uniform_sphere(u);
             out.distance = kInfinity;
-            out.radiance = scene_.settings.background;
+            out.radiance = scene_.background;
             out.pdf = selection * kUniformSpherePdf;
             return true;
     }
@@ -179,8 +179,8 @@ bool LightSampler::sample_emission(float u_select, Vec2 u_position, Vec2 u_direc
             Vec3 w = sample_uniform_sphere(u_direction);
             out.origin = disk_point(center_ - radius_ * w, w, radius_, u_position);
             out.direction = w;
-            out.weight = scene_.settings.background *
-                         (kPi * radius_ * radius_ / (kUniformSpherePdf * selection));
+            out.weight =
+                scene_.background * (kPi * radius_ * radius_ / (kUniformSpherePdf * selection));
             return true;
         }
     }

@@ -62,7 +62,7 @@ TEST(MipTexture, LevelOfDetailIsLog2OfTexelsPerPixel) {
 // A floor with a one-texel checkerboard, seen towards the horizon: far away many texels fall
 // into each pixel, and the mipmapped lookup averages them to grey instead of aliasing.
 TEST(RasterTextures, MipmapsTurnAFineCheckerboardGreyInTheDistance) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 64, "height": 64, "integrator": "raster", "shading": "unlit"},
         "camera": {"eye": [0, 1, 0], "look_at": [0, 0.6, -10], "fov": 40, "near": 0.05, "far": 500},
         "materials": {"checker": {"base_color": [1, 1, 1]}},

@@ -18,15 +18,14 @@ Vec2 sample_offset(int index, int count, const uint32_t* row_permutation, Rng& r
 
 }  // namespace
 
-Image render_camera_rays(const Scene& scene, int threads, Progress* progress, ImageContent content,
-                         const RayRadiance& radiance) {
-    const RenderSettings& settings = scene.settings;
+Image render_camera_rays(const Scene& scene, const TraceSettings& settings, Progress* progress,
+                         ImageContent content, const RayRadiance& radiance) {
     CameraRays camera(scene.camera, settings.width, settings.height);
     Image image(settings.width, settings.height, content);
 
     const int spp = settings.samples_per_pixel;
     parallel_for_tiles(
-        settings.width, settings.height, 16, threads,
+        settings.width, settings.height, 16,
         [&](const Tile& tile) {
             std::vector<uint32_t> rows(static_cast<size_t>(spp));
             for (int y = tile.y0; y < tile.y1; ++y) {

@@ -7,6 +7,7 @@
 #include "core/rng.h"
 #include "film/image.h"
 #include "scene/scene.h"
+#include "trace/trace_settings.h"
 
 namespace glint {
 
@@ -15,10 +16,10 @@ using RayRadiance = std::function<Color(const Ray& ray, Rng& rng)>;
 
 // An image of settings.samples_per_pixel camera rays per pixel from the scene's camera, each
 // pixel the mean of its rays: one ray through the centre, or N-rooks (Latin hypercube)
-// stratified positions, which stratify both axes for any count. Tiles run in parallel on
-// `threads` threads (0: all cores), each pixel with its own stream, so the image does not depend
+// stratified positions, which stratify both axes for any count. Tiles run in parallel, each
+// pixel with its own stream, so the image does not depend
 // on the thread count.
-Image render_camera_rays(const Scene& scene, int threads, Progress* progress, ImageContent content,
-                         const RayRadiance& radiance);
+Image render_camera_rays(const Scene& scene, const TraceSettings& settings, Progress* progress,
+                         ImageContent content, const RayRadiance& radiance);
 
 }  // namespace glint

@@ -66,7 +66,7 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
         out += term;
     }
     if (max_component(surface.diffuse) > 0.0f) {
-        int strata = std::max(1, int(std::lround(std::sqrt(float(scene.settings.light_samples)))));
+        int strata = std::max(1, int(std::lround(std::sqrt(float(ctx.settings.light_samples)))));
         for (const EmissiveTriangle& light : ctx.emitters)
             out += area_light_term(ctx, light, hit.position, n, ng, surface.diffuse, strata, rng);
     }

@@ -22,8 +22,8 @@ const char* kSphereAndPlane = R"({
 })";
 
 TEST(NormalsIntegrator, MatchesTheAnalyticSphereAndPlaneNormals) {
-    Scene scene = test::scene_from_json(kSphereAndPlane);
-    scene.settings.integrator = "normals";
+    test::SceneJob scene = test::scene_from_json(kSphereAndPlane);
+    scene.settings.method = Method::kNormals;
     Image image = render(scene, 1, nullptr);
     CameraRays rays(scene.camera, 64, 48);
     int sphere_pixels = 0, plane_pixels = 0;
@@ -52,8 +52,8 @@ TEST(NormalsIntegrator, MatchesTheAnalyticSphereAndPlaneNormals) {
 }
 
 TEST(DepthIntegrator, IsTheDistanceAlongTheRay) {
-    Scene scene = test::scene_from_json(kSphereAndPlane);
-    scene.settings.integrator = "depth";
+    test::SceneJob scene = test::scene_from_json(kSphereAndPlane);
+    scene.settings.method = Method::kDepth;
     Image image = render(scene, 1, nullptr);
     EXPECT_EQ(image.content, ImageContent::kDepth);
     CameraRays rays(scene.camera, 64, 48);
@@ -69,7 +69,7 @@ TEST(DepthIntegrator, IsTheDistanceAlongTheRay) {
 }
 
 TEST(Renderer, IdenticalForOneAndTwoThreads) {
-    Scene scene = test::scene_from_json(kSphereAndPlane);
+    test::SceneJob scene = test::scene_from_json(kSphereAndPlane);
     scene.settings.samples_per_pixel = 5;  // jittered samples, so the RNG streams matter
     Image one = render(scene, 1, nullptr);
     Image two = render(scene, 2, nullptr);
@@ -79,7 +79,7 @@ TEST(Renderer, IdenticalForOneAndTwoThreads) {
 }
 
 TEST(Renderer, SeedChangesJitteredSamples) {
-    Scene scene = test::scene_from_json(kSphereAndPlane);
+    test::SceneJob scene = test::scene_from_json(kSphereAndPlane);
     scene.settings.samples_per_pixel = 4;
     Image a = render(scene, 0, nullptr);
     scene.settings.seed = 99;
@@ -95,9 +95,12 @@ TEST(Renderer, RefusesImagesThatCannotFitInMemory) {
 }
 
 TEST(Integrator, UnknownNameListsTheKnownOnes) {
-    std::string error = test::input_error_of([] { parse_integrator("pathh"); });
-    EXPECT_NE(error.find("pathh"), std::string::npos);
-    EXPECT_NE(error.find("normals"), std::string::npos);
+    std::string error = test::input_error_of(
+        [] { test::scene_from_json(R"({"render": {"integrator": "pathh"}})"); });
+    EXPECT_NE(error.find("test.json:/render/integrator: unknown integrator 'pathh' (available: "
+                         "normals, depth, raycast, whitted, raster, path, light, mlt, radiosity)"),
+              std::string::npos)
+        << error;
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ namespace glint {
 
 LightTracer::LightTracer(const RenderContext& context) : ctx_(context) {
     const Scene& scene = context.scene;
-    const float aspect = float(scene.settings.width) / float(scene.settings.height);
+    const float aspect = float(context.settings.width) / float(context.settings.height);
     Mat4 clip_from_view = scene.camera.clip_from_view(aspect);
     view_from_world_ = scene.camera.view_from_world();
     clip_from_world_ = clip_from_view * view_from_world_;
@@ -51,7 +51,7 @@ void LightTracer::connect_to_camera(Vec3 x, Vec3 ng, const Splat& splat,
 
 void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) const {
     const Scene& scene = ctx_.scene;
-    const int max_depth = scene.settings.max_depth;
+    const int max_depth = ctx_.settings.max_depth;
     Rng rng(seed, path);
     LightEmission e;
     float u_select = rng.next_float();

@@ -1,6 +1,5 @@
 #include "trace/mlt_renderer.h"
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -33,16 +32,16 @@ class PrimaryPath {
   public:
     explicit PrimaryPath(const RenderContext& ctx)
         : ctx_(ctx),
-          camera_(ctx.scene.camera, ctx.scene.settings.width, ctx.scene.settings.height),
-          width_(float(ctx.scene.settings.width)),
-          height_(float(ctx.scene.settings.height)) {}
+          camera_(ctx.scene.camera, ctx.settings.width, ctx.settings.height),
+          width_(float(ctx.settings.width)),
+          height_(float(ctx.settings.height)) {}
 
     template <typename Samples>
     Color operator()(Samples& samples, Vec2& film) const {
         Vec2 u = samples.next_2d();
         film = Vec2(std::min(u.x * width_, std::nextafter(width_, 0.0f)),
                     std::min(u.y * height_, std::nextafter(height_, 0.0f)));
-        return trace_path(ctx_, camera_.generate(film), samples, ctx_.scene.settings.next_event);
+        return trace_path(ctx_, camera_.generate(film), samples, ctx_.settings.next_event);
     }
 
   private:
@@ -63,22 +62,19 @@ struct Chain {
 // Bootstrap path i: point i of one stratified sequence over the whole primary sample space (the
 // sampler of `path`, as if the film were one pixel), so the normalisation converges much faster
 // than with independent paths.
-SampleStream bootstrap_stream(const RenderSettings& s, size_t i) {
-    return SampleStream(parse_sampler(s.sampler), s.seed, 0, uint32_t(i), 1);
+SampleStream bootstrap_stream(const TraceSettings& s, size_t i) {
+    return SampleStream(s.sampler, s.seed, 0, uint32_t(i), 1);
 }
 
 }  // namespace
 
-Image render_mlt(const RenderContext& ctx, int threads, Progress* progress,
-                 MltStatistics* statistics) {
+Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
-    const RenderSettings& s = ctx.scene.settings;
+    const TraceSettings& s = ctx.settings;
     const MltSettings& mlt = s.mlt;
-    std::optional<tbb::global_control> limit;
-    if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads));
     const PrimaryPath path(ctx);
-    const PixelFilter filter = parse_pixel_filter(s.filter);
+    const PixelFilter filter = s.filter;
 
     // 1. Bootstrap.
     const size_t bootstrap = size_t(mlt.bootstrap_samples);

@@ -31,7 +31,7 @@ struct MltStatistics {
 //
 // Chains run in a fixed number of lanes, each splatting into its own film, summed in order:
 // the image depends on the seed and the settings, not on the thread count.
-Image render_mlt(const RenderContext& context, int threads, Progress* progress,
+Image render_mlt(const RenderContext& context, Progress* progress,
                  MltStatistics* statistics = nullptr);
 
 }  // namespace glint

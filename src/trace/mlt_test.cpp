@@ -103,11 +103,11 @@ double brightness(const Image& image) {
 // of four MLT renders with different seeds and from two path renders.
 TEST(Mlt, AgreesWithPathTracingOnTheCornellBox) {
     GLINT_REQUIRE_SHARED();
-    Scene path = cornell(40, 512, "path");
+    test::SceneJob path = cornell(40, 512, "path");
     Image path1 = render(path, 0, nullptr);
     path.settings.seed = 5;
     Image path2 = render(path, 0, nullptr);
-    Scene mlt = cornell(40, 32, "mlt");
+    test::SceneJob mlt = cornell(40, 32, "mlt");
     mlt.settings.mlt.bootstrap_samples = 200000;
     std::vector<Image> chains;
     double mlt_brightness = 0.0;
@@ -155,15 +155,15 @@ TEST(Mlt, WhiteFurnaceGivesEmissionOverOneMinusAlbedo) {
 
 TEST(Mlt, ImagesAreIdenticalForOneAndTwoThreads) {
     GLINT_REQUIRE_SHARED();
-    for (const char* filter : {"box", "gaussian"}) {
-        Scene scene = cornell(32, 4, "mlt");
+    for (PixelFilter filter : {PixelFilter::kBox, PixelFilter::kGaussian}) {
+        test::SceneJob scene = cornell(32, 4, "mlt");
         scene.settings.filter = filter;
         scene.settings.mlt.bootstrap_samples = 5000;
         scene.settings.mlt.chains = 37;  // not a multiple of the lanes
         Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
         EXPECT_EQ(
             0, std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)))
-            << filter;
+            << name_of(kPixelFilterNames, filter);
         scene.settings.seed = 9;
         Image other = render(scene, 1, nullptr);
         EXPECT_NE(0, std::memcmp(one.pixels.data(), other.pixels.data(),
@@ -173,7 +173,7 @@ TEST(Mlt, ImagesAreIdenticalForOneAndTwoThreads) {
 
 // With no light anywhere no bootstrap path has a contribution: the image is black, at once.
 TEST(Mlt, ASceneWithoutLightIsBlack) {
-    Scene scene = test::furnace_scene(0.5f, Color(0.0f), "mlt");
+    test::SceneJob scene = test::furnace_scene(0.5f, Color(0.0f), "mlt");
     Image image = render(scene, 0, nullptr);
     for (const Color& c : image.pixels) ASSERT_EQ(c, Color(0.0f));
 }

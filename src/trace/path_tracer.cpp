@@ -53,7 +53,7 @@ template <typename Samples>
 Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& samples,
                  bool next_event_on) {
     const Scene& scene = ctx.scene;
-    const int max_depth = scene.settings.max_depth;
+    const int max_depth = ctx.settings.max_depth;
     Ray ray{camera_ray.origin, glm::normalize(camera_ray.direction), 0.0f, kInfinity};
     Color radiance(0.0f), throughput(1.0f);
     bool delta_bounce = true;  // the camera ray counts as one: nothing to weigh against
@@ -64,7 +64,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
             float weight = delta_bounce || !next_event_on
                                ? 1.0f
                                : power_heuristic(bsdf_pdf, ctx.lights.background_pdf());
-            radiance += throughput * scene.settings.background * weight;
+            radiance += throughput * scene.background * weight;
             break;
         }
         const Material& m = scene.materials[size_t(hit.material)];

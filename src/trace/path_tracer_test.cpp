@@ -39,7 +39,7 @@ TEST(PathTracing, WhiteFurnaceGivesEmissionOverOneMinusAlbedo) {
 // Two estimators agree on the image below its top quarter (where the Cornell box's light is,
 // whose edge pixels are the noisiest) and on each of 4 × 4 regions, within four combined standard
 // errors. Returns the relative tolerance of the large region, to show the test's power.
-double expect_same_means(Scene a, Scene b) {
+double expect_same_means(test::SceneJob a, test::SceneJob b) {
     Image a1 = render(a, 0, nullptr), b1 = render(b, 0, nullptr);
     a.settings.seed = b.settings.seed = 17;
     Image a2 = render(a, 0, nullptr), b2 = render(b, 0, nullptr);
@@ -70,7 +70,7 @@ TEST(PathTracing, PathAndLightTracingAgreeOnTheCornellBox) {
 
 // A room under a large ceiling light with a rough metal, a glossy plastic, a glass and a
 // diffuse ball: every lobe, weighed by MIS against light sampling or found by BSDF sampling alone.
-Scene glossy_room() {
+test::SceneJob glossy_room() {
     return test::scene_from_json(R"({
         "render": {"width": 32, "height": 32, "spp": 32, "max_depth": 5, "integrator": "path"},
         "camera": {"eye": [0, 1, 3.2], "look_at": [0, 0.9, 0], "fov": 55},
@@ -94,10 +94,10 @@ Scene glossy_room() {
 }
 
 TEST(PathTracing, WithAndWithoutNextEventEstimationAgree) {
-    Scene without = glossy_room();
+    test::SceneJob without = glossy_room();
     without.settings.next_event = false;
     without.settings.samples_per_pixel = 256;
-    Scene with = glossy_room();
+    test::SceneJob with = glossy_room();
     with.settings.samples_per_pixel = 64;
     EXPECT_LT(expect_same_means(with, without), 0.02);
 }
@@ -106,7 +106,7 @@ TEST(PathTracing, WithAndWithoutNextEventEstimationAgree) {
 // samples without NEE, and a looser bound on the test's power.
 TEST(PathTracing, WithAndWithoutNextEventEstimationAgreeOnTheCornellBox) {
     GLINT_REQUIRE_SHARED();
-    Scene with = cornell(32, 16, "path"), without = cornell(32, 512, "path");
+    test::SceneJob with = cornell(32, 16, "path"), without = cornell(32, 512, "path");
     without.settings.next_event = false;
     EXPECT_LT(expect_same_means(with, without), 0.06);
 }
@@ -116,18 +116,18 @@ TEST(PathTracing, WithAndWithoutNextEventEstimationAgreeOnTheCornellBox) {
 TEST(PathTracing, CornellBoxRendersWithoutACamera) {
     GLINT_REQUIRE_SHARED();
     Diagnostics diagnostics;
-    Scene scene = load_scene((test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(),
-                             diagnostics);
+    test::SceneJob scene = load_scene(
+        (test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string(), diagnostics);
     EXPECT_LT(scene.camera.eye().z, scene.finite_bounds().min.z);  // in front of the opening
     scene.settings.width = scene.settings.height = 24;
     scene.settings.samples_per_pixel = 4;
-    scene.settings.integrator = "path";
+    scene.settings.method = Method::kPath;
     Image image = render(scene, 0, nullptr);
     EXPECT_GT(channel_stats(image, 0).mean, 0.05);
 }
 
 // Noise of an estimator: the mean squared difference of two renders with different seeds.
-double noise(Scene scene) {
+double noise(test::SceneJob scene) {
     Image a = render(scene, 0, nullptr);
     scene.settings.seed += 101;
     Image b = render(scene, 0, nullptr);
@@ -143,19 +143,19 @@ double noise(Scene scene) {
 // the same sample count (the reason to use them).
 TEST(PathTracing, SobolSamplesConvergeToTheSameImageWithLessNoise) {
     GLINT_REQUIRE_SHARED();
-    Scene sobol = cornell(48, 32, "path"), independent = sobol;
-    independent.settings.sampler = "independent";
+    test::SceneJob sobol = cornell(48, 32, "path"), independent = sobol;
+    independent.settings.sampler = SamplerKind::kIndependent;
     EXPECT_LT(expect_same_means(sobol, independent), 0.02);
-    Scene sobol16 = cornell(32, 16, "path"), independent16 = sobol16;
-    independent16.settings.sampler = "independent";
+    test::SceneJob sobol16 = cornell(32, 16, "path"), independent16 = sobol16;
+    independent16.settings.sampler = SamplerKind::kIndependent;
     EXPECT_LT(noise(sobol16), 0.8 * noise(independent16));
 }
 
 TEST(PathTracing, ImagesAreIdenticalForOneAndTwoThreads) {
     GLINT_REQUIRE_SHARED();
     for (const char* integrator : {"path", "light"}) {
-        Scene scene = cornell(40, 3, integrator);
-        scene.settings.filter = "gaussian";
+        test::SceneJob scene = cornell(40, 3, integrator);
+        scene.settings.filter = PixelFilter::kGaussian;
         Image one = render(scene, 1, nullptr), two = render(scene, 2, nullptr);
         EXPECT_EQ(
             0, std::memcmp(one.pixels.data(), two.pixels.data(), one.pixels.size() * sizeof(Color)))
@@ -167,7 +167,7 @@ TEST(PathTracing, ImagesAreIdenticalForOneAndTwoThreads) {
 // rays end a tiny absolute step off the lamp, and Embree, intersecting in single precision
 // relative to the ray's length, used to find the lamp itself at t = 1 — the wall went black.
 TEST(PathTracing, ShadowRaysReachAFarLampInACoordinatePlane) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 16, "height": 16, "spp": 16, "max_depth": 1, "light_samples": 4},
         "camera": {"eye": [278, 278, 200], "look_at": [278, 278, 556], "fov": 40},
         "materials": {"lamp": {"base_color": [0, 0, 0], "emission": [1, 1, 1]},
@@ -185,7 +185,7 @@ TEST(PathTracing, ShadowRaysReachAFarLampInACoordinatePlane) {
     ASSERT_GT(max_component(scene.materials[1].emission), 0.0f);
     scene.instances.push_back(inst);
     for (const char* integrator : {"path", "raycast"}) {
-        scene.settings.integrator = integrator;
+        scene.settings.method = parse_method(integrator, "", "");
         double bvh = channel_stats(render(scene, 0, nullptr, AcceleratorKind::kBvh), 0).mean;
         double embree = channel_stats(render(scene, 0, nullptr, AcceleratorKind::kEmbree), 0).mean;
         EXPECT_GT(bvh, 0.05) << integrator;
@@ -197,7 +197,7 @@ TEST(PathTracing, ShadowRaysReachAFarLampInACoordinatePlane) {
 // surfaces) and extreme materials (mirror-smooth metal, index 1 and 10 glass, huge emission,
 // shininess 1e6): every pixel stays finite.
 TEST(PathTracing, NoNanOrInfinityReachesTheFilm) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 24, "height": 24, "spp": 4, "max_depth": 12, "background": [0.2, 0.2, 0.2]},
         "camera": {"eye": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 60},
         "materials": {
@@ -226,7 +226,7 @@ TEST(PathTracing, NoNanOrInfinityReachesTheFilm) {
     inst.material = 4;
     scene.instances.push_back(inst);
     for (const char* integrator : {"path", "light"}) {
-        scene.settings.integrator = integrator;
+        scene.settings.method = parse_method(integrator, "", "");
         Image image = render(scene, 0, nullptr);
         for (const Color& c : image.pixels) ASSERT_TRUE(is_finite(c)) << integrator;
     }

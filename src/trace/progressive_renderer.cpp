@@ -1,11 +1,10 @@
 #include "trace/progressive_renderer.h"
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <chrono>
-#include <optional>
 
+#include "core/fnv1a.h"
 #include "core/parallel.h"
 #include "film/accumulator.h"
 #include "film/checkpoint.h"
@@ -28,31 +27,30 @@ constexpr int kLightLanes = 8;
 
 class PassRenderer {
   public:
-    PassRenderer(const RenderContext& ctx, IntegratorKind kind, int threads)
+    PassRenderer(const RenderContext& ctx, ProgressiveIntegrator kind)
         : ctx_(ctx),
           kind_(kind),
-          threads_(threads),
-          width_(ctx.scene.settings.width),
-          height_(ctx.scene.settings.height),
-          filter_(parse_pixel_filter(ctx.scene.settings.filter)),
-          sampler_(parse_sampler(ctx.scene.settings.sampler)),
+          width_(ctx.settings.width),
+          height_(ctx.settings.height),
+          filter_(ctx.settings.filter),
+          sampler_(ctx.settings.sampler),
           camera_(ctx.scene.camera, width_, height_),
           light_tracer_(ctx),
           pass_(width_, height_),
-          lanes_(kind == IntegratorKind::kLight ? kLightLanes : 0, Image(width_, height_)) {}
+          lanes_(kind == ProgressiveIntegrator::kLight ? kLightLanes : 0, Image(width_, height_)) {}
 
     // The pass's estimate; the buffers are reused from pass to pass (valid until the next call).
     const Image& render(uint32_t pass) {
-        return kind_ == IntegratorKind::kLight ? light_pass(pass) : path_pass(pass);
+        return kind_ == ProgressiveIntegrator::kLight ? light_pass(pass) : path_pass(pass);
     }
 
   private:
     const Image& path_pass(uint32_t pass) {
         Image& image = pass_;
-        const RenderSettings& s = ctx_.scene.settings;
+        const TraceSettings& s = ctx_.settings;
         const uint64_t pixels = uint64_t(width_) * uint64_t(height_);
         parallel_for_tiles(
-            width_, height_, 16, threads_,
+            width_, height_, 16,
             [&](const Tile& tile) {
                 for (int y = tile.y0; y < tile.y1; ++y)
                     for (int x = tile.x0; x < tile.x1; ++x) {
@@ -71,14 +69,11 @@ class PassRenderer {
     const Image& light_pass(uint32_t pass) {
         const uint64_t paths = uint64_t(width_) * uint64_t(height_);
         for (Image& lane : lanes_) std::fill(lane.pixels.begin(), lane.pixels.end(), Color(0.0f));
-        std::optional<tbb::global_control> limit;
-        if (threads_ > 0)
-            limit.emplace(tbb::global_control::max_allowed_parallelism, size_t(threads_));
         tbb::parallel_for(0, kLightLanes, [&](int lane) {
             uint64_t first = paths * uint64_t(lane) / kLightLanes,
                      last = paths * uint64_t(lane + 1) / kLightLanes;
-            light_tracer_.trace(pass * paths + first, last - first, ctx_.scene.settings.seed,
-                                filter_, lanes_[size_t(lane)]);
+            light_tracer_.trace(pass * paths + first, last - first, ctx_.settings.seed, filter_,
+                                lanes_[size_t(lane)]);
         });
         Image& image = pass_;
         std::fill(image.pixels.begin(), image.pixels.end(), Color(0.0f));
@@ -88,8 +83,8 @@ class PassRenderer {
     }
 
     const RenderContext& ctx_;
-    IntegratorKind kind_;
-    int threads_, width_, height_;
+    ProgressiveIntegrator kind_;
+    int width_, height_;
     PixelFilter filter_;
     SamplerKind sampler_;
     CameraRays camera_;
@@ -98,16 +93,33 @@ class PassRenderer {
     std::vector<Image> lanes_;  // light tracing: each lane's splats
 };
 
+// Everything the image depends on but the pass count: a resumed render may ask for more passes
+// than the one that wrote the checkpoint.
+uint64_t checkpoint_fingerprint(const Scene& scene, const TraceSettings& s,
+                                ProgressiveIntegrator kind) {
+    Fnv1a h;
+    h.value(scene_fingerprint(scene));
+    h.value(s.width);
+    h.value(s.height);
+    h.value(kind);
+    h.value(s.max_depth);
+    h.value(s.seed);
+    h.value(s.next_event);
+    h.value(s.filter);
+    h.value(s.sampler);
+    return h.hash();
+}
+
 }  // namespace
 
-ProgressiveResult render_progressive(const RenderContext& context, IntegratorKind kind, int threads,
+ProgressiveResult render_progressive(const RenderContext& context, ProgressiveIntegrator kind,
                                      Progress* progress, const ProgressiveOptions& options) {
-    const RenderSettings& s = context.scene.settings;
-    const uint64_t fingerprint = scene_fingerprint(context.scene);
+    const TraceSettings& s = context.settings;
+    const uint64_t fingerprint = checkpoint_fingerprint(context.scene, s, kind);
     Accumulator film = options.resume ? load_checkpoint(options.checkpoint_path, fingerprint)
                                       : Accumulator(s.width, s.height);
     const uint32_t total = uint32_t(s.samples_per_pixel);
-    PassRenderer passes(context, kind, threads);
+    PassRenderer passes(context, kind);
     auto last_checkpoint = Clock::now(), last_preview = Clock::now();
     auto seconds_since = [](Clock::time_point t) {
         return std::chrono::duration<double>(Clock::now() - t).count();

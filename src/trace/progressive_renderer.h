@@ -6,7 +6,6 @@
 
 #include "core/progress.h"
 #include "film/image.h"
-#include "trace/integrator.h"
 #include "trace/render_context.h"
 
 namespace glint {
@@ -21,6 +20,12 @@ struct ProgressiveOptions {
     std::function<bool()> stop_requested;       // checked after every pass (Ctrl-C)
 };
 
+// The integrators that render in passes of one sample (or light path) per pixel.
+enum class ProgressiveIntegrator {
+    kPath,   // Monte Carlo path tracing with next-event estimation and MIS
+    kLight,  // light tracing: paths from the lights, splatted through the camera
+};
+
 struct ProgressiveResult {
     Image image;
     uint32_t passes = 0;    // passes in the image (resumed ones included)
@@ -33,7 +38,7 @@ struct ProgressiveResult {
 // of passes is the same for any thread count, and a render resumed from a checkpoint is bit for
 // bit the render that was never interrupted. A checkpoint is also written when a stop is
 // requested.
-ProgressiveResult render_progressive(const RenderContext& context, IntegratorKind kind, int threads,
+ProgressiveResult render_progressive(const RenderContext& context, ProgressiveIntegrator kind,
                                      Progress* progress, const ProgressiveOptions& options);
 
 }  // namespace glint

@@ -13,8 +13,8 @@
 namespace glint {
 namespace {
 
-Scene small_room(const std::string& integrator) {
-    Scene scene = test::scene_from_json(R"({
+test::SceneJob small_room(const std::string& integrator) {
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 20, "height": 16, "spp": 9, "max_depth": 4, "seed": 5},
         "camera": {"eye": [0, 1, 3], "look_at": [0, 0.8, 0], "fov": 60},
         "materials": {"light": {"emission": [4, 4, 4]}, "metal": {"metallic": 1, "roughness": 0.3}},
@@ -22,7 +22,7 @@ Scene small_room(const std::string& integrator) {
             {"type": "polygon", "vertices": [[-2, 0, 2], [2, 0, 2], [2, 0, -2], [-2, 0, -2]]},
             {"type": "polygon", "material": "light", "vertices": [[-1, 2, -1], [1, 2, -1], [1, 2, 1], [-1, 2, 1]]},
             {"type": "sphere", "center": [0, 0.5, 0], "radius": 0.5, "material": "metal"}]})");
-    scene.settings.integrator = integrator;
+    scene.settings.method = parse_method(integrator, "", "");
     return scene;
 }
 
@@ -34,7 +34,7 @@ bool same_pixels(const Image& a, const Image& b) {
 TEST(ProgressiveRender, ResumedRenderIsBitIdenticalToAnUninterruptedOne) {
     for (const char* integrator : {"path", "light"}) {
         SCOPED_TRACE(integrator);
-        Scene scene = small_room(integrator);
+        test::SceneJob scene = small_room(integrator);
         Image uninterrupted = render(scene, 0, nullptr);
 
         test::TempDir dir;
@@ -61,7 +61,7 @@ TEST(ProgressiveRender, ResumedRenderIsBitIdenticalToAnUninterruptedOne) {
 // A finished render's checkpoint can be resumed with more samples: the same as rendering them
 // all at once.
 TEST(ProgressiveRender, ResumingWithMoreSamplesExtendsTheRender) {
-    Scene scene = small_room("path");
+    test::SceneJob scene = small_room("path");
     test::TempDir dir;
     ProgressiveOptions options;
     options.checkpoint_path = (dir.path() / "room.checkpoint").string();
@@ -74,13 +74,13 @@ TEST(ProgressiveRender, ResumingWithMoreSamplesExtendsTheRender) {
 }
 
 TEST(ProgressiveRender, CheckpointsOfOtherRendersOrDamagedOnesAreRefused) {
-    Scene scene = small_room("path");
+    test::SceneJob scene = small_room("path");
     test::TempDir dir;
     ProgressiveOptions options;
     options.checkpoint_path = (dir.path() / "room.checkpoint").string();
     render(scene, 0, nullptr, AcceleratorKind::kBvh, options);
     options.resume = true;
-    Scene other = scene;
+    test::SceneJob other = scene;
     other.settings.seed = 6;
     EXPECT_NE(test::input_error_of([&] {
                   render(other, 0, nullptr, AcceleratorKind::kBvh, options);
@@ -110,7 +110,7 @@ TEST(ProgressiveRender, CheckpointsOfOtherRendersOrDamagedOnesAreRefused) {
 }
 
 TEST(ProgressiveRender, PreviewsShowTheRunningImage) {
-    Scene scene = small_room("path");
+    test::SceneJob scene = small_room("path");
     ProgressiveOptions options;
     options.preview_every = 0.0;
     int previews = 0;

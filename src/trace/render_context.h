@@ -7,22 +7,25 @@
 #include "shading/area_lights.h"
 #include "shading/fog_context.h"
 #include "shading/light_sampler.h"
+#include "trace/trace_settings.h"
 
 namespace glint {
 
 // What every integrator reads while rendering one frame; built once, shared by all threads.
 struct RenderContext {
     const Scene& scene;
+    TraceSettings settings;
     const Accelerator& accelerator;
     std::vector<EmissiveTriangle> emitters;
     SceneFog fog;
     LightSampler lights;  // for the physically based integrators
 
-    RenderContext(const Scene& s, const Accelerator& a)
+    RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
+          settings(t),
           accelerator(a),
           emitters(collect_emissive_triangles(s)),
-          fog(s, float(s.settings.width) / float(s.settings.height)),
+          fog(s, float(t.width) / float(t.height)),
           lights(s, emitters) {}
 };
 

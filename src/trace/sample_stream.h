@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/math.h"
+#include "core/named_values.h"
 #include "core/rng.h"
 #include "core/sobol.h"
 
@@ -14,8 +15,8 @@ enum class SamplerKind {
     kSobol,        // shuffled, Owen-scrambled 2-D Sobol points, padded (Burley 2020)
 };
 
-SamplerKind parse_sampler(const std::string& name, const std::string& file = "",
-                          const std::string& place = "--sampler");
+inline constexpr NamedValue<SamplerKind> kSamplerNames[] = {
+    {"sobol", SamplerKind::kSobol}, {"independent", SamplerKind::kIndependent}};
 
 // The random numbers of one camera path: sample `index` (the pass) of a pixel. With kSobol each
 // draw is a new dimension (pair) of its own shuffled and scrambled (0, 2)-sequence, so the

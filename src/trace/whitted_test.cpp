@@ -12,7 +12,7 @@ namespace {
 
 TEST(Raycast, PlaneUnderAPointLightMatchesTheClosedForm) {
     // Albedo ρ, intensity I at height h, inverse-square law, no ambient: ρ·I·cosθ/d² = ρ·I·h/d³.
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 48, "height": 32, "integrator": "raycast"},
         "camera": {"eye": [0, 3, 4], "look_at": [0, 0, 0], "fov": 60},
         "materials": {"m": {"base_color": [0.5, 0.25, 0.8]}},
@@ -40,7 +40,7 @@ TEST(Raycast, PlaneUnderAPointLightMatchesTheClosedForm) {
 TEST(Raycast, TheLecturesFormulaHoldsUnderTheLight) {
     // attenuation (1, 0, 0): no falloff; straight below the light cosθ = 1, so the pixel is
     // base·(intensity + ambient).
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 9, "height": 9, "integrator": "raycast"},
         "camera": {"eye": [0, 10, 0.001], "look_at": [0, 0, 0], "fov": 10},
         "ambient": [0.1, 0.1, 0.1],
@@ -53,7 +53,7 @@ TEST(Raycast, TheLecturesFormulaHoldsUnderTheLight) {
 }
 
 TEST(Raycast, ShadowsBlockPointLights) {
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 9, "height": 9, "integrator": "raycast"},
         "camera": {"eye": [0, 10, 0.001], "look_at": [0, 0, 0], "fov": 10},
         "lights": [{"type": "point", "position": [0, 5, 0], "intensity": 1, "attenuation": [1, 0, 0]}],
@@ -69,7 +69,7 @@ TEST(Raycast, ShadowsBlockPointLights) {
 TEST(Whitted, AMirrorShowsTheReflectedSceneExactly) {
     // A perfect mirror floor and an unlit red ball above it: every pixel whose ray reflects off
     // the floor into the ball is exactly the ball's colour, and the others the background.
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 64, "height": 48, "integrator": "whitted", "background": [0, 0, 0.25]},
         "camera": {"eye": [0, 0.6, 3], "look_at": [0, -0.3, -2], "fov": 50},
         "objects": [
@@ -109,7 +109,7 @@ TEST(Whitted, GlassPassesLightAndMaxDepthStopsRecursion) {
         "objects": [
             {"type": "box", "min": [-1, -1, -0.1], "max": [1, 1, 0.1], "material": {"transmission": 1, "ior": 1.5}},
             {"type": "plane", "point": [0, 0, -3], "normal": [0, 0, 1], "material": {"base_color": [1, 1, 1], "unlit": true}}]})";
-    Scene scene = test::scene_from_json(json);
+    test::SceneJob scene = test::scene_from_json(json);
     Image image = render(scene, 1, nullptr);
     float through = image.at(4, 4).x;
     EXPECT_NEAR(through, 0.96f * 0.96f, 0.01f);
@@ -121,16 +121,16 @@ TEST(Whitted, GlassPassesLightAndMaxDepthStopsRecursion) {
 
 TEST(Whitted, NoPixelIsNaNOrInfinite) {
     Diagnostics diagnostics;
-    std::vector<Scene> scenes;
+    std::vector<test::SceneJob> scenes;
     scenes.push_back(default_scene(diagnostics));
     scenes.push_back(test::scene_from_json(
         R"({"lights": [{"type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0]}],
         "objects": [{"type": "sphere", "material": {"transmission": 1, "ior": 2.4}},
                     {"type": "sphere", "radius": 0.5, "material": {"reflectivity": 0.5, "transmission": 0.5}},
                     {"type": "plane", "point": [0, -1, 0]}]})"));
-    for (Scene& scene : scenes) {
+    for (test::SceneJob& scene : scenes) {
         for (const char* integrator : {"raycast", "whitted"}) {
-            scene.settings.integrator = integrator;
+            scene.settings.method = parse_method(integrator, "", "");
             scene.settings.width = 40;
             scene.settings.height = 30;
             scene.settings.samples_per_pixel = 2;
@@ -148,7 +148,7 @@ class ScaleInvariance : public ::testing::TestWithParam<std::pair<float, float>>
 
 TEST_P(ScaleInvariance, LitFloorHasNoAcneAndClosedBoxNoLeaks) {
     auto [scale, offset] = GetParam();
-    Scene scene = test::scene_from_json(R"({
+    test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 32, "height": 32, "integrator": "raycast"},
         "camera": {"eye": [0, 3, 3], "look_at": [0, 0, 0], "fov": 40},
         "lights": [{"type": "point", "position": [0.3, 2, 0.2], "intensity": 0.5, "attenuation": [1, 0, 0]}],
@@ -179,7 +179,7 @@ TEST_P(ScaleInvariance, LitFloorHasNoAcneAndClosedBoxNoLeaks) {
 
     // A closed box (one-sided walls facing in would leak; these are two-sided boxes) with the
     // light outside: the floor inside stays black.
-    Scene boxed = test::scene_from_json(R"({
+    test::SceneJob boxed = test::scene_from_json(R"({
         "render": {"width": 8, "height": 8, "integrator": "raycast"},
         "lights": [{"type": "point", "position": [0, 5, 0], "intensity": 1, "attenuation": [1, 0, 0]}],
         "objects": [{"type": "box", "min": [-1, 0, -1], "max": [1, 1, 1]}]})");

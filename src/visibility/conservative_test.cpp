@@ -17,12 +17,14 @@ namespace glint {
 namespace {
 
 struct Frames {
-    Scene scene;
+    test::SceneJob scene;
     RasterRenderer renderer;
     VisibilityCuller culler;
 
-    explicit Frames(Scene s)
-        : scene(std::move(s)), renderer(scene), culler(scene, renderer.triangle_counts()) {}
+    explicit Frames(test::SceneJob s)
+        : scene(std::move(s)),
+          renderer(scene, scene.settings.raster()),
+          culler(scene, renderer.triangle_counts()) {}
 
     Image frame(const Camera& camera, CullLevel level) {
         const auto& draw =
@@ -31,7 +33,7 @@ struct Frames {
     }
 };
 
-Scene level_scene(int rooms, uint64_t seed, bool fog) {
+test::SceneJob level_scene(int rooms, uint64_t seed, bool fog) {
     nlohmann::ordered_json json = generate_level(rooms, seed);
     json["render"]["width"] = 48;
     json["render"]["height"] = 32;

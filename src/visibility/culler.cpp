@@ -66,17 +66,6 @@ void count(CullStageStats& stage, uint32_t triangles, bool culled) {
 
 }  // namespace
 
-CullLevel parse_cull_level(const std::string& name, const std::string& file,
-                           const std::string& place) {
-    if (name == "none") return CullLevel::kNone;
-    if (name == "frustum") return CullLevel::kFrustum;
-    if (name == "portals") return CullLevel::kPortals;
-    if (name == "occluders") return CullLevel::kOccluders;
-    if (name == "all") return CullLevel::kAll;
-    throw InputError(file, place,
-                     "unknown culling '" + name + "' (none, frustum, portals, occluders, all)");
-}
-
 VisibilityCuller::VisibilityCuller(const Scene& scene, std::vector<uint32_t> triangles_per_instance,
                                    int max_occluders)
     : scene_(scene),

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/bounds.h"
+#include "core/named_values.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 
@@ -19,8 +20,11 @@ enum class CullLevel {
     kAll,        // + what the fog hides completely
 };
 
-CullLevel parse_cull_level(const std::string& name, const std::string& file = "",
-                           const std::string& place = "--cull");
+inline constexpr NamedValue<CullLevel> kCullLevelNames[] = {{"none", CullLevel::kNone},
+                                                            {"frustum", CullLevel::kFrustum},
+                                                            {"portals", CullLevel::kPortals},
+                                                            {"occluders", CullLevel::kOccluders},
+                                                            {"all", CullLevel::kAll}};
 
 struct CullStageStats {
     uint64_t objects_tested = 0, objects_culled = 0;

@@ -18,7 +18,7 @@ namespace glint {
 namespace {
 
 struct Level {
-    Scene scene;
+    test::SceneJob scene;
     std::unique_ptr<VisibilityCuller> culler;
 
     explicit Level(const std::string& json) : scene(test::scene_from_json(json)) {
@@ -191,8 +191,8 @@ TEST(Visibility, ADynamicObjectIsReassignedAsItMoves) {
     EXPECT_EQ(level.zones_seen(eye, target), Names({"A", "B"}));
     Instance& ball = level.scene.instances[0];
     level.scene.settings.width = level.scene.settings.height = 32;
-    level.scene.settings.background = Color(0.5f);  // the unlit ball shows dark against it
-    RasterRenderer renderer(level.scene);
+    level.scene.background = Color(0.5f);  // the unlit ball shows dark against it
+    RasterRenderer renderer(level.scene, level.scene.settings.raster());
     const Camera camera = Camera::look_at(eye, target, Vec3(0, 1, 0), 60.0f);
     // Each position: the verdict, and the culled frame equal to the unculled one.
     auto check = [&](uint8_t expected) {

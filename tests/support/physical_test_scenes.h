@@ -33,13 +33,13 @@ inline TriangleMesh inward_sphere(int nu, int nv, float radius) {
     return mesh;
 }
 
-inline Scene furnace_scene(float albedo, Color emission, const std::string& integrator) {
-    Scene scene;
+inline SceneJob furnace_scene(float albedo, Color emission, const std::string& integrator) {
+    SceneJob scene;
     scene.settings.width = 24;
     scene.settings.height = 24;
     scene.settings.samples_per_pixel = 8;
     scene.settings.max_depth = 200;  // albedo^200 is far below the statistical error
-    scene.settings.integrator = integrator;
+    scene.settings.method = parse_method(integrator, "", "");
     scene.camera = Camera::look_at(Vec3(0.1f, 0.2f, 0.0f), Vec3(1, 0, -1), Vec3(0, 1, 0), 70.0f);
     scene.meshes.push_back(inward_sphere(24, 12, 1.0f));
     Material m;
@@ -72,16 +72,17 @@ inline Stats channel_stats(const Image& image, int c, int x0 = 0, int y0 = 0, in
     return {mean, std::sqrt(std::max(0.0, sum2 / n - mean * mean) / n)};
 }
 
-inline Scene cornell(int size, int spp, const std::string& integrator) {
+inline SceneJob cornell(int size, int spp, const std::string& integrator) {
     Diagnostics diagnostics;
-    Scene scene =
+    SceneJob scene;
+    static_cast<Scene&>(scene) =
         load_scene((shared_dir() / "scenes/cornell-box/cornell-box.obj").string(), diagnostics);
     scene.camera =
         Camera::look_at(Vec3(278, 273, -800), Vec3(278, 273, 0), Vec3(0, 1, 0), 39.3077f);
     scene.settings.width = scene.settings.height = size;
     scene.settings.samples_per_pixel = spp;
     scene.settings.max_depth = 5;
-    scene.settings.integrator = integrator;
+    scene.settings.method = parse_method(integrator, "", "");
     return scene;
 }
 

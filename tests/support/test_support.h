@@ -9,7 +9,10 @@
 #include <string>
 
 #include "core/diagnostics.h"
+#include "core/thread_limit.h"
 #include "io/json_scene_loader.h"
+#include "render/render_options.h"
+#include "render/renderer.h"
 #include "scene/scene.h"
 
 namespace glint::test {
@@ -49,11 +52,31 @@ class TempDir {
     std::filesystem::path path_;
 };
 
-inline Scene scene_from_json(const std::string& json) {
-    Scene scene;
+// A scene together with the settings to render it, as the tests build them (glint keeps the
+// two apart: the settings belong to the job).
+struct SceneJob : Scene {
+    SceneJob() = default;
+    SceneJob(Scene scene) : Scene(std::move(scene)) {}  // with glint's default settings
+    RenderSettings settings;
+};
+
+inline SceneJob scene_from_json(const std::string& json) {
+    SceneJob job;
     Diagnostics diagnostics;
-    load_json_scene_from_string(json, "test.json", ".", scene, diagnostics);
-    return scene;
+    RenderSection section;
+    load_json_scene_from_string(json, "test.json", ".", job, diagnostics, &section);
+    job.settings = read_render_settings(section);
+    return job;
+}
+
+// Renders the job on `threads` threads (0: all cores) with the given accelerator.
+inline Image render(const SceneJob& job, int threads, Progress* progress,
+                    AcceleratorKind accelerator = AcceleratorKind::kEmbree,
+                    const ProgressiveOptions& progressive = {}, RenderStatus* status = nullptr) {
+    ThreadLimit limit(threads);
+    RenderSettings settings = job.settings;
+    settings.accelerator = accelerator;
+    return glint::render(job, settings, progress, progressive, status);
 }
 
 // The GL fog factor (linear, exp, exp²; clamped to [0, 1]) at distance d, in double precision:

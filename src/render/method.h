@@ -1,0 +1,82 @@
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "film/image.h"
+
+namespace glint {
+
+struct RenderRequest;
+struct RenderStatus;
+
+// Every way glint turns a scene into pixels: the closed set the scene file's "integrator", the
+// command line's --integrator, --help and the error messages all come from.
+enum class Method : uint8_t {
+    kNormals,
+    kDepth,
+    kRaycast,
+    kWhitted,
+    kRaster,
+    kPath,
+    kLight,
+    kMlt,
+    kRadiosity,
+};
+
+// What samples_per_pixel (--spp) counts for a method.
+enum class SampleCount : uint8_t {
+    kIgnored,     // one sample per pixel, always
+    kCameraRays,  // stratified camera rays per pixel, averaged
+    kPasses,      // progressive passes of one sample per pixel
+    kMutations,   // Metropolis mutations per pixel
+};
+
+// The parts of RenderSettings a method reads; each option of the table (render_options.h)
+// belongs to one, so an option a method does not read is reported, not silently dropped.
+enum OptionGroup : uint32_t {
+    kImageOptions = 1u << 0,       // width, height
+    kSampleOptions = 1u << 1,      // spp, seed
+    kRayOptions = 1u << 2,         // accel
+    kDepthOption = 1u << 3,        // max_depth
+    kLightSampleOption = 1u << 4,  // light_samples
+    kNextEventOption = 1u << 5,    // next_event
+    kFilterOption = 1u << 6,       // filter
+    kSamplerOption = 1u << 7,      // sampler
+    kRasterOptions = 1u << 8,      // shading, local_viewer
+    kCullOptions = 1u << 9,        // cull
+    kMltOptions = 1u << 10,        // mlt/*
+    kRadiosityOptions = 1u << 11,  // radiosity/*
+};
+
+// What a method needs built before it runs.
+enum MethodNeeds : uint32_t {
+    kNeedsRayAccelerator = 1u << 0,
+    kNeedsRasterizer = 1u << 1,
+    kNeedsCuller = 1u << 2,
+};
+
+struct MethodInfo {
+    Method method;
+    const char* name;
+    const char* summary;  // one line, for --help
+    uint32_t needs;       // MethodNeeds
+    uint32_t options;     // OptionGroup: the settings it reads
+    SampleCount samples;
+    bool progressive;  // renders in passes: checkpoints, --resume, previews, Ctrl-C keeps the image
+    bool culls;        // visibility culling, its statistics and debug views
+    bool fog;          // applies the scene's fog
+    ImageContent output;
+    Image (*render)(const RenderRequest& request, RenderStatus& status);
+};
+
+std::span<const MethodInfo> methods();
+const MethodInfo& method_info(Method method);
+// Throws InputError naming `file` and `place` for a name glint does not know.
+Method parse_method(const std::string& name, const std::string& file, const std::string& place);
+std::string method_names();  // "normals, depth, ..."
+// "path and light", "raster": the methods with a property, for error messages.
+std::string methods_where(bool MethodInfo::*property);
+
+}  // namespace glint

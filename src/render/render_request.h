@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "core/progress.h"
+#include "film/image.h"
+#include "render/render_settings.h"
+#include "scene/scene.h"
+#include "trace/progressive_renderer.h"
+#include "visibility/culler.h"
+
+namespace glint {
+
+// One render: the scene, how to render it, and where its progress and checkpoints go.
+struct RenderRequest {
+    const Scene& scene;
+    const RenderSettings& settings;
+    Progress* progress = nullptr;
+    const ProgressiveOptions& progressive;
+};
+
+// What a render tells besides its image.
+struct RenderStatus {
+    bool complete = true;            // false after a requested stop (progressive methods)
+    uint32_t passes = 0;             // progressive methods: the passes the image holds
+    std::string report;              // what mlt and radiosity tell about their run (one line)
+    std::optional<CullStats> cull;   // raster: the frame's visibility culling
+    std::optional<Image> level_map;  // raster with settings.level_map
+};
+
+}  // namespace glint
