@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
+bash scripts/check-cuda.sh
 jobs=$(nproc)
 for preset in release asan; do
     echo "== $preset: build"

@@ -29,7 +29,7 @@ glint_layer(io USES core scene film
                       PkgConfig::STB)
 
 glint_layer(shading USES core scene
-    SOURCES shading/area_lights.cpp shading/light_sampler.cpp shading/material_bsdf.cpp
+    SOURCES shading/area_lights.cpp shading/light_sampler.cpp
             shading/mip_texture.cpp)
 
 glint_layer(accel USES core scene

@@ -41,10 +41,23 @@ inline constexpr NibbleTables kNibbles{};
 
 }  // namespace sobol_detail
 
+// The same points bit by bit, from the generator matrix's columns v[j] = v[j−1] ^ (v[j−1] >> 1):
+// what device code uses, since the host's table has no copy on a GPU.
+GLINT_HD inline uint32_t sobol_dimension1_by_bits(uint32_t index) {
+    uint32_t result = 0, column = 1u << 31;
+    for (; index; index >>= 1, column ^= column >> 1)
+        if (index & 1u) result ^= column;
+    return result;
+}
+
 GLINT_HD inline uint32_t sobol_dimension1(uint32_t index) {
+#if defined(__CUDA_ARCH__)
+    return sobol_dimension1_by_bits(index);
+#else
     uint32_t result = 0;
     for (int k = 0; index; ++k, index >>= 4) result ^= sobol_detail::kNibbles.table[k][index & 15u];
     return result;
+#endif
 }
 
 // Owen's nested uniform scrambling, approximated by Laine and Karras's hash as Burley (2020,

@@ -8,14 +8,8 @@
 namespace glint {
 namespace {
 
-// The textbook loop over the index's bits, as the oracle of the table-driven version.
-uint32_t sobol_dimension1_by_bits(uint32_t index) {
-    uint32_t result = 0;
-    for (uint32_t v = 1u << 31; index; index >>= 1, v ^= v >> 1)
-        if (index & 1u) result ^= v;
-    return result;
-}
-
+// The bit-by-bit loop (what device code runs) is the oracle of the table-driven version, and both
+// give the textbook's first points.
 TEST(Sobol, TablesMatchTheDirectionNumbers) {
     for (uint32_t i : {0u, 1u, 2u, 3u, 7u, 255u, 4096u, 65535u, 0x12345678u, 0xffffffffu})
         EXPECT_EQ(sobol_dimension1(i), sobol_dimension1_by_bits(i)) << i;

@@ -34,7 +34,9 @@ GLINT_HD inline Color classic_light_term(const ClassicSurface& s, Vec3 n, Vec3 t
 }
 
 // Bilinear lookup with repeat wrapping; uv in glTF's convention (v = 0 at the top row).
-inline Vec4 sample_texture(const Texture& t, Vec2 uv) {
+// `Tex` is a Texture or a TextureView (anything with width, height and texel(x, y)).
+template <typename Tex>
+GLINT_HD Vec4 sample_texture(const Tex& t, Vec2 uv) {
     float x = uv.x * float(t.width) - 0.5f, y = uv.y * float(t.height) - 0.5f;
     float fx = std::floor(x), fy = std::floor(y);
     float ax = x - fx, ay = y - fy;
@@ -46,7 +48,9 @@ inline Vec4 sample_texture(const Texture& t, Vec2 uv) {
 }
 
 // The base-colour multiplier at a surface point: the texture's texel, or white without one.
-inline Color base_color_texel(const Material& m, const std::vector<Texture>& textures, Vec2 uv) {
+// `Textures` indexes to textures: the scene's vector, or an array of TextureView on a GPU.
+template <typename Textures>
+GLINT_HD Color base_color_texel(const Material& m, const Textures& textures, Vec2 uv) {
     if (m.base_color_texture < 0) return Color(1.0f);
     Vec3 t = m.base_color_uv_transform * Vec3(uv, 1.0f);
     if (!is_finite(t)) return Color(1.0f);

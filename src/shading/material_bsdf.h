@@ -1,9 +1,79 @@
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include "scene/material.h"
 #include "shading/bsdf.h"
 
 namespace glint {
+
+namespace material_bsdf_detail {
+
+// How often to sample a lobe: its reflectance, but never so rarely that a dim lobe with a sharp
+// peak is left to the others' samples.
+GLINT_HD inline float selection_weight(float scale, Color reflectance) {
+    return scale * std::max(0.05f, luminance(reflectance));
+}
+
+GLINT_HD inline void add_classic(Bsdf& bsdf, const Material& m, Color texel) {
+    float r = std::clamp(m.reflectivity, 0.0f, 1.0f), t = std::clamp(m.transmission, 0.0f, 1.0f);
+    if (r + t > 1.0f) {
+        r /= r + t;
+        t = 1.0f - r;
+    }
+    const float d = 1.0f - r - t;
+    Color diffuse = glm::clamp(m.diffuse * texel, 0.0f, 1.0f);
+    Color specular = m.shininess > 0.0f ? glm::clamp(m.specular, 0.0f, 1.0f) : Color(0.0f);
+    float total = max_component(diffuse + specular);
+    if (total > 1.0f) {
+        diffuse /= total;
+        specular /= total;
+    }
+    if (max_component(diffuse) > 0.0f)
+        bsdf.add(Lobe{LobeType::kLambert, diffuse}, d, selection_weight(d, diffuse));
+    if (max_component(specular) > 0.0f) {
+        Lobe glossy{LobeType::kGgxReflection, specular};
+        const float min_alpha = kMinAlpha;  // a local: std::max binds references, and device
+                                            // code has no storage for a host constant
+        glossy.alpha = std::max(min_alpha, std::sqrt(2.0f / (m.shininess + 2.0f)));
+        bsdf.add(glossy, d, selection_weight(d, specular));
+    }
+    bsdf.add(Lobe{LobeType::kMirror, Color(1.0f)}, r, r);
+    Lobe glass{LobeType::kSmoothDielectric, Color(1.0f)};
+    glass.eta = m.ior;
+    bsdf.add(glass, t, t);
+}
+
+GLINT_HD inline void add_metallic_roughness(Bsdf& bsdf, const Material& m, Color texel) {
+    const Color base = glm::clamp(m.base_color * texel, 0.0f, 1.0f);
+    const float min_alpha = kMinAlpha;  // a local, as in add_classic
+    const float alpha = std::max(min_alpha, m.roughness * m.roughness);
+    const float metal = std::clamp(m.metallic, 0.0f, 1.0f);
+    const float transmission = (1.0f - metal) * std::clamp(m.transmission, 0.0f, 1.0f);
+    const float dielectric = 1.0f - metal - transmission;
+
+    Lobe conductor{LobeType::kGgxReflection, base};
+    conductor.alpha = alpha;
+    conductor.fresnel = FresnelType::kSchlick;
+    bsdf.add(conductor, metal, selection_weight(metal, base));
+
+    Lobe glass{LobeType::kRoughDielectric, base};
+    glass.alpha = alpha;
+    glass.eta = m.ior;
+    bsdf.add(glass, transmission, transmission);
+
+    Lobe coat{LobeType::kGgxReflection, Color(1.0f)};
+    coat.alpha = alpha;
+    coat.eta = m.ior;
+    coat.fresnel = FresnelType::kDielectric;
+    bsdf.add(coat, dielectric, 0.25f * dielectric);
+    Lobe under{LobeType::kLambert, base};
+    under.coat_eta = m.ior;
+    bsdf.add(under, dielectric, selection_weight(dielectric, base));
+}
+
+}  // namespace material_bsdf_detail
 
 // The physically based reading of a material at a surface point (docs/scene-format.md, "How
 // `path` and `light` shade"), with `texel` the base-colour texture's value there and `normal`
@@ -20,6 +90,14 @@ namespace glint {
 // glass of index ior tinted by the base colour, and the remainder a Lambertian base under a
 // GGX dielectric coat of index ior (the base weighted by (1 − F(θo))(1 − F(θi)): reciprocal and
 // energy-conserving).
-Bsdf make_bsdf(const Material& material, Color texel, Vec3 normal);
+GLINT_HD inline Bsdf make_bsdf(const Material& material, Color texel, Vec3 normal) {
+    Bsdf bsdf;
+    bsdf.frame = Frame::from_z(normal);
+    if (material.metallic_roughness)
+        material_bsdf_detail::add_metallic_roughness(bsdf, material, texel);
+    else
+        material_bsdf_detail::add_classic(bsdf, material, texel);
+    return bsdf;
+}
 
 }  // namespace glint

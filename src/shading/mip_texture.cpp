@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shading/classic_shading.h"
 
 namespace glint {
 
@@ -34,20 +33,10 @@ Texture downsample(const Texture& big) {
 }  // namespace
 
 MipTexture::MipTexture(const Texture& base) {
-    levels.push_back(base);
-    while (levels.back().width > 1 || levels.back().height > 1)
-        levels.push_back(downsample(levels.back()));
-}
-
-Vec4 MipTexture::sample(Vec2 uv, float lod) const {
-    if (!(lod > 0.0f)) return sample_texture(levels[0], uv);
-    float top = float(levels.size() - 1);
-    lod = std::min(lod, top);
-    int lower = int(std::floor(lod));
-    float t = lod - float(lower);
-    Vec4 a = sample_texture(levels[size_t(lower)], uv);
-    if (t == 0.0f || lower + 1 > int(top)) return a;
-    return (1.0f - t) * a + t * sample_texture(levels[size_t(lower) + 1], uv);
+    levels_.push_back(base);
+    while (levels_.back().width > 1 || levels_.back().height > 1)
+        levels_.push_back(downsample(levels_.back()));
+    for (const Texture& level : levels_) views_.push_back(level.view());
 }
 
 float mip_lod(Vec2 duv_dx, Vec2 duv_dy, int width, int height) {

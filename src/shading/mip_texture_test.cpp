@@ -19,10 +19,10 @@ Texture checker(int size) {
 
 TEST(MipTexture, LevelsHalveDownToOneTexelAndKeepTheAverage) {
     MipTexture mips(checker(64));
-    ASSERT_EQ(mips.levels.size(), 7u);  // 64, 32, ..., 1
-    EXPECT_EQ(mips.levels[1].width, 32);
-    EXPECT_FLOAT_EQ(mips.levels.back().texel(0, 0).x, 0.5f);
-    for (const Texture& level : mips.levels) {
+    ASSERT_EQ(mips.levels().size(), 7u);  // 64, 32, ..., 1
+    EXPECT_EQ(mips.levels()[1].width, 32);
+    EXPECT_FLOAT_EQ(mips.levels().back().texel(0, 0).x, 0.5f);
+    for (const Texture& level : mips.levels()) {
         double sum = 0.0;
         for (const Vec4& t : level.texels) sum += t.x;
         EXPECT_NEAR(sum / double(level.texels.size()), 0.5, 1e-6);
@@ -32,9 +32,9 @@ TEST(MipTexture, LevelsHalveDownToOneTexelAndKeepTheAverage) {
     odd.height = 3;
     odd.texels.assign(15, Vec4(1.0f));
     MipTexture odd_mips(odd);
-    EXPECT_EQ(odd_mips.levels[1].width, 2);
-    EXPECT_EQ(odd_mips.levels[1].height, 1);
-    EXPECT_EQ(odd_mips.levels.size(), 3u);
+    EXPECT_EQ(odd_mips.levels()[1].width, 2);
+    EXPECT_EQ(odd_mips.levels()[1].height, 1);
+    EXPECT_EQ(odd_mips.levels().size(), 3u);
 }
 
 TEST(MipTexture, TrilinearBlendsTheTwoNearestLevels) {
@@ -43,12 +43,12 @@ TEST(MipTexture, TrilinearBlendsTheTwoNearestLevels) {
     for (int i = 0; i < 16; ++i) ramp.texels.push_back(Vec4(float(i % 4) / 3.0f));
     MipTexture mips(ramp);
     Vec2 uv(0.3f, 0.6f);
-    EXPECT_EQ(mips.sample(uv, 0.0f), sample_texture(mips.levels[0], uv));
-    EXPECT_EQ(mips.sample(uv, -2.0f), sample_texture(mips.levels[0], uv));
-    Vec4 a = sample_texture(mips.levels[1], uv), b = sample_texture(mips.levels[2], uv);
+    EXPECT_EQ(mips.sample(uv, 0.0f), sample_texture(mips.levels()[0], uv));
+    EXPECT_EQ(mips.sample(uv, -2.0f), sample_texture(mips.levels()[0], uv));
+    Vec4 a = sample_texture(mips.levels()[1], uv), b = sample_texture(mips.levels()[2], uv);
     Vec4 mid = mips.sample(uv, 1.25f);
     EXPECT_NEAR(mid.x, 0.75f * a.x + 0.25f * b.x, 1e-6f);
-    EXPECT_EQ(mips.sample(uv, 50.0f), sample_texture(mips.levels.back(), uv));
+    EXPECT_EQ(mips.sample(uv, 50.0f), sample_texture(mips.levels().back(), uv));
 }
 
 TEST(MipTexture, LevelOfDetailIsLog2OfTexelsPerPixel) {

@@ -25,21 +25,21 @@ inline constexpr NamedValue<SamplerKind> kSamplerNames[] = {
 // depend only on (seed, pixel, index), never on the thread that draws them.
 class SampleStream {
   public:
-    SampleStream(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t index,
-                 uint64_t pixels_per_pass)
+    GLINT_HD SampleStream(SamplerKind kind, uint64_t seed, uint64_t pixel, uint32_t index,
+                          uint64_t pixels_per_pass)
         : kind_(kind),
           rng_(seed, uint64_t(index) * pixels_per_pass + pixel),
           pixel_seed_(hash32(uint32_t(pixel) ^ hash32(uint32_t(pixel >> 32) ^ uint32_t(seed) ^
                                                       hash32(uint32_t(seed >> 32))))),
           index_(index) {}
 
-    float next_1d() {
+    GLINT_HD float next_1d() {
         if (kind_ == SamplerKind::kIndependent) return rng_.next_float();
         uint32_t seed = next_seed();
         uint32_t shuffled = nested_uniform_scramble(index_, seed);
         return to_float(nested_uniform_scramble(sobol_dimension0(shuffled), hash32(seed)));
     }
-    Vec2 next_2d() {
+    GLINT_HD Vec2 next_2d() {
         if (kind_ == SamplerKind::kIndependent) {
             float x = rng_.next_float();
             return Vec2(x, rng_.next_float());
@@ -52,9 +52,9 @@ class SampleStream {
     }
 
   private:
-    uint32_t next_seed() { return hash32(hash_combine(pixel_seed_, dimension_++)); }
+    GLINT_HD uint32_t next_seed() { return hash32(hash_combine(pixel_seed_, dimension_++)); }
     // 24 bits: the float is exact and below 1.
-    static float to_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; }
+    GLINT_HD static float to_float(uint32_t x) { return float(x >> 8) * 0x1p-24f; }
 
     SamplerKind kind_;
     Rng rng_;
