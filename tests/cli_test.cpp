@@ -103,7 +103,8 @@ TEST(Cli, DepthIntoLinearOutputIsInSceneUnits) {
     test::TempDir dir;
     std::string out = (dir.path() / "d.pfm").string();
     Result r = run("render " + quote(cornell_obj()) + kCornellCamera +
-                   " --integrator depth --width 64 --height 64 --quiet -o " + quote(out));
+                   " --integrator depth --filter point --width 64 --height 64 --quiet -o " +
+                   quote(out));
     ASSERT_EQ(r.status, 0) << r.output;
     Image image = read_pfm(out);
     // Pixel (20, 20) sees the back wall at z = 559.2, 1359.2 mm ahead of the eye.
@@ -196,7 +197,10 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render --integrator mlt --mlt-large-step 2", "--mlt-large-step"},
         {"render --integrator mlt --mlt-sigma 0", "--mlt-sigma"},
         {"render --integrator mlt --mlt-chains 0", "--mlt-chains"},
-        {"render --integrator mlt --checkpoint-every 1", "only the path and light"},
+        {"render --integrator mlt --checkpoint-every 1",
+         "--checkpoint-every: only the normals, depth, raycast, whitted, path and light "
+         "integrators render progressively"},
+        {"render --integrator radiosity --resume", "--resume: only the normals"},
         {"render --integrator radiosity --radiosity-view x", "unknown radiosity view 'x'"},
         {"render --integrator radiosity --patch-size -1", "--patch-size"},
         {"render " + quote(bad_view), "view.json:/render/radiosity/view"},
@@ -291,7 +295,7 @@ TEST(Cli, InterruptedRenderResumesFromItsCheckpoint) {
 }
 
 TEST(Cli, ProgressiveOptionsNeedAProgressiveIntegrator) {
-    Result r = run("render --integrator whitted --checkpoint-every 10 --quiet -o /dev/null");
+    Result r = run("render --integrator mlt --checkpoint-every 10 --quiet -o /dev/null");
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.output.find("--checkpoint-every"), std::string::npos);
     Result missing = run("render --integrator path --resume --quiet -o /nonexistent/x.png");

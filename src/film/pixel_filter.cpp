@@ -39,6 +39,7 @@ float gaussian_offset(float u) {
 
 Vec2 sample_filter_offset(PixelFilter filter, Vec2 u) {
     if (filter == PixelFilter::kBox) return u - Vec2(0.5f);
+    if (filter == PixelFilter::kPoint) return Vec2(0.0f);
     return Vec2(gaussian_offset(u.x), gaussian_offset(u.y));
 }
 

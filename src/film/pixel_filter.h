@@ -12,11 +12,15 @@ namespace glint {
 // weighs 1 and a pixel is the plain mean of its samples; light tracing splats each vertex into
 // the pixels the filter reaches, with the filter's weights.
 //   box: one pixel wide (the pixel's own square);
-//   gaussian: σ = 0.5 pixel, truncated at a radius of 1.5 pixels, normalised.
-enum class PixelFilter { kBox, kGaussian };
+//   gaussian: σ = 0.5 pixel, truncated at a radius of 1.5 pixels, normalised;
+//   point: every camera sample through the pixel centre, no anti-aliasing — how the rasterizer
+//   samples, for images that must match it pixel for pixel (splats go to the nearest pixel).
+enum class PixelFilter { kBox, kGaussian, kPoint };
 
 inline constexpr NamedValue<PixelFilter> kPixelFilterNames[] = {
-    {"box", PixelFilter::kBox}, {"gaussian", PixelFilter::kGaussian}};
+    {"box", PixelFilter::kBox},
+    {"gaussian", PixelFilter::kGaussian},
+    {"point", PixelFilter::kPoint}};
 
 inline constexpr float kGaussianSigma = 0.5f, kGaussianRadius = 1.5f;
 
@@ -28,7 +32,7 @@ Vec2 sample_filter_offset(PixelFilter filter, Vec2 u);
 // The normalised 1-D filter weight at offset d pixels from a pixel centre (the 2-D weight is
 // the product over x and y).
 inline float filter_weight_1d(PixelFilter filter, float d) {
-    if (filter == PixelFilter::kBox) return std::fabs(d) <= 0.5f ? 1.0f : 0.0f;
+    if (filter != PixelFilter::kGaussian) return std::fabs(d) <= 0.5f ? 1.0f : 0.0f;
     if (std::fabs(d) > kGaussianRadius) return 0.0f;
     // ∫ over [−r, r] of the Gaussian is erf(r / (σ√2)).
     const float norm = std::erf(kGaussianRadius / (kGaussianSigma * std::sqrt(2.0f)));

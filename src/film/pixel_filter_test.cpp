@@ -1,4 +1,5 @@
 #include "film/pixel_filter.h"
+#include "film/splat.h"
 
 #include <gtest/gtest.h>
 
@@ -40,11 +41,24 @@ TEST(PixelFilter, SampledOffsetsFollowTheFilter) {
     }
 }
 
+// The point filter puts every camera sample through the pixel centre (how the rasterizer
+// samples) and a splat on the pixel it falls in.
+TEST(PixelFilter, PointSamplesThePixelCentreAndSplatsToTheNearestPixel) {
+    for (Vec2 u : {Vec2(0.0f), Vec2(0.999f, 0.25f), Vec2(0.5f)})
+        EXPECT_EQ(sample_filter_offset(PixelFilter::kPoint, u), Vec2(0.0f));
+    Image film(4, 4);
+    add_splat(film, PixelFilter::kPoint, 2.9f, 1.1f, Color(1.0f));
+    EXPECT_EQ(film.at(2, 1), Color(1.0f));
+    float total = 0.0f;
+    for (const Color& c : film.pixels) total += c.x;
+    EXPECT_EQ(total, 1.0f);
+}
+
 TEST(PixelFilter, UnknownNamesAreErrors) {
     std::string error = test::input_error_of(
         [] { parse_named(kPixelFilterNames, "mitchell", "filter", "f.json", "/render/filter"); });
     EXPECT_NE(
-        error.find("f.json:/render/filter: unknown filter 'mitchell' (available: box, gaussian)"),
+        error.find("f.json:/render/filter: unknown filter 'mitchell' (available: box, gaussian, point)"),
         std::string::npos)
         << error;
 }

@@ -11,7 +11,7 @@ namespace glint {
 // reaches, with the filter's weights: light tracing's camera connections and Metropolis samples,
 // which land anywhere on the film rather than being drawn around a pixel centre.
 inline void add_splat(Image& film, PixelFilter filter, float px, float py, Color value) {
-    if (filter == PixelFilter::kBox) {
+    if (filter != PixelFilter::kGaussian) {
         film.at(int(px), int(py)) += value;
         return;
     }

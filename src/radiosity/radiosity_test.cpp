@@ -240,6 +240,7 @@ TEST(Radiosity, RasterAndRaycastViewsAgree) {
     test::SceneJob scene = test::scene_from_json(open_room());
     scene.settings.width = scene.settings.height = 64;
     scene.settings.samples_per_pixel = 1;
+    scene.settings.filter = PixelFilter::kPoint;  // the rasterizer's pixel centres
     scene.settings.radiosity.patch_size = 0.2f;
     Image raster = render(scene, 0, nullptr);
     scene.settings.radiosity_view = RadiosityView::kRaycast;

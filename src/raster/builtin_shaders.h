@@ -42,7 +42,8 @@ struct ShaderUniforms {
         const Mat3& m = material->base_color_uv_transform;
         Vec2 st(m * Vec3(uv, 1.0f)), st_dx(m * Vec3(duv_dx, 0.0f)), st_dy(m * Vec3(duv_dy, 0.0f));
         const MipTexture& t = (*mips)[size_t(material->base_color_texture)];
-        return Color(t.sample(st, mip_lod(st_dx, st_dy, t.levels()[0].width, t.levels()[0].height)));
+        return Color(
+            t.sample(st, mip_lod(st_dx, st_dy, t.levels()[0].width, t.levels()[0].height)));
     }
     bool textured() const { return material->base_color_texture >= 0; }
     ClassicSurface surface(Color texel_color) const {

@@ -106,6 +106,7 @@ TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {
     scene.background = Color(0.1f, 0.2f, 0.4f);
     Image drawn = render(scene, 0, nullptr);
     scene.settings.method = Method::kRaycast;
+    scene.settings.filter = PixelFilter::kPoint;  // the rasterizer's pixel centres
     Image traced = render(scene, 0, nullptr);
     size_t agree = 0;
     for (size_t i = 0; i < drawn.pixels.size(); ++i) {

@@ -116,7 +116,7 @@ TEST(Rasterizer, CornersSharingAPostTransformCacheEntryKeepTheirOwnVertices) {
 // for a floor that reaches behind the camera (its triangles are clipped at the near plane).
 TEST(RasterScene, NearPlaneClippingAndDepthMatchTheRayTracer) {
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 64, "height": 48},
+        "render": {"width": 64, "height": 48, "filter": "point"},
         "camera": {"eye": [0, 1, 0], "look_at": [0, 0.2, -3], "fov": 70, "near": 0.05, "far": 100},
         "objects": [{"type": "polygon", "vertices": [[-20, 0, 20], [20, 0, 20], [20, 0, -20], [-20, 0, -20]]},
                     {"type": "sphere", "center": [0.5, 0.5, -3], "radius": 0.5}]})");
@@ -224,7 +224,7 @@ TEST(RasterScene, GouraudMatchesPerPixelAtVerticesAndDiffersInsideNearALight) {
 
 TEST(RasterScene, PerPixelRasterAgreesWithRaycastOnADiffuseScene) {
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 80, "height": 60},
+        "render": {"width": 80, "height": 60, "filter": "point"},
         "camera": {"eye": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 45, "near": 0.1, "far": 50},
         "lights": [{"type": "point", "position": [1, 3, 3], "intensity": 6}],
         "objects": [{"type": "polygon", "vertices": [[-2, 0, 2], [2, 0, 2], [2, 0, -2], [-2, 0, -2]],

@@ -9,39 +9,43 @@ namespace glint {
 
 namespace {
 
-constexpr uint32_t kRayBase = kImageOptions | kSampleOptions | kRayOptions;
-constexpr uint32_t kPathBase = kRayBase | kDepthOption | kFilterOption;
+// Every ray method samples its pixels through the one pixel loop and film: the sampler and the
+// filter reach them all.
+constexpr uint32_t kRayBase =
+    kImageOptions | kSampleOptions | kRayOptions | kFilterOption | kSamplerOption;
+constexpr uint32_t kPathBase = kRayBase | kDepthOption;
 
 // The one table of methods. Adding a method: its enum value, a row here, its entry function
 // (in the file pair that implements it) and that file in src/CMakeLists.txt.
 constexpr MethodInfo kMethods[] = {
     {Method::kNormals, "normals", "world-space shading normal of the first hit",
-     kNeedsRayAccelerator, kRayBase, SampleCount::kCameraRays, false, false, false,
+     kNeedsRayAccelerator, kRayBase, SampleCount::kPasses, true, false, false,
      ImageContent::kNormal, render_ray_integrator},
     {Method::kDepth, "depth", "distance from the eye to the first hit, in scene units",
-     kNeedsRayAccelerator, kRayBase, SampleCount::kCameraRays, false, false, false,
+     kNeedsRayAccelerator, kRayBase, SampleCount::kPasses, true, false, false,
      ImageContent::kDepth, render_ray_integrator},
     {Method::kRaycast, "raycast", "first hit with direct light, hard and soft shadows",
-     kNeedsRayAccelerator, kRayBase | kLightSampleOption, SampleCount::kCameraRays, false, false,
-     true, ImageContent::kRadiance, render_ray_integrator},
+     kNeedsRayAccelerator, kRayBase | kLightSampleOption, SampleCount::kPasses, true, false, true,
+     ImageContent::kRadiance, render_ray_integrator},
     {Method::kWhitted, "whitted", "recursive mirror reflection and Fresnel refraction",
-     kNeedsRayAccelerator, kRayBase | kLightSampleOption | kDepthOption, SampleCount::kCameraRays,
-     false, false, true, ImageContent::kRadiance, render_ray_integrator},
+     kNeedsRayAccelerator, kRayBase | kLightSampleOption | kDepthOption, SampleCount::kPasses,
+     true, false, true, ImageContent::kRadiance, render_ray_integrator},
     {Method::kRaster, "raster", "the software rasterizer behind visibility culling",
      kNeedsRasterizer | kNeedsCuller, kImageOptions | kRasterOptions | kCullOptions,
      SampleCount::kIgnored, false, true, true, ImageContent::kRadiance, render_raster_view},
-    {Method::kPath, "path", "path tracing with next-event estimation and MIS", kNeedsRayAccelerator,
-     kPathBase | kNextEventOption | kSamplerOption, SampleCount::kPasses, true, false, false,
-     ImageContent::kRadiance, render_progressive_integrator},
+    {Method::kPath, "path", "path tracing with next-event estimation and MIS",
+     kNeedsRayAccelerator, kPathBase | kNextEventOption, SampleCount::kPasses, true, false,
+     false, ImageContent::kRadiance, render_ray_integrator},
     {Method::kLight, "light", "light tracing: paths from the lights, splatted through the camera",
-     kNeedsRayAccelerator, kPathBase, SampleCount::kPasses, true, false, false,
-     ImageContent::kRadiance, render_progressive_integrator},
+     kNeedsRayAccelerator, kPathBase & ~kSamplerOption, SampleCount::kPasses, true, false, false,
+     ImageContent::kRadiance, render_light_tracing},
     {Method::kMlt, "mlt", "Metropolis light transport in primary sample space",
-     kNeedsRayAccelerator, kPathBase | kNextEventOption | kSamplerOption | kMltOptions,
-     SampleCount::kMutations, false, false, false, ImageContent::kRadiance, render_metropolis},
+     kNeedsRayAccelerator, kPathBase | kNextEventOption | kMltOptions, SampleCount::kMutations,
+     false, false, false, ImageContent::kRadiance, render_metropolis},
     {Method::kRadiosity, "radiosity", "progressive refinement radiosity, shown by raster or rays",
      kNeedsRayAccelerator | kNeedsRasterizer, kRayBase | kRadiosityOptions,
-     SampleCount::kCameraRays, false, false, false, ImageContent::kRadiance, render_radiosity_view},
+     SampleCount::kPasses, false, false, false, ImageContent::kRadiance,
+     render_radiosity_view},
 };
 
 constexpr bool table_in_enum_order() {

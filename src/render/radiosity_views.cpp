@@ -9,7 +9,8 @@
 #include "radiosity/radiosity_lookup.h"
 #include "raster/frame_buffer.h"
 #include "raster/rasterizer.h"
-#include "trace/camera_ray_image.h"
+#include "trace/pixel_loop.h"
+#include "trace/progressive_renderer.h"
 
 namespace glint {
 
@@ -85,12 +86,17 @@ Image draw_radiosity(const Scene& scene, int width, int height, const PatchMesh&
 
 Image raycast_radiosity(const Scene& scene, const TraceSettings& settings, const PatchMesh& mesh,
                         const RadiositySolution& solution, const Accelerator& patches) {
-    return render_camera_rays(scene, settings, nullptr, ImageContent::kRadiance,
-                              [&](const Ray& ray, Rng&) {
-                                  Hit hit;
-                                  if (!patches.intersect(ray, hit)) return scene.background;
-                                  return radiosity_at(mesh, solution, hit);
-                              });
+    CameraRays camera(scene.camera, settings.width, settings.height);
+    Film film(settings.width, settings.height, settings.filter);
+    auto pass = [&](uint32_t index) -> const Image& {
+        render_pixel_pass(camera, settings, index, film, [&](const Ray& ray, SampleStream&, uint64_t) {
+            Hit hit;
+            if (!patches.intersect(ray, hit)) return scene.background;
+            return radiosity_at(mesh, solution, hit);
+        });
+        return film.samples();
+    };
+    return render_progressive(scene, settings, "radiosity", pass, nullptr, {}).image;
 }
 
 Image render_radiosity_view(const RenderRequest& request, RenderStatus& status) {

@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "accel/accelerator.h"
-#include "trace/camera_ray_image.h"
+#include "trace/camera_ray_passes.h"
 #include "trace/integrator.h"
 #include "trace/mlt_renderer.h"
 #include "trace/progressive_renderer.h"
@@ -23,36 +23,42 @@ RayIntegrator ray_integrator(Method method) {
             return RayIntegrator::kRaycast;
         case Method::kWhitted:
             return RayIntegrator::kWhitted;
+        case Method::kPath:
+            return RayIntegrator::kPath;
         default:
             return RayIntegrator::kNormals;
     }
 }
 
+Image progressive_image(const RenderRequest& request, const TraceSettings& settings,
+                        const PassFunction& pass, RenderStatus& status) {
+    const char* method = method_info(request.settings.method).name;
+    ProgressiveResult result = render_progressive(request.scene, settings, method, pass,
+                                                  request.progress, request.progressive);
+    status.complete = result.complete;
+    status.passes = result.passes;
+    result.image.content = method_info(request.settings.method).output;
+    return std::move(result.image);
+}
+
 }  // namespace
 
-Image render_ray_integrator(const RenderRequest& request, RenderStatus&) {
+Image render_ray_integrator(const RenderRequest& request, RenderStatus& status) {
     const TraceSettings settings = request.settings.trace();
     std::unique_ptr<Accelerator> accelerator =
         make_accelerator(request.scene, request.settings.accelerator);
     RenderContext context(request.scene, settings, *accelerator);
-    const RayIntegrator kind = ray_integrator(request.settings.method);
-    return render_camera_rays(
-        request.scene, settings, request.progress, integrator_content(kind),
-        [&](const Ray& ray, Rng& rng) { return integrate(kind, context, ray, rng); });
+    CameraRayPasses passes(context, ray_integrator(request.settings.method));
+    return progressive_image(request, settings, std::ref(passes), status);
 }
 
-Image render_progressive_integrator(const RenderRequest& request, RenderStatus& status) {
+Image render_light_tracing(const RenderRequest& request, RenderStatus& status) {
+    const TraceSettings settings = request.settings.trace();
     std::unique_ptr<Accelerator> accelerator =
         make_accelerator(request.scene, request.settings.accelerator);
-    RenderContext context(request.scene, request.settings.trace(), *accelerator);
-    const ProgressiveIntegrator kind = request.settings.method == Method::kLight
-                                           ? ProgressiveIntegrator::kLight
-                                           : ProgressiveIntegrator::kPath;
-    ProgressiveResult result =
-        render_progressive(context, kind, request.progress, request.progressive);
-    status.complete = result.complete;
-    status.passes = result.passes;
-    return std::move(result.image);
+    RenderContext context(request.scene, settings, *accelerator);
+    LightTracingPasses passes(context);
+    return progressive_image(request, settings, std::ref(passes), status);
 }
 
 Image render_metropolis(const RenderRequest& request, RenderStatus& status) {

@@ -5,10 +5,11 @@
 
 namespace glint {
 
-// The method table's entries for the ray tracer's integrators: normals, depth, raycast and
-// whitted (one value per camera ray), path and light (progressive), mlt.
+// The method table's entries for the ray tracer's integrators: those that give each camera ray
+// its value (normals, depth, raycast, whitted, path) and light tracing, all progressive through
+// the one pixel loop and film; and mlt.
 Image render_ray_integrator(const RenderRequest& request, RenderStatus& status);
-Image render_progressive_integrator(const RenderRequest& request, RenderStatus& status);
+Image render_light_tracing(const RenderRequest& request, RenderStatus& status);
 Image render_metropolis(const RenderRequest& request, RenderStatus& status);
 
 }  // namespace glint

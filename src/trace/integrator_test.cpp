@@ -24,6 +24,7 @@ const char* kSphereAndPlane = R"({
 TEST(NormalsIntegrator, MatchesTheAnalyticSphereAndPlaneNormals) {
     test::SceneJob scene = test::scene_from_json(kSphereAndPlane);
     scene.settings.method = Method::kNormals;
+    scene.settings.filter = PixelFilter::kPoint;  // through the pixel centres
     Image image = render(scene, 1, nullptr);
     CameraRays rays(scene.camera, 64, 48);
     int sphere_pixels = 0, plane_pixels = 0;
@@ -54,6 +55,7 @@ TEST(NormalsIntegrator, MatchesTheAnalyticSphereAndPlaneNormals) {
 TEST(DepthIntegrator, IsTheDistanceAlongTheRay) {
     test::SceneJob scene = test::scene_from_json(kSphereAndPlane);
     scene.settings.method = Method::kDepth;
+    scene.settings.filter = PixelFilter::kPoint;
     Image image = render(scene, 1, nullptr);
     EXPECT_EQ(image.content, ImageContent::kDepth);
     CameraRays rays(scene.camera, 64, 48);

@@ -2,7 +2,6 @@
 
 #include "core/offset.h"
 #include "core/rng.h"
-#include "film/splat.h"
 #include "shading/classic_shading.h"
 #include "shading/light_sample.h"
 #include "shading/material_bsdf.h"
@@ -24,12 +23,13 @@ LightTracer::LightTracer(const RenderContext& context) : ctx_(context) {
 template <typename F>
 void LightTracer::connect_to_camera(Vec3 x, Vec3 ng, const Splat& splat,
                                     F&& radiance_to_eye) const {
-    Image& film = splat.film;
+    Film& film = splat.film;
     Vec4 clip = clip_from_world_ * Vec4(x, 1.0f);
     if (!(clip.w > 0.0f)) return;
-    float px = (clip.x / clip.w * 0.5f + 0.5f) * float(film.width);
-    float py = (0.5f - clip.y / clip.w * 0.5f) * float(film.height);
-    if (!(px >= 0.0f && py >= 0.0f && px < float(film.width) && py < float(film.height))) return;
+    float px = (clip.x / clip.w * 0.5f + 0.5f) * float(film.width());
+    float py = (0.5f - clip.y / clip.w * 0.5f) * float(film.height());
+    if (!(px >= 0.0f && py >= 0.0f && px < float(film.width()) && py < float(film.height())))
+        return;
     Vec3 to_eye = eye_ - x;
     float distance = glm::length(to_eye);
     if (!(distance > 0.0f)) return;
@@ -46,7 +46,7 @@ void LightTracer::connect_to_camera(Vec3 x, Vec3 ng, const Splat& splat,
         1.0f / (film_area_ * cos_theta * cos_theta * cos_theta * distance * distance);
     Color value = radiance * importance;
     if (!is_finite(value)) return;
-    add_splat(film, splat.filter, px, py, value);
+    film.add_splat(splat.lane, Vec2(px, py), value);
 }
 
 void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) const {
@@ -98,9 +98,9 @@ void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) co
     }
 }
 
-void LightTracer::trace(uint64_t first, uint64_t count, uint64_t seed, PixelFilter filter,
-                        Image& film) const {
-    const Splat splat{filter, film};
+void LightTracer::trace(uint64_t first, uint64_t count, uint64_t seed, Film& film,
+                        int lane) const {
+    const Splat splat{film, lane};
     for (uint64_t i = first; i < first + count; ++i) trace_one(i, seed, splat);
 }
 

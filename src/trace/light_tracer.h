@@ -2,8 +2,7 @@
 
 #include <cstdint>
 
-#include "film/image.h"
-#include "film/pixel_filter.h"
+#include "film/film.h"
 #include "trace/render_context.h"
 
 namespace glint {
@@ -23,15 +22,14 @@ class LightTracer {
   public:
     explicit LightTracer(const RenderContext& context);
 
-    // Adds the splats of paths [first, first + count) (global path numbers) to `film`, which
-    // holds the sums; returns nothing else, so passes can be accumulated and checkpointed.
-    void trace(uint64_t first, uint64_t count, uint64_t seed, PixelFilter filter,
-               Image& film) const;
+    // Adds the splats of paths [first, first + count) (global path numbers) to `film`'s lane
+    // `lane`; returns nothing else, so passes can be accumulated and checkpointed.
+    void trace(uint64_t first, uint64_t count, uint64_t seed, Film& film, int lane) const;
 
   private:
     struct Splat {
-        PixelFilter filter;
-        Image& film;
+        Film& film;
+        int lane;
     };
     void trace_one(uint64_t path, uint64_t seed, const Splat& splat) const;
     // Splats a vertex at x (geometric normal ng) whose radiance towards the eye is

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "film/pixel_filter.h"
-#include "film/splat.h"
+#include "film/film.h"
 #include "shading/sampling.h"
 #include "trace/camera_rays.h"
 #include "trace/mlt_sampler.h"
@@ -19,9 +19,6 @@ namespace glint {
 
 namespace {
 
-// As many films as lanes: enough parallelism for the machines glint runs on, few enough that
-// the films stay small next to the scene.
-constexpr int kLanes = 8;
 // Progress is reported, and the lanes join, this many times.
 constexpr uint64_t kRounds = 64;
 // Stream numbers of each chain's mutations and acceptance decisions, apart from the bootstrap's.
@@ -116,13 +113,12 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
                                 luminance(radiance), film, steps});
     });
 
-    std::vector<Image> lanes(kLanes, Image(s.width, s.height));
-    std::vector<uint64_t> accepted(kLanes, 0);
+    Film lanes(s.width, s.height, filter);
+    lanes.clear_splats();
+    std::vector<uint64_t> accepted(kSplatLanes, 0);
     for (uint64_t round = 0; round < kRounds; ++round) {
-        tbb::parallel_for(0, kLanes, [&](int lane) {
-            Image& film = lanes[size_t(lane)];
-            size_t first = chain_count * size_t(lane) / kLanes,
-                   last = chain_count * size_t(lane + 1) / kLanes;
+        tbb::parallel_for(0, kSplatLanes, [&](int lane) {
+            auto [first, last] = lane_range(lane, chain_count);
             for (size_t c = first; c < last; ++c) {
                 Chain& chain = *chains[c];
                 uint64_t begin = chain.steps * round / kRounds,
@@ -135,11 +131,10 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
                     float a =
                         chain.contribution > 0.0f ? std::min(1.0f, f / chain.contribution) : 1.0f;
                     if (a > 0.0f)
-                        add_splat(film, filter, proposed_film.x, proposed_film.y,
-                                  proposed * (a / f));
+                        lanes.add_splat(lane, proposed_film, proposed * (a / f));
                     if (a < 1.0f)
-                        add_splat(film, filter, chain.film.x, chain.film.y,
-                                  chain.radiance * ((1.0f - a) / chain.contribution));
+                        lanes.add_splat(lane, chain.film,
+                                        chain.radiance * ((1.0f - a) / chain.contribution));
                     if (chain.acceptance.next_float() < a) {
                         chain.samples.accept();
                         chain.radiance = proposed;
@@ -155,8 +150,7 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
         if (progress) progress->update(int64_t(round + 1), int64_t(kRounds));
     }
     const float scale = float(normalization / double(mutations_per_pixel));
-    for (const Image& lane : lanes)
-        for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] += lane.pixels[i];
+    image = lanes.sum_splats();
     for (Color& p : image.pixels) p *= scale;
     if (progress) progress->finish();
     stats.mutations = mutations;

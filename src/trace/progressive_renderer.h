@@ -6,7 +6,8 @@
 
 #include "core/progress.h"
 #include "film/image.h"
-#include "trace/render_context.h"
+#include "scene/scene.h"
+#include "trace/trace_settings.h"
 
 namespace glint {
 
@@ -20,25 +21,24 @@ struct ProgressiveOptions {
     std::function<bool()> stop_requested;       // checked after every pass (Ctrl-C)
 };
 
-// The integrators that render in passes of one sample (or light path) per pixel.
-enum class ProgressiveIntegrator {
-    kPath,   // Monte Carlo path tracing with next-event estimation and MIS
-    kLight,  // light tracing: paths from the lights, splatted through the camera
-};
-
 struct ProgressiveResult {
     Image image;
     uint32_t passes = 0;    // passes in the image (resumed ones included)
     bool complete = false;  // all settings.samples_per_pixel passes are in
 };
 
-// Renders `path` or `light` in passes of one sample per pixel (one light path per pixel for
-// `light`), accumulating into a double-precision film. Pass p draws its random numbers from
-// streams that depend only on the seed, p and the pixel (or path), so the image after any number
-// of passes is the same for any thread count, and a render resumed from a checkpoint is bit for
-// bit the render that was never interrupted. A checkpoint is also written when a stop is
-// requested.
-ProgressiveResult render_progressive(const RenderContext& context, ProgressiveIntegrator kind,
+// One pass's estimate of the image: one camera sample per pixel (camera_ray_passes.h) or one
+// light path per pixel's worth of splats; valid until the next call. Pass p must draw its
+// random numbers from streams that depend only on the seed, p and the pixel (or path).
+using PassFunction = std::function<const Image&(uint32_t pass)>;
+
+// Renders settings.samples_per_pixel passes, accumulating them into a double-precision film:
+// the image after any number of passes is the same for any thread count, and a render resumed
+// from a checkpoint is bit for bit the render that was never interrupted. `method` names what
+// renders the passes, for the checkpoint's fingerprint (with the scene and the settings). A
+// checkpoint is also written when a stop is requested.
+ProgressiveResult render_progressive(const Scene& scene, const TraceSettings& settings,
+                                     const std::string& method, const PassFunction& pass,
                                      Progress* progress, const ProgressiveOptions& options);
 
 }  // namespace glint

@@ -31,8 +31,9 @@ bool same_pixels(const Image& a, const Image& b) {
            std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Color)) == 0;
 }
 
+// Every ray method renders through the one pass loop, so the classic ones resume exactly too.
 TEST(ProgressiveRender, ResumedRenderIsBitIdenticalToAnUninterruptedOne) {
-    for (const char* integrator : {"path", "light"}) {
+    for (const char* integrator : {"path", "light", "whitted", "raycast"}) {
         SCOPED_TRACE(integrator);
         test::SceneJob scene = small_room(integrator);
         Image uninterrupted = render(scene, 0, nullptr);

@@ -13,7 +13,7 @@ namespace {
 TEST(Raycast, PlaneUnderAPointLightMatchesTheClosedForm) {
     // Albedo ρ, intensity I at height h, inverse-square law, no ambient: ρ·I·cosθ/d² = ρ·I·h/d³.
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 48, "height": 32, "integrator": "raycast"},
+        "render": {"width": 48, "height": 32, "integrator": "raycast", "filter": "point"},
         "camera": {"eye": [0, 3, 4], "look_at": [0, 0, 0], "fov": 60},
         "materials": {"m": {"base_color": [0.5, 0.25, 0.8]}},
         "lights": [{"type": "point", "position": [0.5, 2, -0.5], "intensity": 7}],
@@ -41,7 +41,7 @@ TEST(Raycast, TheLecturesFormulaHoldsUnderTheLight) {
     // attenuation (1, 0, 0): no falloff; straight below the light cosθ = 1, so the pixel is
     // base·(intensity + ambient).
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 9, "height": 9, "integrator": "raycast"},
+        "render": {"width": 9, "height": 9, "integrator": "raycast", "filter": "point"},
         "camera": {"eye": [0, 10, 0.001], "look_at": [0, 0, 0], "fov": 10},
         "ambient": [0.1, 0.1, 0.1],
         "materials": {"m": {"base_color": [0.6, 0.4, 0.2]}},
@@ -54,7 +54,7 @@ TEST(Raycast, TheLecturesFormulaHoldsUnderTheLight) {
 
 TEST(Raycast, ShadowsBlockPointLights) {
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 9, "height": 9, "integrator": "raycast"},
+        "render": {"width": 9, "height": 9, "integrator": "raycast", "filter": "point"},
         "camera": {"eye": [0, 10, 0.001], "look_at": [0, 0, 0], "fov": 10},
         "lights": [{"type": "point", "position": [0, 5, 0], "intensity": 1, "attenuation": [1, 0, 0]}],
         "objects": [{"type": "plane"}, {"type": "polygon", "vertices": [[-0.1, 2, -0.1], [0.1, 2, -0.1], [0.1, 2, 0.1], [-0.1, 2, 0.1]],
@@ -70,7 +70,7 @@ TEST(Whitted, AMirrorShowsTheReflectedSceneExactly) {
     // A perfect mirror floor and an unlit red ball above it: every pixel whose ray reflects off
     // the floor into the ball is exactly the ball's colour, and the others the background.
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 64, "height": 48, "integrator": "whitted", "background": [0, 0, 0.25]},
+        "render": {"width": 64, "height": 48, "integrator": "whitted", "filter": "point", "background": [0, 0, 0.25]},
         "camera": {"eye": [0, 0.6, 3], "look_at": [0, -0.3, -2], "fov": 50},
         "objects": [
             {"type": "plane", "material": {"base_color": [1, 1, 1], "reflectivity": 1}},
@@ -104,7 +104,7 @@ TEST(Whitted, GlassPassesLightAndMaxDepthStopsRecursion) {
     // Looking through a glass slab (a thin box) at an unlit backdrop: most light comes through
     // (two interfaces at normal incidence keep (1 − 0.04)² of it, plus inter-reflections).
     const char* json = R"({
-        "render": {"width": 8, "height": 8, "integrator": "whitted"},
+        "render": {"width": 8, "height": 8, "integrator": "whitted", "filter": "point"},
         "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "fov": 5},
         "objects": [
             {"type": "box", "min": [-1, -1, -0.1], "max": [1, 1, 0.1], "material": {"transmission": 1, "ior": 1.5}},
@@ -149,7 +149,7 @@ class ScaleInvariance : public ::testing::TestWithParam<std::pair<float, float>>
 TEST_P(ScaleInvariance, LitFloorHasNoAcneAndClosedBoxNoLeaks) {
     auto [scale, offset] = GetParam();
     test::SceneJob scene = test::scene_from_json(R"({
-        "render": {"width": 32, "height": 32, "integrator": "raycast"},
+        "render": {"width": 32, "height": 32, "integrator": "raycast", "filter": "point"},
         "camera": {"eye": [0, 3, 3], "look_at": [0, 0, 0], "fov": 40},
         "lights": [{"type": "point", "position": [0.3, 2, 0.2], "intensity": 0.5, "attenuation": [1, 0, 0]}],
         "objects": [{"type": "polygon", "vertices": [[-50, 0, -50], [-50, 0, 50], [50, 0, 50], [50, 0, -50]]}]})");
@@ -180,7 +180,7 @@ TEST_P(ScaleInvariance, LitFloorHasNoAcneAndClosedBoxNoLeaks) {
     // A closed box (one-sided walls facing in would leak; these are two-sided boxes) with the
     // light outside: the floor inside stays black.
     test::SceneJob boxed = test::scene_from_json(R"({
-        "render": {"width": 8, "height": 8, "integrator": "raycast"},
+        "render": {"width": 8, "height": 8, "integrator": "raycast", "filter": "point"},
         "lights": [{"type": "point", "position": [0, 5, 0], "intensity": 1, "attenuation": [1, 0, 0]}],
         "objects": [{"type": "box", "min": [-1, 0, -1], "max": [1, 1, 1]}]})");
     boxed.instances[0].world_from_object = place;

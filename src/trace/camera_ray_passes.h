@@ -1,0 +1,40 @@
+#pragma once
+
+#include <cstdint>
+
+#include "film/film.h"
+#include "trace/camera_rays.h"
+#include "trace/integrator.h"
+#include "trace/light_tracer.h"
+#include "trace/render_context.h"
+
+namespace glint {
+
+// The passes of an integrator that gives each camera ray its value (integrator.h), through the
+// one pixel loop (pixel_loop.h). A PassFunction.
+class CameraRayPasses {
+  public:
+    CameraRayPasses(const RenderContext& context, RayIntegrator kind);
+    const Image& operator()(uint32_t pass);
+
+  private:
+    const RenderContext& ctx_;
+    RayIntegrator kind_;
+    CameraRays camera_;
+    Film film_;
+};
+
+// The passes of light tracing: one light path per pixel per pass, split into the film's lanes,
+// each vertex connected to the camera and splatted. A PassFunction.
+class LightTracingPasses {
+  public:
+    explicit LightTracingPasses(const RenderContext& context);
+    const Image& operator()(uint32_t pass);
+
+  private:
+    const RenderContext& ctx_;
+    LightTracer tracer_;
+    Film film_;
+};
+
+}  // namespace glint
