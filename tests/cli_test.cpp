@@ -102,9 +102,9 @@ TEST(Cli, DepthIntoLinearOutputIsInSceneUnits) {
     GLINT_REQUIRE_SHARED();
     test::TempDir dir;
     std::string out = (dir.path() / "d.pfm").string();
-    Result r = run("render " + quote(cornell_obj()) + kCornellCamera +
-                   " --integrator depth --filter point --width 64 --height 64 --quiet -o " +
-                   quote(out));
+    Result r =
+        run("render " + quote(cornell_obj()) + kCornellCamera +
+            " --integrator depth --filter point --width 64 --height 64 --quiet -o " + quote(out));
     ASSERT_EQ(r.status, 0) << r.output;
     Image image = read_pfm(out);
     // Pixel (20, 20) sees the back wall at z = 559.2, 1359.2 mm ahead of the eye.

@@ -26,8 +26,7 @@ inline std::pair<uint64_t, uint64_t> lane_range(int lane, uint64_t count) {
 // in lanes (light tracing, Metropolis). Passes add up in an Accumulator.
 class Film {
   public:
-    Film(int width, int height, PixelFilter filter)
-        : filter_(filter), pass_(width, height) {}
+    Film(int width, int height, PixelFilter filter) : filter_(filter), pass_(width, height) {}
 
     int width() const { return pass_.width; }
     int height() const { return pass_.height; }

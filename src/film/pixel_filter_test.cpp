@@ -58,7 +58,8 @@ TEST(PixelFilter, UnknownNamesAreErrors) {
     std::string error = test::input_error_of(
         [] { parse_named(kPixelFilterNames, "mitchell", "filter", "f.json", "/render/filter"); });
     EXPECT_NE(
-        error.find("f.json:/render/filter: unknown filter 'mitchell' (available: box, gaussian, point)"),
+        error.find(
+            "f.json:/render/filter: unknown filter 'mitchell' (available: box, gaussian, point)"),
         std::string::npos)
         << error;
 }

@@ -15,37 +15,115 @@ constexpr uint32_t kRayBase =
     kImageOptions | kSampleOptions | kRayOptions | kFilterOption | kSamplerOption;
 constexpr uint32_t kPathBase = kRayBase | kDepthOption;
 
-// The one table of methods. Adding a method: its enum value, a row here, its entry function
-// (in the file pair that implements it) and that file in src/CMakeLists.txt.
+// The one table of methods. Adding a method: the file pair that implements it, its enum value, a
+// row here and its file in src/CMakeLists.txt. One that gives each camera ray its value names
+// that function (a CameraRayIntegrator) with render_ray_integrator, and is progressive,
+// checkpointed and sampled like every ray method.
 constexpr MethodInfo kMethods[] = {
-    {Method::kNormals, "normals", "world-space shading normal of the first hit",
-     kNeedsRayAccelerator, kRayBase, SampleCount::kPasses, true, false, false,
-     ImageContent::kNormal, render_ray_integrator},
-    {Method::kDepth, "depth", "distance from the eye to the first hit, in scene units",
-     kNeedsRayAccelerator, kRayBase, SampleCount::kPasses, true, false, false,
-     ImageContent::kDepth, render_ray_integrator},
-    {Method::kRaycast, "raycast", "first hit with direct light, hard and soft shadows",
-     kNeedsRayAccelerator, kRayBase | kLightSampleOption, SampleCount::kPasses, true, false, true,
-     ImageContent::kRadiance, render_ray_integrator},
-    {Method::kWhitted, "whitted", "recursive mirror reflection and Fresnel refraction",
-     kNeedsRayAccelerator, kRayBase | kLightSampleOption | kDepthOption, SampleCount::kPasses,
-     true, false, true, ImageContent::kRadiance, render_ray_integrator},
-    {Method::kRaster, "raster", "the software rasterizer behind visibility culling",
-     kNeedsRasterizer | kNeedsCuller, kImageOptions | kRasterOptions | kCullOptions,
-     SampleCount::kIgnored, false, true, true, ImageContent::kRadiance, render_raster_view},
-    {Method::kPath, "path", "path tracing with next-event estimation and MIS",
-     kNeedsRayAccelerator, kPathBase | kNextEventOption, SampleCount::kPasses, true, false,
-     false, ImageContent::kRadiance, render_ray_integrator},
-    {Method::kLight, "light", "light tracing: paths from the lights, splatted through the camera",
-     kNeedsRayAccelerator, kPathBase & ~kSamplerOption, SampleCount::kPasses, true, false, false,
-     ImageContent::kRadiance, render_light_tracing},
-    {Method::kMlt, "mlt", "Metropolis light transport in primary sample space",
-     kNeedsRayAccelerator, kPathBase | kNextEventOption | kMltOptions, SampleCount::kMutations,
-     false, false, false, ImageContent::kRadiance, render_metropolis},
-    {Method::kRadiosity, "radiosity", "progressive refinement radiosity, shown by raster or rays",
-     kNeedsRayAccelerator | kNeedsRasterizer, kRayBase | kRadiosityOptions,
-     SampleCount::kPasses, false, false, false, ImageContent::kRadiance,
-     render_radiosity_view},
+    {.method = Method::kNormals,
+     .name = "normals",
+     .summary = "world-space shading normal of the first hit",
+     .needs_accelerator = true,
+     .options = kRayBase,
+     .samples = SampleCount::kPasses,
+     .progressive = true,
+     .culls = false,
+     .fog = false,
+     .output = ImageContent::kNormal,
+     .render = render_ray_integrator,
+     .camera_ray = integrate_normals},
+    {.method = Method::kDepth,
+     .name = "depth",
+     .summary = "distance from the eye to the first hit, in scene units",
+     .needs_accelerator = true,
+     .options = kRayBase,
+     .samples = SampleCount::kPasses,
+     .progressive = true,
+     .culls = false,
+     .fog = false,
+     .output = ImageContent::kDepth,
+     .render = render_ray_integrator,
+     .camera_ray = integrate_depth},
+    {.method = Method::kRaycast,
+     .name = "raycast",
+     .summary = "first hit with direct light, hard and soft shadows",
+     .needs_accelerator = true,
+     .options = kRayBase | kLightSampleOption,
+     .samples = SampleCount::kPasses,
+     .progressive = true,
+     .culls = false,
+     .fog = true,
+     .output = ImageContent::kRadiance,
+     .render = render_ray_integrator,
+     .camera_ray = integrate_raycast},
+    {.method = Method::kWhitted,
+     .name = "whitted",
+     .summary = "recursive mirror reflection and Fresnel refraction",
+     .needs_accelerator = true,
+     .options = kRayBase | kLightSampleOption | kDepthOption,
+     .samples = SampleCount::kPasses,
+     .progressive = true,
+     .culls = false,
+     .fog = true,
+     .output = ImageContent::kRadiance,
+     .render = render_ray_integrator,
+     .camera_ray = integrate_whitted},
+    {.method = Method::kRaster,
+     .name = "raster",
+     .summary = "the software rasterizer behind visibility culling",
+     .needs_accelerator = false,
+     .options = kImageOptions | kRasterOptions | kCullOptions,
+     .samples = SampleCount::kIgnored,
+     .progressive = false,
+     .culls = true,
+     .fog = true,
+     .output = ImageContent::kRadiance,
+     .render = render_raster_view},
+    {.method = Method::kPath,
+     .name = "path",
+     .summary = "path tracing with next-event estimation and MIS",
+     .needs_accelerator = true,
+     .options = kPathBase | kNextEventOption,
+     .samples = SampleCount::kPasses,
+     .progressive = true,
+     .culls = false,
+     .fog = false,
+     .output = ImageContent::kRadiance,
+     .render = render_ray_integrator,
+     .camera_ray = integrate_path},
+    {.method = Method::kLight,
+     .name = "light",
+     .summary = "light tracing: paths from the lights, splatted through the camera",
+     .needs_accelerator = true,
+     .options = kPathBase & ~kSamplerOption,
+     .samples = SampleCount::kPasses,
+     .progressive = true,
+     .culls = false,
+     .fog = false,
+     .output = ImageContent::kRadiance,
+     .render = render_light_tracing},
+    {.method = Method::kMlt,
+     .name = "mlt",
+     .summary = "Metropolis light transport in primary sample space",
+     .needs_accelerator = true,
+     .options = kPathBase | kNextEventOption | kMltOptions,
+     .samples = SampleCount::kMutations,
+     .progressive = false,
+     .culls = false,
+     .fog = false,
+     .output = ImageContent::kRadiance,
+     .render = render_metropolis},
+    {.method = Method::kRadiosity,
+     .name = "radiosity",
+     .summary = "progressive refinement radiosity, shown by raster or rays",
+     .needs_accelerator = false,
+     .options = kRayBase | kRadiosityOptions,
+     .samples = SampleCount::kPasses,
+     .progressive = false,
+     .culls = false,
+     .fog = false,
+     .output = ImageContent::kRadiance,
+     .render = render_radiosity_view},
 };
 
 constexpr bool table_in_enum_order() {
@@ -54,6 +132,14 @@ constexpr bool table_in_enum_order() {
     return true;
 }
 static_assert(table_in_enum_order(), "kMethods must list the methods in the order of Method");
+
+constexpr bool camera_ray_methods_name_their_integrator() {
+    for (const MethodInfo& m : kMethods)
+        if ((m.render == render_ray_integrator) != (m.camera_ray != nullptr)) return false;
+    return true;
+}
+static_assert(camera_ray_methods_name_their_integrator(),
+              "a row renders with render_ray_integrator exactly when it names a camera_ray");
 
 }  // namespace
 
@@ -65,6 +151,19 @@ std::string method_names() {
     std::string names;
     for (const MethodInfo& m : kMethods) names += (names.empty() ? "" : ", ") + std::string(m.name);
     return names;
+}
+
+std::string method_help() {
+    std::string help;
+    for (const MethodInfo& m : kMethods) {
+        const char* samples = m.samples == SampleCount::kIgnored  ? "spp ignored"
+                              : m.samples == SampleCount::kPasses ? "spp = passes"
+                                                                  : "spp = mutations";
+        help += "\n  " + std::string(m.name) + ": " + m.summary + " (" + samples +
+                (m.progressive ? ", progressive" : "") + (m.culls ? ", culls" : "") +
+                (m.fog ? ", fog" : "") + ")";
+    }
+    return help;
 }
 
 Method parse_method(const std::string& name, const std::string& file, const std::string& place) {

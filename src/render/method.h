@@ -5,6 +5,7 @@
 #include <string>
 
 #include "film/image.h"
+#include "trace/integrator.h"
 
 namespace glint {
 
@@ -27,10 +28,9 @@ enum class Method : uint8_t {
 
 // What samples_per_pixel (--spp) counts for a method.
 enum class SampleCount : uint8_t {
-    kIgnored,     // one sample per pixel, always
-    kCameraRays,  // stratified camera rays per pixel, averaged
-    kPasses,      // progressive passes of one sample per pixel
-    kMutations,   // Metropolis mutations per pixel
+    kIgnored,    // one sample per pixel, always
+    kPasses,     // passes of one sample per pixel
+    kMutations,  // Metropolis mutations per pixel
 };
 
 // The parts of RenderSettings a method reads; each option of the table (render_options.h)
@@ -50,25 +50,22 @@ enum OptionGroup : uint32_t {
     kRadiosityOptions = 1u << 11,  // radiosity/*
 };
 
-// What a method needs built before it runs.
-enum MethodNeeds : uint32_t {
-    kNeedsRayAccelerator = 1u << 0,
-    kNeedsRasterizer = 1u << 1,
-    kNeedsCuller = 1u << 2,
-};
-
 struct MethodInfo {
     Method method;
     const char* name;
     const char* summary;  // one line, for --help
-    uint32_t needs;       // MethodNeeds
-    uint32_t options;     // OptionGroup: the settings it reads
+    // The dispatcher builds a ray accelerator over the scene for it (RenderRequest::accelerator);
+    // the rasterizer and the culler are the raster view's own, radiosity traces its patches.
+    bool needs_accelerator;
+    uint32_t options;  // OptionGroup: the settings it reads
     SampleCount samples;
     bool progressive;  // renders in passes: checkpoints, --resume, previews, Ctrl-C keeps the image
     bool culls;        // visibility culling, its statistics and debug views
     bool fog;          // applies the scene's fog
     ImageContent output;
     Image (*render)(const RenderRequest& request, RenderStatus& status);
+    // Methods that give each camera ray its value (render = render_ray_integrator): that value.
+    CameraRayIntegrator camera_ray = nullptr;
 };
 
 std::span<const MethodInfo> methods();
@@ -76,6 +73,8 @@ const MethodInfo& method_info(Method method);
 // Throws InputError naming `file` and `place` for a name glint does not know.
 Method parse_method(const std::string& name, const std::string& file, const std::string& place);
 std::string method_names();  // "normals, depth, ..."
+// A line per method: its name, summary, what spp counts and what it supports (for --help).
+std::string method_help();
 // "path and light", "raster": the methods with a property, for error messages.
 std::string methods_where(bool MethodInfo::*property);
 

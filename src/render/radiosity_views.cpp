@@ -89,11 +89,12 @@ Image raycast_radiosity(const Scene& scene, const TraceSettings& settings, const
     CameraRays camera(scene.camera, settings.width, settings.height);
     Film film(settings.width, settings.height, settings.filter);
     auto pass = [&](uint32_t index) -> const Image& {
-        render_pixel_pass(camera, settings, index, film, [&](const Ray& ray, SampleStream&, uint64_t) {
-            Hit hit;
-            if (!patches.intersect(ray, hit)) return scene.background;
-            return radiosity_at(mesh, solution, hit);
-        });
+        render_pixel_pass(camera, settings, index, film,
+                          [&](const Ray& ray, SampleStream&, uint64_t) {
+                              Hit hit;
+                              if (!patches.intersect(ray, hit)) return scene.background;
+                              return radiosity_at(mesh, solution, hit);
+                          });
         return film.samples();
     };
     return render_progressive(scene, settings, "radiosity", pass, nullptr, {}).image;

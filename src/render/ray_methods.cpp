@@ -2,9 +2,6 @@
 
 #include <fmt/core.h>
 
-#include <memory>
-
-#include "accel/accelerator.h"
 #include "trace/camera_ray_passes.h"
 #include "trace/integrator.h"
 #include "trace/mlt_renderer.h"
@@ -14,21 +11,6 @@
 namespace glint {
 
 namespace {
-
-RayIntegrator ray_integrator(Method method) {
-    switch (method) {
-        case Method::kDepth:
-            return RayIntegrator::kDepth;
-        case Method::kRaycast:
-            return RayIntegrator::kRaycast;
-        case Method::kWhitted:
-            return RayIntegrator::kWhitted;
-        case Method::kPath:
-            return RayIntegrator::kPath;
-        default:
-            return RayIntegrator::kNormals;
-    }
-}
 
 Image progressive_image(const RenderRequest& request, const TraceSettings& settings,
                         const PassFunction& pass, RenderStatus& status) {
@@ -45,26 +27,20 @@ Image progressive_image(const RenderRequest& request, const TraceSettings& setti
 
 Image render_ray_integrator(const RenderRequest& request, RenderStatus& status) {
     const TraceSettings settings = request.settings.trace();
-    std::unique_ptr<Accelerator> accelerator =
-        make_accelerator(request.scene, request.settings.accelerator);
-    RenderContext context(request.scene, settings, *accelerator);
-    CameraRayPasses passes(context, ray_integrator(request.settings.method));
+    RenderContext context(request.scene, settings, *request.accelerator);
+    CameraRayPasses passes(context, method_info(request.settings.method).camera_ray);
     return progressive_image(request, settings, std::ref(passes), status);
 }
 
 Image render_light_tracing(const RenderRequest& request, RenderStatus& status) {
     const TraceSettings settings = request.settings.trace();
-    std::unique_ptr<Accelerator> accelerator =
-        make_accelerator(request.scene, request.settings.accelerator);
-    RenderContext context(request.scene, settings, *accelerator);
+    RenderContext context(request.scene, settings, *request.accelerator);
     LightTracingPasses passes(context);
     return progressive_image(request, settings, std::ref(passes), status);
 }
 
 Image render_metropolis(const RenderRequest& request, RenderStatus& status) {
-    std::unique_ptr<Accelerator> accelerator =
-        make_accelerator(request.scene, request.settings.accelerator);
-    RenderContext context(request.scene, request.settings.trace(), *accelerator);
+    RenderContext context(request.scene, request.settings.trace(), *request.accelerator);
     MltStatistics stats;
     Image image = render_mlt(context, request.progress, &stats);
     status.report = fmt::format(

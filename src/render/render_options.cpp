@@ -69,7 +69,7 @@ RenderOption choice(const char* key, const char* flag, const char* help, uint32_
 const std::vector<RenderOption>& table() {
     static const std::vector<RenderOption> options = [] {
         std::vector<RenderOption> o;
-        o.push_back({"integrator", "--integrator", "Integrator: " + method_names(), 0,
+        o.push_back({"integrator", "--integrator", "Integrator:" + method_help(), 0,
                      [](RenderSettings& s, const OptionInput& in) {
                          const std::string name = in.text();
                          for (const MethodInfo& m : methods())
@@ -85,8 +85,7 @@ const std::vector<RenderOption>& table() {
             [](RenderSettings& s) -> int& { return s.height; }, 1, 1 << 16));
         o.push_back(integer(
             "spp", "--spp",
-            "Samples per pixel: camera rays, passes (path, light) or mutations "
-            "per pixel (mlt)",
+            "Samples per pixel: passes of one camera sample (ray methods), mutations (mlt)",
             kSampleOptions, [](RenderSettings& s) -> int& { return s.samples_per_pixel; }, 1,
             1 << 20));
         o.push_back(seed("seed", "--seed", "Random seed", kSampleOptions,
@@ -104,19 +103,17 @@ const std::vector<RenderOption>& table() {
             "Path tracing without next-event estimation (BSDF sampling only)", kNextEventOption,
             [](RenderSettings& s) -> bool& { return s.next_event; }, false));
         o.push_back(choice(
-            "filter", "--filter", "Reconstruction filter of path, light and mlt", kFilterOption,
+            "filter", "--filter", "Reconstruction filter of the ray methods", kFilterOption,
             [](RenderSettings& s) -> PixelFilter& { return s.filter; }, kPixelFilterNames,
             "filter"));
         o.push_back(choice(
-            "sampler", "--sampler",
-            "Camera samples of path and mlt: sobol (scrambled, stratified), "
-            "independent",
+            "sampler", "--sampler", "Camera samples of the ray methods, path's and mlt's numbers",
             kSamplerOption, [](RenderSettings& s) -> SamplerKind& { return s.sampler; },
             kSamplerNames, "sampler"));
         o.push_back(choice(
-            "accel", "--accel", "Ray accelerator (embree by default; glint's own BVH is bvh)",
-            kRayOptions, [](RenderSettings& s) -> AcceleratorKind& { return s.accelerator; },
-            kAcceleratorNames, "accelerator"));
+            "accel", "--accel", "Ray accelerator (glint's own BVH is bvh)", kRayOptions,
+            [](RenderSettings& s) -> AcceleratorKind& { return s.accelerator; }, kAcceleratorNames,
+            "accelerator"));
         o.push_back(choice(
             "shading", "--shading", "Rasterizer shader", kRasterOptions,
             [](RenderSettings& s) -> RasterShading& { return s.shading; }, kRasterShadingNames,

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "accel/accelerator.h"
 #include "core/progress.h"
 #include "film/image.h"
 #include "render/render_settings.h"
@@ -19,6 +20,7 @@ struct RenderRequest {
     const RenderSettings& settings;
     Progress* progress = nullptr;
     const ProgressiveOptions& progressive;
+    const Accelerator* accelerator = nullptr;  // over the scene, for methods that need one
 };
 
 // What a render tells besides its image.

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <memory>
 #include <string>
 
 #include "core/error.h"
@@ -42,7 +43,10 @@ Image render(const Scene& scene, const RenderSettings& settings, Progress* progr
     RenderStatus& out = status ? *status : own_status;
     out = RenderStatus{};
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
-    return method_info(settings.method).render({scene, settings, progress, progressive}, out);
+    const MethodInfo& method = method_info(settings.method);
+    std::unique_ptr<Accelerator> accelerator;
+    if (method.needs_accelerator) accelerator = make_accelerator(scene, settings.accelerator);
+    return method.render({scene, settings, progress, progressive, accelerator.get()}, out);
 }
 
 }  // namespace glint

@@ -6,16 +6,16 @@
 
 namespace glint {
 
-CameraRayPasses::CameraRayPasses(const RenderContext& context, RayIntegrator kind)
+CameraRayPasses::CameraRayPasses(const RenderContext& context, CameraRayIntegrator integrator)
     : ctx_(context),
-      kind_(kind),
+      integrator_(integrator),
       camera_(context.scene.camera, context.settings.width, context.settings.height),
       film_(context.settings.width, context.settings.height, context.settings.filter) {}
 
 const Image& CameraRayPasses::operator()(uint32_t pass) {
     render_pixel_pass(camera_, ctx_.settings, pass, film_,
                       [&](const Ray& ray, SampleStream& samples, uint64_t stream) {
-                          return integrate(kind_, ctx_, ray, samples, stream);
+                          return integrator_(ctx_, ray, samples, stream);
                       });
     return film_.samples();
 }

@@ -14,12 +14,12 @@ namespace glint {
 // one pixel loop (pixel_loop.h). A PassFunction.
 class CameraRayPasses {
   public:
-    CameraRayPasses(const RenderContext& context, RayIntegrator kind);
+    CameraRayPasses(const RenderContext& context, CameraRayIntegrator integrator);
     const Image& operator()(uint32_t pass);
 
   private:
     const RenderContext& ctx_;
-    RayIntegrator kind_;
+    CameraRayIntegrator integrator_;
     CameraRays camera_;
     Film film_;
 };

@@ -14,41 +14,32 @@ constexpr uint64_t kClassicStreams = 1ull << 63;
 
 }  // namespace
 
-ImageContent integrator_content(RayIntegrator kind) {
-    switch (kind) {
-        case RayIntegrator::kNormals:
-            return ImageContent::kNormal;
-        case RayIntegrator::kDepth:
-            return ImageContent::kDepth;
-        case RayIntegrator::kRaycast:
-        case RayIntegrator::kWhitted:
-        case RayIntegrator::kPath:
-            return ImageContent::kRadiance;
-    }
-    return ImageContent::kRadiance;
+Color integrate_normals(const RenderContext& context, const Ray& ray, SampleStream&, uint64_t) {
+    Hit hit;
+    return context.accelerator.intersect(ray, hit) ? hit.shading_normal : Color(0.0f);
 }
 
-Color integrate(RayIntegrator kind, const RenderContext& context, const Ray& ray,
-                SampleStream& samples, uint64_t stream) {
-    switch (kind) {
-        case RayIntegrator::kPath:
-            return trace_path(context, ray, samples, context.settings.next_event);
-        case RayIntegrator::kRaycast: {
-            Rng rng(context.settings.seed, kClassicStreams + stream);
-            return trace_raycast(context, ray, rng);
-        }
-        case RayIntegrator::kWhitted: {
-            Rng rng(context.settings.seed, kClassicStreams + stream);
-            return trace_whitted(context, ray, 0, rng);
-        }
-        case RayIntegrator::kNormals:
-        case RayIntegrator::kDepth:
-            break;
-    }
+Color integrate_depth(const RenderContext& context, const Ray& ray, SampleStream&, uint64_t) {
     Hit hit;
     if (!context.accelerator.intersect(ray, hit)) return Color(0.0f);
-    if (kind == RayIntegrator::kNormals) return hit.shading_normal;
     return Color(hit.t * glm::length(ray.direction));
+}
+
+Color integrate_raycast(const RenderContext& context, const Ray& ray, SampleStream&,
+                        uint64_t stream) {
+    Rng rng(context.settings.seed, kClassicStreams + stream);
+    return trace_raycast(context, ray, rng);
+}
+
+Color integrate_whitted(const RenderContext& context, const Ray& ray, SampleStream&,
+                        uint64_t stream) {
+    Rng rng(context.settings.seed, kClassicStreams + stream);
+    return trace_whitted(context, ray, 0, rng);
+}
+
+Color integrate_path(const RenderContext& context, const Ray& ray, SampleStream& samples,
+                     uint64_t) {
+    return trace_path(context, ray, samples, context.settings.next_event);
 }
 
 }  // namespace glint

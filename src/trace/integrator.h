@@ -9,24 +9,29 @@
 
 namespace glint {
 
-// The integrators that give each camera ray its value, rendered by the one pixel loop
-// (camera_ray_passes.h); dispatched with a switch, not virtual calls, so the same code can later
-// run on a GPU. Light tracing splats whole passes (LightTracingPasses) and mlt moves through
-// paths of its own (mlt_renderer.h).
-enum class RayIntegrator {
-    kNormals,  // world-space shading normal of the first hit
-    kDepth,    // distance from the eye to the first hit, in scene units; 0 where nothing is hit
-    kRaycast,  // first hit with direct lighting and shadows
-    kWhitted,  // recursive: mirror reflection, refraction with Fresnel, shadows
-    kPath,     // Monte Carlo path tracing with next-event estimation and MIS
-};
+// The value of one camera ray: what an integrator of the one pixel loop (camera_ray_passes.h)
+// computes. `samples` is the pixel's stream for this pass, after the camera sample's two numbers
+// (path draws every number from it); the classic integrators draw theirs from an Rng of stream
+// `stream`, an index unique to the pixel and pass. A method that gives each camera ray its value
+// names its function in the method table (render/method.cpp); light tracing splats whole passes
+// (LightTracingPasses) and mlt moves through paths of its own (mlt_renderer.h).
+using CameraRayIntegrator = Color (*)(const RenderContext& context, const Ray& ray,
+                                      SampleStream& samples, uint64_t stream);
 
-ImageContent integrator_content(RayIntegrator kind);
-
-// The value of one camera ray. `samples` is the pixel's stream for this pass (path draws every
-// number from it); the classic integrators draw theirs from an Rng of stream `stream`, an index
-// unique to the pixel and pass.
-Color integrate(RayIntegrator kind, const RenderContext& context, const Ray& ray,
-                SampleStream& samples, uint64_t stream);
+// World-space shading normal of the first hit; 0 where nothing is hit.
+Color integrate_normals(const RenderContext& context, const Ray& ray, SampleStream& samples,
+                        uint64_t stream);
+// Distance from the eye to the first hit, in scene units; 0 where nothing is hit.
+Color integrate_depth(const RenderContext& context, const Ray& ray, SampleStream& samples,
+                      uint64_t stream);
+// First hit with direct lighting and shadows (whitted.h).
+Color integrate_raycast(const RenderContext& context, const Ray& ray, SampleStream& samples,
+                        uint64_t stream);
+// Recursive: mirror reflection, refraction with Fresnel, shadows (whitted.h).
+Color integrate_whitted(const RenderContext& context, const Ray& ray, SampleStream& samples,
+                        uint64_t stream);
+// Monte Carlo path tracing with next-event estimation and MIS (path_tracer.h).
+Color integrate_path(const RenderContext& context, const Ray& ray, SampleStream& samples,
+                     uint64_t stream);
 
 }  // namespace glint

@@ -98,8 +98,7 @@ void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) co
     }
 }
 
-void LightTracer::trace(uint64_t first, uint64_t count, uint64_t seed, Film& film,
-                        int lane) const {
+void LightTracer::trace(uint64_t first, uint64_t count, uint64_t seed, Film& film, int lane) const {
     const Splat splat{film, lane};
     for (uint64_t i = first; i < first + count; ++i) trace_one(i, seed, splat);
 }

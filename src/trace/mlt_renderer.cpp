@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "film/pixel_filter.h"
 #include "film/film.h"
+#include "film/pixel_filter.h"
 #include "shading/sampling.h"
 #include "trace/camera_rays.h"
 #include "trace/mlt_sampler.h"
@@ -130,8 +130,7 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
                     float f = luminance(proposed);
                     float a =
                         chain.contribution > 0.0f ? std::min(1.0f, f / chain.contribution) : 1.0f;
-                    if (a > 0.0f)
-                        lanes.add_splat(lane, proposed_film, proposed * (a / f));
+                    if (a > 0.0f) lanes.add_splat(lane, proposed_film, proposed * (a / f));
                     if (a < 1.0f)
                         lanes.add_splat(lane, chain.film,
                                         chain.radiance * ((1.0f - a) / chain.contribution));
