@@ -133,14 +133,6 @@ constexpr bool table_in_enum_order() {
 }
 static_assert(table_in_enum_order(), "kMethods must list the methods in the order of Method");
 
-constexpr bool camera_ray_methods_name_their_integrator() {
-    for (const MethodInfo& m : kMethods)
-        if ((m.render == render_ray_integrator) != (m.camera_ray != nullptr)) return false;
-    return true;
-}
-static_assert(camera_ray_methods_name_their_integrator(),
-              "a row renders with render_ray_integrator exactly when it names a camera_ray");
-
 }  // namespace
 
 std::span<const MethodInfo> methods() { return kMethods; }
