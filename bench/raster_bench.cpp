@@ -4,13 +4,13 @@
 // threads. Medians of --runs runs.
 //   raster_bench [--runs N] [--width W] [--height H] [--torus NU NV]
 #include <fmt/core.h>
-#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <chrono>
 #include <string>
 #include <vector>
 
+#include "core/thread_limit.h"
 #include "raster/raster_renderer.h"
 #include "support/bumpy_torus.h"
 
@@ -21,8 +21,8 @@ using Clock = std::chrono::steady_clock;
 
 // Frames of a renderer prepared once (tessellation, mipmaps), as a real-time loop draws them and
 // as the anchor draws from a vertex buffer uploaded once; the first frame warms the buffers.
-double median_seconds(const Scene& scene, int runs) {
-    RasterRenderer renderer(scene);
+double median_seconds(const Scene& scene, const RasterSettings& settings, int runs) {
+    RasterRenderer renderer(scene, settings);
     renderer.render(scene.camera, RasterShading::kPhong);
     std::vector<double> times;
     for (int run = 0; run < runs; ++run) {
@@ -34,10 +34,8 @@ double median_seconds(const Scene& scene, int runs) {
     return times[times.size() / 2];
 }
 
-Scene torus_scene(int width, int height, int nu, int nv) {
+Scene torus_scene(int nu, int nv) {
     Scene scene;
-    scene.settings.width = width;
-    scene.settings.height = height;
     scene.meshes.push_back(make_bumpy_torus(nu, nv));
     Material m;
     m.set_base_color(Color(0.7f, 0.5f, 0.3f));
@@ -61,10 +59,8 @@ Scene torus_scene(int width, int height, int nu, int nv) {
 }
 
 // 16 full-screen quads, back to front, so every one of them passes the depth test everywhere.
-Scene fill_scene(int width, int height) {
+Scene fill_scene() {
     Scene scene;
-    scene.settings.width = width;
-    scene.settings.height = height;
     scene.camera = Camera::look_at(Vec3(0.0f), Vec3(0, 0, -1), Vec3(0, 1, 0), 90.0f);
     scene.camera.near_clip = 0.1f;
     scene.camera.far_clip = 100.0f;
@@ -103,15 +99,16 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    Scene torus = torus_scene(width, height, nu, nv), quads = fill_scene(width, height);
+    Scene torus = torus_scene(nu, nv), quads = fill_scene();
+    const RasterSettings settings{width, height, true};
     const double triangles = 2.0 * nu * nv, pixels = 16.0 * width * height;
     fmt::print("# glint rasterizer, {}x{}, medians of {} runs\n\n", width, height, runs);
     fmt::print("| measure | 1 thread | 2 threads |\n|---|---|---|\n");
     double frame[2], fill[2];
     for (int t = 0; t < 2; ++t) {
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(t + 1));
-        frame[t] = median_seconds(torus, runs);
-        fill[t] = median_seconds(quads, runs);
+        ThreadLimit limit(t + 1);
+        frame[t] = median_seconds(torus, settings, runs);
+        fill[t] = median_seconds(quads, settings, runs);
     }
     fmt::print("| torus frame time, per-pixel lighting + exp fog (ms) | {:.1f} | {:.1f} |\n",
                frame[0] * 1e3, frame[1] * 1e3);

@@ -44,7 +44,7 @@ Scene id_scene(const Scene& scene) {
         ids.instances[i].material = ids.add_material(m);
         ids.instances[i].override_face_materials = true;
     }
-    ids.settings.background = Color(0.0f);
+    ids.background = Color(0.0f);
     return ids;
 }
 
@@ -67,14 +67,13 @@ int main(int argc, char** argv) {
         Diagnostics diagnostics;
         load_json_scene_from_string(generate_level(rooms, 1).dump(), "level.json", ".", scene,
                                     diagnostics);
-        scene.settings.width = width;
-        scene.settings.height = height;
+        const RasterSettings settings{width, height, true};
         const float aspect = float(width) / float(height);
-        RasterRenderer renderer(scene);
+        RasterRenderer renderer(scene, settings);
         const std::vector<uint32_t> triangles = renderer.triangle_counts();
         VisibilityCuller culler(scene, triangles);
         Scene ids = id_scene(scene);
-        RasterRenderer id_renderer(ids);
+        RasterRenderer id_renderer(ids, settings);
         uint64_t all_triangles = 0;
         for (uint32_t t : triangles) all_triangles += t;
 

@@ -8,7 +8,10 @@ bash scripts/check-cuda.sh
 jobs=$(nproc)
 for preset in release asan; do
     echo "== $preset: build"
-    cmake --preset "$preset" >/dev/null
+    # The Release build also builds the benchmarks, so that a change cannot leave them broken.
+    bench=OFF
+    [ "$preset" = release ] && bench=ON
+    cmake --preset "$preset" -DGLINT_BUILD_BENCH=$bench >/dev/null
     cmake --build --preset "$preset" -j "$jobs"
     echo "== $preset: test"
     ctest --preset "$preset" -j "$jobs"
