@@ -1,5 +1,5 @@
 foreach(name gltf_fuzzer obj_fuzzer json_scene_fuzzer)
     add_executable(${name} ${name}.cpp)
-    target_link_libraries(${name} PRIVATE glint_io)
+    target_link_libraries(${name} PRIVATE glint_render)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -7,6 +7,7 @@
 #include "io/gltf_loader.h"
 #include "io/json_scene_loader.h"
 #include "io/obj_loader.h"
+#include "render/render_options.h"
 #include "support/test_support.h"
 
 // Every input the fuzzers (scripts/fuzz.sh) found crashing or hanging, kept in tests/data/fuzz/
@@ -29,9 +30,12 @@ void load_like_the_fuzzer(const fs::path& path) {
                               "/nonexistent", ImportOptions{}, scene, diagnostics);
     else if (name.rfind("obj-", 0) == 0)
         load_obj_from_string(bytes, name, "/nonexistent", ImportOptions{}, scene, diagnostics);
-    else if (name.rfind("json-", 0) == 0)
-        load_json_scene_from_string(bytes, name, "/nonexistent", scene, diagnostics);
-    else
+    else if (name.rfind("json-", 0) == 0) {
+        RenderSection section;
+        load_json_scene_from_string(bytes, name, "/nonexistent", scene, diagnostics, &section);
+        RenderSettings settings = read_render_settings(section);
+        report_unused_render_keys(section, settings, diagnostics);
+    } else
         FAIL() << "fuzz regression files are named gltf-*, obj-* or json-*: " << name;
 }
 
