@@ -170,6 +170,36 @@ std::vector<std::array<Color, 3>> smooth_to_corners(const PatchMesh& mesh,
     return corners;
 }
 
+// Punctual lights, received at each patch's centroid (their light has no area to shoot from):
+// adds to the radiances, the unshot radiances and the absorbed power.
+void receive_punctual_lights(const std::vector<Patch>& patches, const Scene& scene,
+                             const Accelerator& visibility, RadiositySolution& out,
+                             std::vector<Color>& unshot) {
+    const size_t n = patches.size();
+    for (const Light& light : scene.lights) {
+        std::vector<Color> received(n);
+        tbb::parallel_for(size_t(0), n, [&](size_t j) {
+            const Patch& r = patches[j];
+            LightSample s = sample_light(light, r.centroid);
+            float cosine = glm::dot(s.to_light, r.normal);
+            if (cosine <= 0.0f || max_component(s.intensity) <= 0.0f) return;
+            Vec3 far = std::isfinite(s.distance) ? r.centroid + s.distance * s.to_light
+                                                 : r.centroid + 1e6f * s.to_light;
+            Vec3 from = offset_ray_origin(r.centroid, r.normal, s.to_light);
+            Ray ray{from, far - from, 0.0f, std::isfinite(s.distance) ? 1.0f : kInfinity};
+            if (visibility.occluded(ray)) return;
+            received[j] = s.intensity * cosine;  // irradiance / π
+        });
+        for (size_t j = 0; j < n; ++j) {
+            Color add = patches[j].reflectance * received[j];
+            out.radiance[j] += add;
+            unshot[j] += add;
+            out.absorbed += kPi * double(patches[j].area) *
+                            dvec((Color(1.0f) - patches[j].reflectance) * received[j]);
+        }
+    }
+}
+
 }  // namespace
 
 Scene patch_scene(const PatchMesh& mesh) {
@@ -196,29 +226,7 @@ RadiositySolution solve_radiosity(const PatchMesh& mesh, const Scene& scene,
         out.radiance[i] = unshot[i] = patches[i].emission;
         out.emitted += kPi * double(patches[i].area) * dvec(patches[i].emission);
     }
-    // Punctual lights, received at each patch's centroid (their light has no area to shoot from).
-    for (const Light& light : scene.lights) {
-        std::vector<Color> received(n);
-        tbb::parallel_for(size_t(0), n, [&](size_t j) {
-            const Patch& r = patches[j];
-            LightSample s = sample_light(light, r.centroid);
-            float cosine = glm::dot(s.to_light, r.normal);
-            if (cosine <= 0.0f || max_component(s.intensity) <= 0.0f) return;
-            Vec3 far = std::isfinite(s.distance) ? r.centroid + s.distance * s.to_light
-                                                 : r.centroid + 1e6f * s.to_light;
-            Vec3 from = offset_ray_origin(r.centroid, r.normal, s.to_light);
-            Ray ray{from, far - from, 0.0f, std::isfinite(s.distance) ? 1.0f : kInfinity};
-            if (visibility.occluded(ray)) return;
-            received[j] = s.intensity * cosine;  // irradiance / π
-        });
-        for (size_t j = 0; j < n; ++j) {
-            Color add = patches[j].reflectance * received[j];
-            out.radiance[j] += add;
-            unshot[j] += add;
-            out.absorbed += kPi * double(patches[j].area) *
-                            dvec((Color(1.0f) - patches[j].reflectance) * received[j]);
-        }
-    }
+    receive_punctual_lights(patches, scene, visibility, out, unshot);
 
     // Unshot power per patch (luminance, W), updated as patches receive; the sum is recomputed
     // every kResum shots so thousands of small updates cannot drift.

@@ -14,10 +14,9 @@ namespace glint {
 // (a camera ray never hits them either). Paths scatter at most settings.max_depth times, as in
 // `path`, so the two converge to the same image.
 //
-// `paths_per_pixel` × width × height paths, each with its own random stream, are traced in a
-// fixed number of lanes, each splatting into its own film; the films are summed in lane order,
-// so the image does not depend on the thread count. The result is the splat sum divided by
-// paths_per_pixel.
+// trace() follows a range of globally numbered paths, each with its own random stream, and
+// splats them into one of the film's lanes; LightTracingPasses traces width × height paths a
+// pass over the lanes, summed in lane order, so the image does not depend on the thread count.
 class LightTracer {
   public:
     explicit LightTracer(const RenderContext& context);

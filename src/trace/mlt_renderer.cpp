@@ -63,18 +63,9 @@ SampleStream bootstrap_stream(const TraceSettings& s, size_t i) {
     return SampleStream(s.sampler, s.seed, 0, uint32_t(i), 1);
 }
 
-}  // namespace
-
-Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics) {
-    using Clock = std::chrono::steady_clock;
-    const auto start = Clock::now();
-    const TraceSettings& s = ctx.settings;
-    const MltSettings& mlt = s.mlt;
-    const PrimaryPath path(ctx);
-    const PixelFilter filter = s.filter;
-
-    // 1. Bootstrap.
-    const size_t bootstrap = size_t(mlt.bootstrap_samples);
+// The cumulative luminance of the bootstrap paths (their sum is the last entry).
+std::vector<double> bootstrap_cdf(const PrimaryPath& path, const TraceSettings& s) {
+    const size_t bootstrap = size_t(s.mlt.bootstrap_samples);
     std::vector<double> cdf(bootstrap);
     tbb::parallel_for(size_t(0), bootstrap, [&](size_t i) {
         SampleStream samples = bootstrap_stream(s, i);
@@ -82,27 +73,21 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
         cdf[i] = luminance(path(samples, film));
     });
     for (size_t i = 1; i < bootstrap; ++i) cdf[i] += cdf[i - 1];
-    const double normalization = bootstrap > 0 ? cdf.back() / double(bootstrap) : 0.0;
-    Image image(s.width, s.height);
-    const uint64_t mutations_per_pixel = uint64_t(s.samples_per_pixel);
-    const uint64_t mutations = mutations_per_pixel * uint64_t(s.width) * uint64_t(s.height);
-    MltStatistics stats;
-    stats.normalization = normalization;
-    if (!(normalization > 0.0)) {  // no path found any light: the image is black
-        if (progress) progress->finish();
-        if (statistics) *statistics = stats;
-        return image;
-    }
+    return cdf;
+}
 
-    // 2. Chains, each started from a bootstrap path chosen in proportion to f and reproduced
-    // from that path's own stream.
+// The chains, each started from a bootstrap path chosen in proportion to f and reproduced from
+// that path's own stream, sharing `mutations` steps.
+std::vector<std::optional<Chain>> start_chains(const PrimaryPath& path, const TraceSettings& s,
+                                               const std::vector<double>& cdf, uint64_t mutations) {
+    const MltSettings& mlt = s.mlt;
     const size_t chain_count = size_t(mlt.chains);
     std::vector<std::optional<Chain>> chains(chain_count);
     tbb::parallel_for(size_t(0), chain_count, [&](size_t c) {
         Rng own(s.seed, kChainStreams + c);
         double target = double(own.next_float()) * cdf.back();
         size_t index = size_t(std::upper_bound(cdf.begin(), cdf.end(), target) - cdf.begin());
-        index = std::min(index, bootstrap - 1);
+        index = std::min(index, cdf.size() - 1);
         SampleStream stream = bootstrap_stream(s, index);
         RecordedSamples<SampleStream> recorded(stream);
         Vec2 film;
@@ -112,48 +97,70 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
         chains[c].emplace(Chain{samples, Rng(s.seed, kAcceptStreams + c), radiance,
                                 luminance(radiance), film, steps});
     });
+    return chains;
+}
 
-    Film lanes(s.width, s.height, filter);
-    lanes.clear_splats();
-    std::vector<uint64_t> accepted(kSplatLanes, 0);
-    for (uint64_t round = 0; round < kRounds; ++round) {
-        tbb::parallel_for(0, kSplatLanes, [&](int lane) {
-            auto [first, last] = lane_range(lane, chain_count);
-            for (size_t c = first; c < last; ++c) {
-                Chain& chain = *chains[c];
-                uint64_t begin = chain.steps * round / kRounds,
-                         end = chain.steps * (round + 1) / kRounds;
-                for (uint64_t step = begin; step < end; ++step) {
-                    chain.samples.start_iteration();
-                    Vec2 proposed_film;
-                    Color proposed = path(chain.samples, proposed_film);
-                    float f = luminance(proposed);
-                    float a =
-                        chain.contribution > 0.0f ? std::min(1.0f, f / chain.contribution) : 1.0f;
-                    if (a > 0.0f) lanes.add_splat(lane, proposed_film, proposed * (a / f));
-                    if (a < 1.0f)
-                        lanes.add_splat(lane, chain.film,
-                                        chain.radiance * ((1.0f - a) / chain.contribution));
-                    if (chain.acceptance.next_float() < a) {
-                        chain.samples.accept();
-                        chain.radiance = proposed;
-                        chain.contribution = f;
-                        chain.film = proposed_film;
-                        ++accepted[size_t(lane)];
-                    } else {
-                        chain.samples.reject();
-                    }
-                }
-            }
-        });
-        if (progress) progress->update(int64_t(round + 1), int64_t(kRounds));
+// One mutation: splats the proposal (weight a) and the current state (weight 1 − a), Kelemen's
+// expected values, and moves the chain; true when the proposal is accepted.
+bool mutate(Chain& chain, const PrimaryPath& path, Film& lanes, int lane) {
+    chain.samples.start_iteration();
+    Vec2 proposed_film;
+    Color proposed = path(chain.samples, proposed_film);
+    float f = luminance(proposed);
+    float a = chain.contribution > 0.0f ? std::min(1.0f, f / chain.contribution) : 1.0f;
+    if (a > 0.0f) lanes.add_splat(lane, proposed_film, proposed * (a / f));
+    if (a < 1.0f)
+        lanes.add_splat(lane, chain.film, chain.radiance * ((1.0f - a) / chain.contribution));
+    if (chain.acceptance.next_float() < a) {
+        chain.samples.accept();
+        chain.radiance = proposed;
+        chain.contribution = f;
+        chain.film = proposed_film;
+        return true;
     }
-    const float scale = float(normalization / double(mutations_per_pixel));
-    image = lanes.sum_splats();
-    for (Color& p : image.pixels) p *= scale;
+    chain.samples.reject();
+    return false;
+}
+
+}  // namespace
+
+Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const TraceSettings& s = ctx.settings;
+    const PrimaryPath path(ctx);
+
+    const std::vector<double> cdf = bootstrap_cdf(path, s);
+    MltStatistics stats;
+    stats.normalization = cdf.empty() ? 0.0 : cdf.back() / double(cdf.size());
+    const uint64_t mutations_per_pixel = uint64_t(s.samples_per_pixel);
+    const uint64_t mutations = mutations_per_pixel * uint64_t(s.width) * uint64_t(s.height);
+    Image image(s.width, s.height);
+    if (stats.normalization > 0.0) {  // else no path found any light: the image is black
+        std::vector<std::optional<Chain>> chains = start_chains(path, s, cdf, mutations);
+        Film lanes(s.width, s.height, s.filter);
+        lanes.clear_splats();
+        std::vector<uint64_t> accepted(kSplatLanes, 0);
+        for (uint64_t round = 0; round < kRounds; ++round) {
+            tbb::parallel_for(0, kSplatLanes, [&](int lane) {
+                auto [first, last] = lane_range(lane, chains.size());
+                for (size_t c = first; c < last; ++c) {
+                    Chain& chain = *chains[c];
+                    uint64_t begin = chain.steps * round / kRounds,
+                             end = chain.steps * (round + 1) / kRounds;
+                    for (uint64_t step = begin; step < end; ++step)
+                        accepted[size_t(lane)] += mutate(chain, path, lanes, lane);
+                }
+            });
+            if (progress) progress->update(int64_t(round + 1), int64_t(kRounds));
+        }
+        const float scale = float(stats.normalization / double(mutations_per_pixel));
+        image = lanes.sum_splats();
+        for (Color& p : image.pixels) p *= scale;
+        stats.mutations = mutations;
+        for (uint64_t a : accepted) stats.accepted += a;
+    }
     if (progress) progress->finish();
-    stats.mutations = mutations;
-    for (uint64_t a : accepted) stats.accepted += a;
     stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (statistics) *statistics = stats;
     return image;
