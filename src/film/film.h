@@ -35,8 +35,9 @@ class Film {
     // The pass's camera samples: pixel (x, y) is written by the one thread that renders it.
     Image& samples() { return pass_; }
 
+    // Allocates the lanes on first use only: a progressive render clears them every pass.
     void clear_splats() {
-        lanes_.resize(kSplatLanes, Image(width(), height()));
+        if (lanes_.empty()) lanes_.assign(kSplatLanes, Image(width(), height()));
         for (Image& lane : lanes_) std::fill(lane.pixels.begin(), lane.pixels.end(), Color(0.0f));
     }
     // `position` in pixels on the film; lane from 0 to kSplatLanes − 1 (clear_splats first).
