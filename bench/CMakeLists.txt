@@ -17,3 +17,7 @@ target_link_libraries(image_compare PRIVATE glint_render glint_test_support)
 # Visibility culling along generated levels' camera paths (zones, portals, anti-portals).
 add_executable(visibility_bench visibility_bench.cpp)
 target_link_libraries(visibility_bench PRIVATE glint_render glint_test_support)
+
+# Cracks where meshes meet: the raster normals view of generated levels against ray casting.
+add_executable(raster_seams raster_seams.cpp)
+target_link_libraries(raster_seams PRIVATE glint_render glint_test_support)

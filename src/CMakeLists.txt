@@ -12,7 +12,7 @@ glint_layer(core
 target_compile_definitions(glint_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 glint_layer(scene USES core
-    SOURCES scene/camera.cpp scene/scene.cpp scene/scene_fingerprint.cpp scene/tessellation.cpp
+    SOURCES scene/camera.cpp scene/scene.cpp scene/scene_fingerprint.cpp scene/t_junctions.cpp scene/tessellation.cpp
             scene/triangulate.cpp)
 
 glint_layer(film USES core

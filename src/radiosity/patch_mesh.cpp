@@ -117,21 +117,19 @@ PatchMesh build_patch_mesh(const Scene& scene, float patch_size) {
     bool bounded = bounds.min.x <= bounds.max.x;
     Vec3 center = bounded ? 0.5f * (bounds.min + bounds.max) : Vec3(0.0f);
     float extent = bounded ? glm::length(bounds.max - bounds.min) : 10.0f;
-    for (const Instance& inst : scene.instances) {
-        const Transform& t = inst.world_from_object;
-        const bool flip = t.flips_handedness();
-        for (const TriangleBatch& batch :
-             tessellate_instance(scene, inst, center, extent, kSphereColumns))
+    for (const Instance& inst : scene.instances)
+        for (TriangleBatch& batch :
+             tessellate_instance(scene, inst, center, extent, kSphereColumns)) {
+            place_in_world(batch, inst.world_from_object);
             for (size_t i = 0; i + 2 < batch.indices.size(); i += 3) {
                 WorldVertex v[3];
                 for (int k = 0; k < 3; ++k) {
                     const SurfaceVertex& in = batch.vertices[batch.indices[i + size_t(k)]];
-                    v[k] = {t.point(in.position), in.uv};
+                    v[k] = {in.position, in.uv};
                 }
-                if (flip) std::swap(v[1], v[2]);  // a mirroring transform reverses the winding
                 builder.add_triangle(v, batch.material);
             }
-    }
+        }
     return mesh;
 }
 

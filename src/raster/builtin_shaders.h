@@ -7,14 +7,14 @@
 
 namespace glint {
 
-// Uniforms every built-in shader shares: one instance's transforms, its material and the scene
-// (lights, global ambient, textures).
+// Uniforms every built-in shader shares: the camera, one draw's material and the scene (lights,
+// global ambient, textures). Vertices arrive in world space (RasterRenderer places them); the
+// clip position is taken from the offset to the eye, so that precision does not drop with the
+// distance from the world's origin and equal world points get equal clip positions in every
+// draw.
 struct ShaderUniforms {
-    Mat4 clip_from_object;
-    Mat4 world_from_object;
-    Mat3 world_normal_from_object;  // inverse transpose of world_from_object's 3×3 part
-    Mat4 view_from_world;
-    Vec3 eye;  // world space
+    Mat4 clip_from_eye_offset;  // projection × the view's rotation (no translation)
+    Vec3 eye;                   // world space
     const Material* material;
     const Scene* scene;
     const std::vector<MipTexture>* mips;  // scene->textures with their mipmaps
@@ -22,14 +22,10 @@ struct ShaderUniforms {
     // local_viewer false): the camera's unit backward axis; zero for a local viewer.
     Vec3 infinite_viewer;
 
-    Vec3 world_position(const VertexInput& in) const {
-        return Vec3(world_from_object * Vec4(in.position, 1.0f));
-    }
-    Vec3 world_normal(const VertexInput& in) const {
-        return glm::normalize(world_normal_from_object * in.normal);
-    }
+    Vec3 world_position(const VertexInput& in) const { return in.position; }
+    Vec3 world_normal(const VertexInput& in) const { return in.normal; }
     Vec4 clip_position(const VertexInput& in) const {
-        return clip_from_object * Vec4(in.position, 1.0f);
+        return clip_from_eye_offset * Vec4(in.position - eye, 1.0f);
     }
     // The vertex function of the shaders whose only varyings are the texture coordinates.
     ClipVertex uv_vertex(const VertexInput& in) const {

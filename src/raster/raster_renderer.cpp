@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "raster/builtin_shaders.h"
 #include "raster/fogged_shader.h"
+#include "scene/t_junctions.h"
 
 namespace glint {
 
@@ -18,13 +19,13 @@ void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const TriangleBa
         rasterizer.draw(S{u}, mesh, cull);
 }
 
-// Background pixels (nothing drawn, depth still 1) get the fog of an infinitely distant point
+// Background pixels (nothing drawn) get the fog of an infinitely distant point
 // when the scene asks for fog on the background.
 void fog_background(FrameBuffer& target, const SceneFog& fog) {
     const Mat4 world_from_clip = glm::inverse(fog.view.clip_from_world);
     for (int y = 0; y < target.height(); ++y)
         for (int x = 0; x < target.width(); ++x) {
-            if (target.depth[size_t(y) * size_t(target.width()) + size_t(x)] < 1.0f) continue;
+            if (target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x)] > 0.0f) continue;
             // The pixel's direction: its centre un-projected from the near plane.
             Vec2 ndc(2.0f * (float(x) + 0.5f) / float(target.width()) - 1.0f,
                      1.0f - 2.0f * (float(y) + 0.5f) / float(target.height()));
@@ -44,20 +45,35 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
       rasterizer_(target_) {
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
+    instances_.reserve(scene.instances.size());
+    std::vector<TriangleBatch*> still;  // the instances that do not move, placed together
     for (const Instance& inst : scene.instances) {
-        PreparedInstance& prepared = instances_.emplace_back(PreparedInstance{&inst, {}});
+        PreparedInstance& prepared = instances_.emplace_back(PreparedInstance{&inst, {}, {}});
         if (inst.kind == ShapeKind::kPlane) continue;
+        prepared.placed_with = inst.world_from_object.matrix;
         prepared.batches = tessellate_instance(scene, inst, Vec3(0.0f), 0.0f);
-        for (TriangleBatch& batch : prepared.batches) prepare(inst, batch);
+        for (TriangleBatch& batch : prepared.batches) {
+            place_in_world(batch, inst.world_from_object);
+            if (!inst.dynamic) still.push_back(&batch);
+        }
+    }
+    split_t_junctions(still);
+    for (PreparedInstance& prepared : instances_)
+        for (TriangleBatch& batch : prepared.batches) subdivide_for_fog(batch);
+}
+
+void RasterRenderer::place(PreparedInstance& prepared) const {
+    prepared.placed_with = prepared.instance->world_from_object.matrix;
+    prepared.batches = tessellate_instance(scene_, *prepared.instance, Vec3(0.0f), 0.0f);
+    for (TriangleBatch& batch : prepared.batches) {
+        place_in_world(batch, prepared.instance->world_from_object);
+        subdivide_for_fog(batch);
     }
 }
 
-void RasterRenderer::prepare(const Instance& instance, TriangleBatch& batch) const {
-    // A mirroring transform turns counter-clockwise into clockwise: re-wind so that the front
-    // face stays the one the normal points to.
-    if (instance.world_from_object.flips_handedness())
-        for (size_t i = 0; i < batch.indices.size(); i += 3)
-            std::swap(batch.indices[i + 1], batch.indices[i + 2]);
+void RasterRenderer::subdivide_for_fog(TriangleBatch& batch) const {
+    // In world space, after the T-junctions are split: edges that two meshes share are then
+    // split at the same points.
     const FogSettings& fog = scene_.fog;
     if (fog.mode != FogMode::kNone && fog.evaluation != FogEvaluation::kPixel)
         subdivide(batch, fog.vertex_tessellation);
@@ -89,31 +105,29 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
         PreparedInstance& prepared = instances_[i];
         if (draw && !(*draw)[i]) continue;
         if (prepared.instance->kind != ShapeKind::kPlane) {
-            for (TriangleBatch& batch : prepared.batches)
-                draw_batch(*prepared.instance, batch, camera, shading, fog);
+            // An instance moved since it was placed is placed again.
+            if (prepared.instance->world_from_object.matrix != prepared.placed_with)
+                place(prepared);
+            for (TriangleBatch& batch : prepared.batches) draw_batch(batch, camera, shading, fog);
             continue;
         }
         for (TriangleBatch& batch :
              tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
-            prepare(*prepared.instance, batch);
-            draw_batch(*prepared.instance, batch, camera, shading, fog);
+            place_in_world(batch, prepared.instance->world_from_object);
+            subdivide_for_fog(batch);
+            draw_batch(batch, camera, shading, fog);
         }
     }
     if (fog) fog_background(target_, scene_fog);
     return target_.color;
 }
 
-void RasterRenderer::draw_batch(const Instance& instance, TriangleBatch& batch,
-                                const Camera& camera, RasterShading shading, const SceneFog* fog) {
+void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera,
+                                RasterShading shading, const SceneFog* fog) {
     const float aspect = float(settings_.width) / float(settings_.height);
-    const Transform& t = instance.world_from_object;
-    const Mat4 view_from_world = camera.view_from_world();
     const Material& material = scene_.materials[size_t(batch.material)];
     ShaderUniforms u{
-        camera.clip_from_view(aspect) * view_from_world * t.matrix,
-        t.matrix,
-        Mat3(glm::transpose(t.inverse)),
-        view_from_world,
+        camera.clip_from_view(aspect) * Mat4(Mat3(camera.view_from_world())),
         camera.eye(),
         &material,
         &scene_,

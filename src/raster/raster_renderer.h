@@ -18,10 +18,11 @@ namespace glint {
 // Draws every instance of a scene with the software rasterizer: one draw call per instance and
 // material, unlit materials with the unlit shader, one-sided materials back-face culled. No
 // shadows, reflections or area-light illumination (emissive surfaces show their emission).
-// What does not depend on the camera — the shapes' triangles (mirrored instances re-wound,
-// subdivided for vertex fog) and the textures' mipmaps — is built once, so a real-time loop
-// pays per frame only for drawing; infinite planes, tessellated around the eye, are the one
-// exception. The scene must outlive the renderer.
+// What does not depend on the camera — the shapes' triangles placed in world space (mirrored
+// instances re-wound, T-junctions between the instances that do not move split, subdivided for
+// vertex fog) and the textures' mipmaps — is built once, so a real-time loop pays per frame
+// only for drawing; infinite planes, tessellated around the eye, and instances whose transform
+// changed since are the exceptions. The scene must outlive the renderer.
 class RasterRenderer {
   public:
     RasterRenderer(const Scene& scene, const RasterSettings& settings);
@@ -36,11 +37,15 @@ class RasterRenderer {
   private:
     struct PreparedInstance {
         const Instance* instance;
-        std::vector<TriangleBatch> batches;  // empty for planes
+        std::vector<TriangleBatch> batches;  // in world space; empty for planes
+        Mat4 placed_with;                    // the transform `batches` were placed with
     };
-    void draw_batch(const Instance& instance, TriangleBatch& batch, const Camera& camera,
-                    RasterShading shading, const SceneFog* fog);
-    void prepare(const Instance& instance, TriangleBatch& batch) const;
+    void draw_batch(const TriangleBatch& batch, const Camera& camera, RasterShading shading,
+                    const SceneFog* fog);
+    // Tessellates an instance and places it in world space with its current transform (one
+    // that moved: its T-junctions with the rest stay as they are).
+    void place(PreparedInstance& prepared) const;
+    void subdivide_for_fog(TriangleBatch& batch) const;
 
     const Scene& scene_;
     RasterSettings settings_;

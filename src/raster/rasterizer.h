@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -22,7 +23,7 @@ struct DrawMesh {
 
 // The software pipeline: vertex stage, clipping, setup, binning into screen tiles, and tiles
 // rasterized and shaded in parallel (each tile draws its triangles in submission order, so the
-// image does not depend on the thread count). Depth test: less, with a float depth buffer.
+// image does not depend on the thread count). Depth test: the larger 1/w (FrameBuffer).
 // The set-up buffers and tile bins are kept between draws, so that a frame of many draws, and
 // the frames after the first, allocate nothing.
 class Rasterizer {
@@ -150,6 +151,29 @@ void Rasterizer::draw(const S& shader, const DrawMesh& mesh, CullMode cull) {
     });
 }
 
+// A pixel centre exactly on an edge belongs to the triangles on the side the top-left rule
+// picks, as if the sample sat an infinitesimal step inside them. Two triangles on the same side
+// of an edge they share — a box's hidden side face and the front face it folds from, where two
+// boxes abut — then both cover the centre at the same depth, and the draw order, not the
+// geometry, would pick the one seen (a pixel-wide crack down the seam wherever the edge runs
+// through a column of centres). Taking 1/w a step inside instead, where the sample notionally
+// is, puts the hidden face behind. The step is one sub-pixel, the grid the corners are snapped
+// to, and the result stays within the triangle's own 1/w range: a sliver a fraction of a pixel
+// wide must not reach far nearer than its corners. `w` are the edge functions at the centre;
+// edge e has w[e] == 0 and its inward normal (step_x[e], step_y[e]).
+inline float inverse_w_inside_edges(float inv_w, const TriangleEdges& t, const int64_t step_x[3],
+                                    const int64_t step_y[3], const int64_t w[3], float dinv_w_dx,
+                                    float dinv_w_dy) {
+    constexpr float kStep = 1.0f / float(kSubpixel);  // pixels
+    for (int e = 0; e < 3; ++e) {
+        if (w[e] != 0) continue;
+        const float nx = float(step_x[e]), ny = float(step_y[e]);
+        inv_w += kStep * (dinv_w_dx * nx + dinv_w_dy * ny) / std::sqrt(nx * nx + ny * ny);
+    }
+    return std::clamp(inv_w, std::min({t.inv_w[0], t.inv_w[1], t.inv_w[2]}),
+                      std::max({t.inv_w[0], t.inv_w[1], t.inv_w[2]}));
+}
+
 template <Shader S>
 void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float* varyings_over_w,
                            const Tile& tile) {
@@ -169,6 +193,13 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
     const float inv_area = 1.0f / float(t.area);
     const int width = target_->width();
     const bool derivatives = uses_derivatives(shader);
+    // The change of 1/w per pixel to the right and below (it is affine in screen space).
+    const float dinv_w_dx = (float(step_x[0]) * (t.inv_w[0] - t.inv_w[2]) +
+                             float(step_x[1]) * (t.inv_w[1] - t.inv_w[2])) *
+                            inv_area,
+                dinv_w_dy = (float(step_y[0]) * (t.inv_w[0] - t.inv_w[2]) +
+                             float(step_y[1]) * (t.inv_w[1] - t.inv_w[2])) *
+                            inv_area;
     for (int y = y0; y <= y1; ++y) {
         int64_t w[3] = {row[0], row[1], row[2]};
         for (int x = x0; x <= x1; ++x) {
@@ -177,9 +208,12 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                 float b0 = float(w[0] - t.bias[0]) * inv_area,
                       b1 = float(w[1] - t.bias[1]) * inv_area;
                 float b2 = 1.0f - b0 - b1;
-                float z = b0 * t.z[0] + b1 * t.z[1] + b2 * t.z[2];  // affine in screen space
-                float& depth = target_->depth[size_t(y) * size_t(width) + size_t(x)];
-                if (z < depth && z >= 0.0f) {
+                float inv_w = b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2];
+                if ((w[0] == 0) | (w[1] == 0) | (w[2] == 0))
+                    inv_w =
+                        inverse_w_inside_edges(inv_w, t, step_x, step_y, w, dinv_w_dx, dinv_w_dy);
+                float& nearest = target_->inverse_w[size_t(y) * size_t(width) + size_t(x)];
+                if (inv_w > nearest) {
                     const float* v0 = varyings_over_w;
                     const float* v1 = v0 + S::kVaryings;
                     const float* v2 = v1 + S::kVaryings;
@@ -210,7 +244,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                         }
                         color = shader.pixel(Fragment{varyings, ddx, ddy, t.front_facing});
                     }
-                    depth = z;
+                    nearest = inv_w;
                     target_->color.at(x, y) = color;
                 }
             }

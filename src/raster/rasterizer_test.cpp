@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <cstring>
+#include <set>
+#include <vector>
 
 #include "core/rng.h"
 
@@ -16,21 +18,17 @@
 namespace glint {
 namespace {
 
-// Passes clip-space positions straight through and counts the fragments it shades.
-struct CountingShader {
+// Passes clip-space positions straight through (w = 1) and shows the first varying.
+struct PassThroughShader {
     static constexpr int kVaryings = 1;
-    std::atomic<int64_t>* fragments;
     ClipVertex vertex(const VertexInput& in) const {
         return {Vec4(in.position, 1.0f), {{in.uv.x}}};
     }
-    Color pixel(const Fragment& f) const {
-        ++*fragments;
-        return Color(f.varyings.v[0]);
-    }
+    Color pixel(const Fragment& f) const { return Color(f.varyings.v[0]); }
 };
 
-// A grid of triangles over the screen, every edge shared; each triangle slightly nearer than the
-// previous one, so every fragment passes the depth test and a pixel drawn twice is counted twice.
+// A grid of triangles over the screen, every edge shared. Drawn one by one, each covers a set
+// of pixel centres; the sets must partition the screen: no pixel twice, none left out.
 void expect_every_pixel_once(int width, int height, int nx, int ny, float margin, float jitter) {
     std::vector<Vec2> grid;
     Rng rng(3, 3);
@@ -44,14 +42,8 @@ void expect_every_pixel_once(int width, int height, int nx, int ny, float margin
                            offset);
         }
     std::vector<VertexInput> vertices;
-    std::vector<uint32_t> indices;
-    float depth = 0.9f;
     auto add = [&](Vec2 a, Vec2 b, Vec2 c) {
-        for (Vec2 p : {a, b, c}) {
-            indices.push_back(uint32_t(vertices.size()));
-            vertices.push_back({Vec3(p, depth), Vec3(0, 0, 1), Vec2(1.0f)});
-        }
-        depth -= 1e-4f;
+        for (Vec2 p : {a, b, c}) vertices.push_back({Vec3(p, 0.5f), Vec3(0, 0, 1), Vec2(1.0f)});
     };
     for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
@@ -62,11 +54,18 @@ void expect_every_pixel_once(int width, int height, int nx, int ny, float margin
             add(a, d, c);
         }
     FrameBuffer target(width, height, Color(0.0f));
-    std::atomic<int64_t> fragments{0};
-    Rasterizer(target).draw(CountingShader{&fragments}, DrawMesh{&vertices, &indices},
-                            CullMode::kNone);
-    EXPECT_EQ(fragments.load(), int64_t(width) * height);             // no double hits
-    for (const Color& c : target.color.pixels) ASSERT_EQ(c.x, 1.0f);  // no cracks
+    Rasterizer rasterizer(target);
+    std::vector<int> covered(size_t(width) * size_t(height), 0);
+    const std::vector<uint32_t> one_triangle = {0, 1, 2};
+    for (size_t t = 0; t < vertices.size(); t += 3) {
+        const std::vector<VertexInput> corners(vertices.begin() + long(t),
+                                               vertices.begin() + long(t) + 3);
+        target.clear(Color(0.0f));
+        rasterizer.draw(PassThroughShader{}, DrawMesh{&corners, &one_triangle}, CullMode::kNone);
+        for (size_t p = 0; p < covered.size(); ++p) covered[p] += target.color.pixels[p].x > 0.0f;
+    }
+    for (size_t p = 0; p < covered.size(); ++p)
+        ASSERT_EQ(covered[p], 1) << "pixel " << p % size_t(width) << ", " << p / size_t(width);
 }
 
 TEST(Rasterizer, SharedEdgesWriteEveryPixelExactlyOnce) {
@@ -75,6 +74,9 @@ TEST(Rasterizer, SharedEdgesWriteEveryPixelExactlyOnce) {
     expect_every_pixel_once(96, 64, 24, 16, 1.0f, 0.0f);
     // Jittered vertices, past the screen's edges.
     expect_every_pixel_once(97, 61, 23, 23, 1.1f, 0.04f);
+    // Past the guard band (±4): edges the two triangles beside them walk in opposite directions
+    // are clipped, and must be cut at one point.
+    expect_every_pixel_once(97, 61, 9, 7, 11.0f, 0.9f);
 }
 
 // Varies per vertex so that a corner read from the wrong cache entry changes the image.
@@ -309,6 +311,48 @@ TEST(RasterScene, UnknownShadingIsAnError) {
     EXPECT_NE(error.find("test.json:/render/shading: unknown shading 'toon' (available: phong, "),
               std::string::npos)
         << error;
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// Two triangles sharing an edge that the near plane or the guard band cuts walk it in opposite
+// directions; both must cut it at the same point, or a sliver between them opens on screen. The
+// same triangle wound the other way round must therefore clip to the same corners.
+TEST(TriangleSetup, ClippingCutsAnEdgeAtTheSamePointWalkedEitherWay) {
+    Camera camera;
+    camera.vertical_fov_degrees = 60.0f;
+    camera.near_clip = 0.1f;
+    camera.far_clip = 100.0f;
+    const Mat4 clip_from_view = camera.clip_from_view(1.0f);
+    Rng rng(5, 5);
+    auto u = [&] { return rng.next_float() - 0.5f; };
+    auto corners = [](const ClipVertex* polygon, int n) {
+        std::set<std::array<float, 4>> out;
+        for (int i = 0; i < n; ++i) {
+            const Vec4& p = polygon[i].position;
+            out.insert({p.x, p.y, p.z, p.w});
+        }
+        return out;
+    };
+    int cut = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        // Corners before and behind the near plane and far outside the guard band.
+        ClipVertex tri[3];
+        for (ClipVertex& v : tri)
+            v.position = clip_from_view *
+                         Vec4(20.0f * u(), 20.0f * u(), 0.5f - 3.0f * rng.next_float(), 1.0f);
+        ClipVertex forward[kMaxClippedPolygon] = {tri[0], tri[1], tri[2]};
+        ClipVertex backward[kMaxClippedPolygon] = {tri[0], tri[2], tri[1]};
+        const int n = clip_polygon(forward, 3, 0), m = clip_polygon(backward, 3, 0);
+        ASSERT_EQ(n, m) << "trial " << trial;
+        ASSERT_TRUE(corners(forward, n) == corners(backward, m)) << "trial " << trial;
+        cut += n > 3;
+    }
+    EXPECT_GT(cut, 5000);  // most triangles were cut
 }
 
 }  // namespace

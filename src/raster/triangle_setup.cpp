@@ -7,7 +7,6 @@ namespace glint {
 
 namespace {
 
-constexpr int kMaxPolygon = 3 + 6;  // each of the six planes adds at most one vertex
 constexpr float kGuardBand = 4.0f;  // clip x and y at ±4w: screen coordinates stay small
 
 // Signed distance of a clip-space point to plane k (inside when ≥ 0).
@@ -36,24 +35,6 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t, int varying_c
     return out;
 }
 
-int clip_polygon(ClipVertex* polygon, int count, int varying_count) {
-    ClipVertex buffer[kMaxPolygon];
-    for (int k = 0; k < 6 && count > 0; ++k) {
-        int out = 0;
-        for (int i = 0; i < count; ++i) {
-            const ClipVertex& a = polygon[i];
-            const ClipVertex& b = polygon[(i + 1) % count];
-            float da = plane_distance(a.position, k), db = plane_distance(b.position, k);
-            if (da >= 0.0f) buffer[out++] = a;
-            if ((da >= 0.0f) != (db >= 0.0f))
-                buffer[out++] = lerp(a, b, da / (da - db), varying_count);
-        }
-        count = out;
-        std::copy(buffer, buffer + count, polygon);
-    }
-    return count;
-}
-
 int64_t orient(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t px, int64_t py) {
     return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
 }
@@ -77,7 +58,6 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
         sy[k] = (0.5f - p.y * inv_w * 0.5f) * float(height);
         t.x[k] = int64_t(std::llround(double(sx[k]) * double(kSubpixel)));
         t.y[k] = int64_t(std::llround(double(sy[k]) * double(kSubpixel)));
-        t.z[k] = p.z * inv_w * 0.5f + 0.5f;
         t.inv_w[k] = inv_w;
         for (int i = 0; i < varying_count; ++i)
             out.varyings_over_w[k * varying_count + i] = v[k]->varyings.v[i] * inv_w;
@@ -90,7 +70,6 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
     if (area < 0) {
         std::swap(t.x[1], t.x[2]);
         std::swap(t.y[1], t.y[2]);
-        std::swap(t.z[1], t.z[2]);
         std::swap(t.inv_w[1], t.inv_w[2]);
         std::swap_ranges(out.varyings_over_w + varying_count,
                          out.varyings_over_w + 2 * varying_count,
@@ -114,6 +93,27 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
 
 }  // namespace
 
+int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_count) {
+    ClipVertex buffer[kMaxClippedPolygon];
+    for (int k = 0; k < 6 && count > 0; ++k) {
+        int out = 0;
+        for (int i = 0; i < count; ++i) {
+            const ClipVertex& a = polygon[i];
+            const ClipVertex& b = polygon[(i + 1) % count];
+            float da = plane_distance(a.position, k), db = plane_distance(b.position, k);
+            if (da >= 0.0f) buffer[out++] = a;
+            // From the inside corner always: the two triangles that share an edge walk it in
+            // opposite directions, and must still cut it at the same point.
+            if ((da >= 0.0f) != (db >= 0.0f))
+                buffer[out++] = da >= 0.0f ? lerp(a, b, da / (da - db), varying_count)
+                                           : lerp(b, a, db / (db - da), varying_count);
+        }
+        count = out;
+        std::copy(buffer, buffer + count, polygon);
+    }
+    return count;
+}
+
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
                     CullMode cull, ScreenTriangle out[kMaxSetupTriangles]) {
     bool inside = true;
@@ -122,7 +122,7 @@ int setup_triangles(const ClipVertex* const corners[3], int varying_count, int w
             inside = inside && plane_distance(corners[i]->position, k) >= 0.0f;
     if (inside)  // the common case: no copies
         return setup(corners, varying_count, width, height, cull, out[0]) ? 1 : 0;
-    ClipVertex polygon[kMaxPolygon] = {*corners[0], *corners[1], *corners[2]};
+    ClipVertex polygon[kMaxClippedPolygon] = {*corners[0], *corners[1], *corners[2]};
     int count = clip_polygon(polygon, 3, varying_count);
     int written = 0;
     for (int i = 1; i + 1 < count && written < kMaxSetupTriangles; ++i) {

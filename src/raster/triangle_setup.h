@@ -15,11 +15,10 @@ inline constexpr int kSubpixelBits = 8;
 inline constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 
 // A triangle ready to rasterize: snapped screen corners ordered so that its area is positive,
-// depth in [0, 1] (affine in screen space), 1/w and varyings/w (for perspective-correct
-// interpolation), its clamped pixel bounds, and the top-left bias of each edge.
+// 1/w (the depth test's quantity, and with varyings/w for perspective-correct interpolation),
+// its clamped pixel bounds, and the top-left bias of each edge.
 struct TriangleEdges {
     int64_t x[3], y[3];
-    float z[3];
     float inv_w[3];
     int min_x, min_y, max_x, max_y;  // inclusive pixel bounds inside the viewport
     int64_t bias[3];                 // 0 for top-left edges, −1 otherwise
@@ -33,6 +32,13 @@ struct ScreenTriangle {
     TriangleEdges edges;
     float varyings_over_w[3 * kMaxVaryings];
 };
+
+// Clips a convex clip-space polygon of `count` corners against the near and far planes and a
+// guard band of ±4w around the viewport (Sutherland–Hodgman in homogeneous space), in place;
+// returns the corners left. An edge is cut at a point that depends on its two ends only, not
+// on the direction the polygon walks it, so triangles that share an edge share its cut.
+inline constexpr int kMaxClippedPolygon = 3 + 6;  // each of the six planes adds at most one
+int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_count);
 
 // Clips a clip-space triangle against the near and far planes and a guard band around the
 // viewport (full Sutherland–Hodgman in homogeneous space), projects, culls and sets up the

@@ -85,6 +85,20 @@ void subdivide(TriangleBatch& batch, int levels) {
     }
 }
 
+void place_in_world(TriangleBatch& batch, const Transform& world_from_object) {
+    const glm::dmat4 m(world_from_object.matrix);
+    const Mat3 normal_matrix(glm::transpose(world_from_object.inverse));
+    for (SurfaceVertex& v : batch.vertices) {
+        v.position = Vec3(m * glm::dvec4(glm::dvec3(v.position), 1.0));
+        Vec3 n = normal_matrix * v.normal;
+        float len = glm::length(n);
+        if (len > 0.0f) v.normal = n / len;
+    }
+    if (world_from_object.flips_handedness())
+        for (size_t i = 0; i + 2 < batch.indices.size(); i += 3)
+            std::swap(batch.indices[i + 1], batch.indices[i + 2]);
+}
+
 std::vector<TriangleBatch> tessellate_instance(const Scene& scene, const Instance& inst,
                                                Vec3 eye_world, float extent, int sphere_columns) {
     if (inst.kind == ShapeKind::kMesh) return mesh_batches(scene, inst);
@@ -97,8 +111,13 @@ std::vector<TriangleBatch> tessellate_instance(const Scene& scene, const Instanc
                 // The ray tracer's parameterisation: u around from +x towards −z, v from the south
                 // pole.
                 float phi = 2.0f * kPi * u, theta = kPi * v;
-                Vec3 n(std::sin(theta) * std::cos(phi), -std::cos(theta),
-                       -std::sin(theta) * std::sin(phi));
+                // The seam column (u = 1) and the poles exactly where u = 0 and the poles are:
+                // float sines of 2π and π are not 0, and would leave the grid open there.
+                float sin_t = v == 0.0f || v == 1.0f ? 0.0f : std::sin(theta);
+                float cos_t = v == 0.0f ? 1.0f : v == 1.0f ? -1.0f : std::cos(theta);
+                float sin_p = u == 1.0f ? 0.0f : std::sin(phi);
+                float cos_p = u == 1.0f ? 1.0f : std::cos(phi);
+                Vec3 n(sin_t * cos_p, -cos_t, -sin_t * sin_p);
                 return SurfaceVertex{s.center + s.radius * n, n, Vec2(u, v)};
             });
             // ∂p/∂u × ∂p/∂v points outwards: the grid is counter-clockwise seen from outside.
@@ -141,8 +160,10 @@ std::vector<TriangleBatch> tessellate_instance(const Scene& scene, const Instanc
                     add_grid(batch, 1, 1, [&](float u, float v) {
                         Vec3 q;
                         q[axis] = side ? box.max[axis] : box.min[axis];
-                        q[ua] = box.min[ua] + u * (box.max[ua] - box.min[ua]);
-                        q[va] = box.min[va] + v * (box.max[va] - box.min[va]);
+                        // Exact at both ends: a corner is the box's min or max bit for bit,
+                        // so boxes that abut share their corners.
+                        q[ua] = (1.0f - u) * box.min[ua] + u * box.max[ua];
+                        q[va] = (1.0f - v) * box.min[va] + v * box.max[va];
                         return SurfaceVertex{q, n, Vec2(u, v)};
                     });
                     // e_ua × e_va = e_axis: counter-clockwise about +axis; flip the −axis face.

@@ -8,14 +8,14 @@
 namespace glint {
 
 struct SurfaceVertex {
-    Vec3 position;  // object space
-    Vec3 normal;    // object space, unit (the face normal where the mesh has none)
+    Vec3 position;  // object space (world space once placed)
+    Vec3 normal;    // unit (the face normal where the mesh has none)
     Vec2 uv;
     Color color{1.0f};  // a colour per vertex (GL's gl_Color), or three values a shader wants
 };
 
 // One material's triangles of an instance (a rasterizer's draw call, a radiosity mesh's source):
-// object-space vertices and indices.
+// vertices (object space as tessellated, world space once placed) and indices.
 struct TriangleBatch {
     int32_t material = 0;
     std::vector<SurfaceVertex> vertices;
@@ -30,6 +30,14 @@ struct TriangleBatch {
 // edge midpoints (positions, normals and uvs interpolated), so that per-vertex effects such as
 // vertex fog converge to per-pixel ones.
 void subdivide(TriangleBatch& batch, int levels);
+
+// Moves an object-space batch into world space. Positions go through double precision and are
+// rounded once, so a point where two meshes meet lands on the same float whichever transforms
+// placed them — what keeps abutting meshes watertight in the rasterizer (float products of
+// different matrices differ in the last bit, and a last bit is enough to open a pixel-wide
+// crack). Normals stay unit; a mirroring transform is re-wound so that counter-clockwise stays
+// the side the normal points to.
+void place_in_world(TriangleBatch& batch, const Transform& world_from_object);
 
 // `sphere_columns` sets a sphere's resolution (half as many rows).
 std::vector<TriangleBatch> tessellate_instance(const Scene& scene, const Instance& instance,

@@ -4,6 +4,7 @@
 
 #include "core/rng.h"
 #include "raster/raster_renderer.h"
+#include "support/level_cameras.h"
 #include "support/test_support.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
@@ -46,47 +47,13 @@ test::SceneJob level_scene(int rooms, uint64_t seed, bool fog) {
     return test::scene_from_json(json.dump());
 }
 
-Camera random_camera(const Scene& scene, Rng& rng, int kind) {
-    const VisibilityLevel& level = scene.level;
-    auto u = [&] { return rng.next_float(); };
-    Vec3 eye, target;
-    if (kind == 0) {  // inside a room
-        const Bounds3& box =
-            level.zones[size_t(rng.next_u32() % (level.zones.size() - 1))].boxes[0];
-        eye = glm::mix(box.min + Vec3(0.3f), box.max - Vec3(0.3f), Vec3(u(), u(), u()));
-        target = eye + Vec3(u() - 0.5f, 0.6f * (u() - 0.5f), u() - 0.5f);
-    } else if (kind == 1 || kind == 2) {  // in a doorway: on its plane (1), or just off it (2)
-        const Portal& p = level.portals[rng.next_u32() % level.portals.size()];
-        Vec3 centre(0.0f);
-        for (Vec3 v : p.vertices) centre += v / float(p.vertices.size());
-        Vec3 normal = glm::normalize(
-            glm::cross(p.vertices[1] - p.vertices[0], p.vertices[2] - p.vertices[0]));
-        float off = kind == 1 ? 0.0f : (u() - 0.5f) * 0.05f;
-        eye = centre + off * normal +
-              0.3f * Vec3(u() - 0.5f, u() - 0.5f, u() - 0.5f) * (Vec3(1.0f) - glm::abs(normal));
-        target = eye + (u() < 0.5f ? 1.0f : -1.0f) * normal +
-                 0.8f * Vec3(u() - 0.5f, 0.3f * (u() - 0.5f), u() - 0.5f);
-    } else if (kind == 3) {  // outdoors, looking at the building
-        eye = Vec3(-30.0f + 60.0f * u(), 1.0f + 10.0f * u(), -20.0f - 20.0f * u());
-        target = Vec3(10.0f * u(), 2.0f, 5.0f * u());
-    } else {  // behind the block of buildings, looking through them
-        eye = Vec3(-30.0f + 70.0f * u(), 1.0f + 5.0f * u(), -75.0f - 10.0f * u());
-        target = Vec3(10.0f * u(), 3.0f, 0.0f);
-    }
-    if (glm::length(target - eye) < 1e-3f) target = eye + Vec3(1, 0, 0);
-    Camera camera = Camera::look_at(eye, target, Vec3(0, 1, 0), 40.0f + 50.0f * u());
-    camera.near_clip = 0.01f;
-    camera.far_clip = 1000.0f;
-    return camera;
-}
-
 TEST(Conservative, CullingNeverHidesAVisiblePixel) {
     for (auto [rooms, seed] : {std::pair{12, 1ull}, std::pair{30, 7ull}}) {
         Frames frames(level_scene(rooms, seed, false));
         Rng rng(seed, 3);
         int culled_something = 0;
         for (int i = 0; i < 150; ++i) {
-            Camera camera = random_camera(frames.scene, rng, i % 5);
+            Camera camera = test::random_level_camera(frames.scene, rng, i % 5);
             Image all = frames.frame(camera, CullLevel::kOccluders);
             CullStats stats;
             frames.culler.cull(camera, 1.5f, CullLevel::kOccluders, &stats);
@@ -106,7 +73,7 @@ TEST(Conservative, FogCullingRemovesOnlyWhatTheFogHides) {
     Rng rng(2, 5);
     uint64_t fog_culled = 0;
     for (int i = 0; i < 60; ++i) {
-        Camera camera = random_camera(frames.scene, rng, 3 + i % 2);
+        Camera camera = test::random_level_camera(frames.scene, rng, 3 + i % 2);
         CullStats stats;
         frames.culler.cull(camera, 1.5f, CullLevel::kAll, &stats);
         fog_culled += stats.fog.objects_culled;
