@@ -7,12 +7,13 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE
 # The layers, bottom up (docs/architecture.md). trace/, raster/, radiosity/ and visibility/ stand
 # side by side; render/ combines them; app/ wires render/ to the command line.
 glint_layer(core
-    SOURCES core/parallel.cpp core/progress.cpp core/transform.cpp
+    SOURCES core/file_writer.cpp core/parallel.cpp core/progress.cpp core/transform.cpp
     LIBRARIES glm::glm fmt::fmt TBB::tbb)
 target_compile_definitions(glint_core PUBLIC GLM_ENABLE_EXPERIMENTAL)
 
 glint_layer(scene USES core
-    SOURCES scene/camera.cpp scene/scene.cpp scene/scene_fingerprint.cpp scene/t_junctions.cpp scene/tessellation.cpp
+    SOURCES scene/camera.cpp scene/scene.cpp scene/scene_checks.cpp scene/scene_fingerprint.cpp
+            scene/t_junctions.cpp scene/tessellation.cpp
             scene/triangulate.cpp)
 
 glint_layer(film USES core

@@ -3,6 +3,7 @@ add_executable(glint_tests
     ${GLINT_UNIT_TESTS}
     cli_test.cpp
     fuzz_regression_test.cpp
+    hardening_test.cpp
     gltf_conformance_test.cpp
     obj_conformance_test.cpp
 )

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "io/image_io.h"
+#include "support/cli_run.h"
 #include "support/test_support.h"
 
 // End-to-end tests of the glint binary: exit status, messages, output files.
@@ -21,36 +22,13 @@
 namespace glint {
 namespace {
 
-struct Result {
-    int status;
-    std::string output;  // stdout and stderr together
-};
+using Result = test::CliResult;
+using test::cornell_obj;
+using test::kCornellCamera;
+using test::quote;
+using test::read_bytes;
 
-std::string quote(const std::string& s) {
-    std::string out = "'";
-    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return out + "'";
-}
-
-Result run(const std::string& args) {
-    std::string command = quote(GLINT_EXE) + " " + args + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string output;
-    char buffer[4096];
-    while (size_t n = fread(buffer, 1, sizeof buffer, pipe)) output.append(buffer, n);
-    int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string cornell_obj() {
-    return (test::shared_dir() / "scenes/cornell-box/cornell-box.obj").string();
-}
-const char* kCornellCamera = " --eye 278,273,-800 --look-at 278,273,0 --up 0,1,0 --fov 39.3077";
-
-std::string read_bytes(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), {});
-}
+Result run(const std::string& args) { return test::run_glint(args); }
 
 TEST(Cli, HelpAndVersion) {
     EXPECT_EQ(run("--help").status, 0);
@@ -177,7 +155,7 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render " + quote(truncated), "truncated.json:1:"},
         {"render " + quote(nan), "nan.json:1:"},
         {"render " + quote(wrong_type), "type.json:/render/width: expected an integer"},
-        {"render " + quote(bad_obj), "bad.obj:3: vertex index 7"},
+        {"render " + quote(bad_obj), "bad.obj:3: vertex index 7 is out of range"},
         {"render --integrator bogus", "unknown integrator 'bogus'"},
         {"render --width 0", "--width: must be between 1 and 65536, got 0"},
         {"render --width 70000 --height 10", "--width: must be between 1 and 65536"},

@@ -7,6 +7,7 @@
 
 #include "app/commands.h"
 #include "core/error.h"
+#include "core/file_writer.h"
 #include "core/named_values.h"
 #include "core/thread_limit.h"
 #include "io/image_io.h"
@@ -23,11 +24,14 @@ namespace glint {
 namespace {
 
 // "frames/%04d.png" → the name of frame n; the pattern must hold exactly one %d (with an
-// optional zero-padded width).
+// optional zero-padded width of at most 9: a frame number has at most 10 digits).
 std::string frame_name(const std::string& pattern, int n) {
-    static const std::regex one_number("^[^%]*%0?[0-9]*d[^%]*$");
+    static const std::regex one_number("^[^%]*%0?[1-9]?d[^%]*$");
     if (!std::regex_match(pattern, one_number))
-        throw InputError("", "-o", "expected a pattern with one %d, such as frames/%04d.png");
+        throw InputError("", "-o",
+                         "expected a pattern with one %d (a width of at most 9), such as "
+                         "frames/%04d.png; got '" +
+                             pattern + "'");
     std::vector<char> buffer(pattern.size() + 32);
     std::snprintf(buffer.data(), buffer.size(), pattern.c_str(), n);
     return buffer.data();
@@ -58,9 +62,8 @@ void add_walk_options(CLI::App& cmd, WalkArgs& a) {
 int run_gen_level(const GenLevelArgs& args) {
     if (args.rooms < 1 || args.rooms > 100000)
         throw InputError("", "--rooms", "must be between 1 and 100000");
-    std::ofstream out(args.output);
-    if (!(out << generate_level(args.rooms, args.seed).dump(1) << '\n'))
-        throw InputError(args.output, "", "cannot write the level");
+    prepare_output(args.output);
+    write_file(args.output, generate_level(args.rooms, args.seed).dump(1) + '\n');
     fmt::print(stderr, "wrote {} ({} rooms)\n", args.output, args.rooms);
     return 0;
 }
@@ -80,7 +83,8 @@ int run_walk(const WalkArgs& args) {
         settings.height > 65536)
         throw InputError("", "--width", "the frame size must be 1..65536 on each side");
     const CullLevel cull = parse_named(kCullLevelNames, args.cull, "culling", "", "--cull");
-    if (args.output_pattern) frame_name(*args.output_pattern, 0);  // refuse a bad pattern early
+    if (args.output_pattern) check_image_output(frame_name(*args.output_pattern, 0));  // early
+    if (args.stats_json) prepare_output(*args.stats_json);
     ThreadLimit threads(args.threads);
 
     RasterRenderer renderer(scene, settings.raster());
@@ -102,8 +106,7 @@ int run_walk(const WalkArgs& args) {
                        stats.objects_drawn, stats.triangles_drawn, stats.milliseconds);
         if (args.output_pattern) {
             std::string name = frame_name(*args.output_pattern, f);
-            std::filesystem::path parent = std::filesystem::path(name).parent_path();
-            if (!parent.empty()) std::filesystem::create_directories(parent);
+            prepare_output(name);
             write_image(name, renderer.render(camera, shading, &draw), ImageWriteOptions{});
         }
     }

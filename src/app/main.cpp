@@ -1,11 +1,13 @@
 #include <fmt/core.h>
 
+#include <csignal>
 #include <exception>
 
 #include "app/commands.h"
 #include "core/error.h"
 
-// Exit status: 0 success, 2 bad input (files, flags, values), 1 internal error.
+// Exit status: 0 success, 2 bad input (files, flags, values, inputs too large for the memory),
+// 1 internal error.
 int main(int argc, char** argv) {
     CLI::App app{"glint: one scene model, several ways to turn it into pixels"};
     app.set_version_flag("--version", "glint " GLINT_VERSION);
@@ -39,6 +41,13 @@ int main(int argc, char** argv) {
         return 2;
     }
 
+    // Past a file-size limit (ulimit -f) a write must fail with EFBIG and be reported, not
+    // kill the process.
+    std::signal(SIGXFSZ, SIG_IGN);
+    const char* doing = render->parsed()      ? "rendering"
+                        : gen_level->parsed() ? "generating the level"
+                        : walk->parsed()      ? "walking the level"
+                                              : "reading the scene";
     try {
         if (render->parsed()) return glint::run_render(render_args);
         if (gen_level->parsed()) return glint::run_gen_level(gen_level_args);
@@ -48,8 +57,9 @@ int main(int argc, char** argv) {
         fmt::print(stderr, "glint: error: {}\n", e.what());
         return 2;
     } catch (const std::bad_alloc&) {
-        fmt::print(stderr, "glint: internal error: out of memory\n");
-        return 1;
+        // Too large an input for this machine (or its ulimit): the user's to change.
+        fmt::print(stderr, "glint: error: out of memory while {}\n", doing);
+        return 2;
     } catch (const std::exception& e) {
         fmt::print(stderr, "glint: internal error: {}\n", e.what());
         return 1;

@@ -8,6 +8,7 @@
 #include "app/commands.h"
 #include "app/interrupt.h"
 #include "core/error.h"
+#include "core/file_writer.h"
 #include "core/named_values.h"
 #include "core/thread_limit.h"
 #include "io/image_io.h"
@@ -185,10 +186,17 @@ int run_render(const RenderArgs& args) {
         args.exposure, parse_named(kToneMapNames, args.tone_map, "tone map", "", "--tonemap"),
         args.exr_half, args.png_linear, args.dither};
     ProgressiveOptions progressive = progressive_options(args, write_options);
+    // Every output is checked before the render, not after minutes of it.
+    check_image_output(args.output);
+    if (args.map) check_image_output(*args.map);
+    if (args.stats_json) prepare_output(*args.stats_json);
+    if (!progressive.checkpoint_path.empty()) prepare_output(progressive.checkpoint_path);
     ThreadLimit threads(args.threads);
 
+    // A progressive render stopped by Ctrl-C or kill finishes its pass and writes the image so
+    // far (and its checkpoint, when asked), then exits 130.
     std::optional<InterruptGuard> interrupts;
-    if (!progressive.checkpoint_path.empty() || progressive.preview) interrupts.emplace();
+    if (method.progressive) interrupts.emplace();
     progressive.stop_requested = [] { return InterruptGuard::requested(); };
     Progress progress("render", Progress::style_for(stderr, args.quiet));
     RenderStatus status;

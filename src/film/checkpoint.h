@@ -13,7 +13,8 @@ namespace glint {
 // a render killed while saving keeps the previous checkpoint.
 void save_checkpoint(const std::string& path, const Accumulator& film, uint64_t fingerprint);
 
-// Throws InputError naming the file when it is missing, damaged, or made by another render.
-Accumulator load_checkpoint(const std::string& path, uint64_t fingerprint);
+// Throws InputError naming the file when it is missing, damaged (checksum, size, any header
+// field that does not match the job), or made by another render.
+Accumulator load_checkpoint(const std::string& path, uint64_t fingerprint, int width, int height);
 
 }  // namespace glint

@@ -2,19 +2,16 @@
 
 #include <cerrno>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/regular_file.h"
 
 namespace glint {
 
 std::string read_file(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw InputError(path, "", "no such file");
-    if (std::filesystem::is_directory(path, ec))
-        throw InputError(path, "", "is a directory, not a file");
+    require_regular_file(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", std::string("cannot open: ") + std::strerror(errno));
     std::ostringstream buffer;

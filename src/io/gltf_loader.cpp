@@ -18,6 +18,7 @@
 #include "io/gltf_camera_light.h"
 #include "io/gltf_validate.h"
 #include "io/image_io.h"
+#include "io/json_value.h"
 
 namespace glint {
 
@@ -545,10 +546,17 @@ void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& 
     tinygltf::Model model;
     std::string err, warn;
     bool ok;
-    if (has_glb_magic(data, size))
+    if (has_glb_magic(data, size)) {
         validate_glb_container(data, size, source);
-    else if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0)
+        uint32_t json_length;  // the first chunk's, after the 12-byte header
+        std::memcpy(&json_length, data + 12, sizeof json_length);
+        check_json_nesting(std::string_view(reinterpret_cast<const char*>(data) + 20, json_length),
+                           source);
+    } else if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {
         throw InputError(source, "1:1", "glTF JSON must not start with a byte order mark");
+    } else {
+        check_json_nesting(std::string_view(reinterpret_cast<const char*>(data), size), source);
+    }
     try {
         if (has_glb_magic(data, size)) {
             ok = parser.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir);

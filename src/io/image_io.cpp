@@ -16,6 +16,8 @@
 #include <iterator>
 
 #include "core/error.h"
+#include "core/file_writer.h"
+#include "core/regular_file.h"
 #include "io/file_reader.h"
 
 namespace glint {
@@ -34,16 +36,42 @@ void write_png(const std::string& path, const Image& image, const ImageWriteOpti
         options.png_linear
             ? to_linear_rgb8(image, options.dither)
             : to_display_rgb8(image, options.exposure, options.tone_map, options.dither);
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 3, rgb.data(), image.width * 3))
-        throw InputError(path, "", "cannot write PNG file");
+    std::string bytes;
+    auto append = [](void* out, void* data, int size) {
+        static_cast<std::string*>(out)->append(static_cast<const char*>(data), size_t(size));
+    };
+    if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, rgb.data(),
+                                image.width * 3))
+        throw InputError(path, "", "cannot encode the PNG");
+    write_file(path, bytes);
 }
 
+// OpenEXR writes through a stream; this one keeps the file in memory, so that it reaches the
+// disk the way every output does (write_file).
+class MemoryStream : public Imf::OStream {
+  public:
+    MemoryStream() : Imf::OStream("memory") {}
+    void write(const char c[], int n) override {
+        if (position_ + size_t(n) > bytes.size()) bytes.resize(position_ + size_t(n));
+        std::memcpy(bytes.data() + position_, c, size_t(n));
+        position_ += size_t(n);
+    }
+    uint64_t tellp() override { return position_; }
+    void seekp(uint64_t pos) override { position_ = size_t(pos); }
+    std::string bytes;
+
+  private:
+    size_t position_ = 0;
+};
+
 void write_exr(const std::string& path, const Image& image, bool half_channels) {
+    std::string bytes;
     try {
         Imf::Header header(image.width, image.height);
         Imf::PixelType type = half_channels ? Imf::HALF : Imf::FLOAT;
         for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
-        Imf::OutputFile file(path.c_str(), header);
+        MemoryStream stream;
+        Imf::OutputFile file(stream, header);
         Imf::FrameBuffer frame;
         // The frame buffer's type must match the file's, so half output converts here.
         std::vector<half> halves;
@@ -62,33 +90,42 @@ void write_exr(const std::string& path, const Image& image, bool half_channels) 
             frame.insert(names[ch], Imf::Slice(type, base + ch * component, x_stride, y_stride));
         file.setFrameBuffer(frame);
         file.writePixels(image.height);
+        bytes = std::move(stream.bytes);
     } catch (const std::exception& e) {
-        throw InputError(path, "", std::string("cannot write EXR file: ") + e.what());
+        throw InputError(path, "", std::string("cannot encode the EXR: ") + e.what());
     }
+    write_file(path, bytes);
 }
 
 // PFM: "PF", width height, a negative scale for little-endian, rows from the bottom up.
 void write_pfm(const std::string& path, const Image& image) {
-    std::ofstream out(path, std::ios::binary);
-    if (!out) throw InputError(path, "", "cannot open for writing");
-    out << "PF\n" << image.width << " " << image.height << "\n-1.0\n";
+    std::string bytes =
+        "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
     for (int y = image.height - 1; y >= 0; --y)
-        out.write(reinterpret_cast<const char*>(&image.at(0, y)),
-                  std::streamsize(sizeof(Color) * size_t(image.width)));
-    if (!out) throw InputError(path, "", "cannot write PFM file");
+        bytes.append(reinterpret_cast<const char*>(&image.at(0, y)),
+                     sizeof(Color) * size_t(image.width));
+    write_file(path, bytes);
 }
 
 }  // namespace
 
+void check_image_output(const std::string& path) {
+    const std::string ext = lower_extension(path);
+    if (ext != ".png" && ext != ".exr" && ext != ".pfm")
+        throw InputError(path, "", "unknown image format '" + ext + "' (use .png, .exr or .pfm)");
+    prepare_output(path);
+}
+
 void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options) {
-    std::string ext = lower_extension(path);
+    check_image_output(path);
+    const std::string ext = lower_extension(path);
     if (ext == ".png") return write_png(path, image, options);
     if (ext == ".exr") return write_exr(path, image, options.exr_half);
-    if (ext == ".pfm") return write_pfm(path, image);
-    throw InputError(path, "", "unknown image format '" + ext + "' (use .png, .exr or .pfm)");
+    return write_pfm(path, image);
 }
 
 Image read_pfm(const std::string& path) {
+    require_regular_file(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "", "cannot open file");
     std::string magic;

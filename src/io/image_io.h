@@ -20,6 +20,9 @@ struct ImageWriteOptions {
 // Writes PNG (8-bit sRGB), EXR (linear) or PFM (linear float), chosen by the file extension.
 // Throws InputError for an unknown extension or a file that cannot be written.
 void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options);
+// Before the work that makes an image: its format is one write_image knows, and the path can be
+// written (prepare_output: missing folders are created).
+void check_image_output(const std::string& path);
 
 // Reads a PFM file (used by tests and tools to check linear output).
 Image read_pfm(const std::string& path);

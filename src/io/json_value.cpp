@@ -1,6 +1,8 @@
 #include "io/json_value.h"
 
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "core/error.h"
 #include "io/file_reader.h"
@@ -154,9 +156,93 @@ void JsonValue::only_keys(std::initializer_list<const char*> allowed) const {
     }
 }
 
+namespace {
+
+// Follows the parser's events to report a member given twice in one object, with the object's
+// JSON pointer.
+class DuplicateMemberCheck {
+  public:
+    explicit DuplicateMemberCheck(const std::string& file) : file_(file) {}
+
+    bool operator()(int, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        using Event = nlohmann::json::parse_event_t;
+        switch (event) {
+            case Event::object_start:
+            case Event::array_start:
+                frames_.push_back({event == Event::object_start, {}, {}, 0});
+                break;
+            case Event::object_end:
+            case Event::array_end:
+                frames_.pop_back();
+                element_done();
+                break;
+            case Event::key: {
+                Frame& frame = frames_.back();
+                frame.key = parsed.get<std::string>();
+                if (!frame.keys.insert(frame.key).second)
+                    throw InputError(file_, pointer(), "member '" + frame.key + "' given twice");
+                break;
+            }
+            case Event::value:
+                element_done();
+                break;
+        }
+        return true;
+    }
+
+  private:
+    struct Frame {
+        bool object;
+        std::set<std::string> keys;
+        std::string key;  // objects: the member being read
+        size_t index;     // arrays: the element being read
+    };
+    void element_done() {
+        if (!frames_.empty() && !frames_.back().object) ++frames_.back().index;
+    }
+    // The pointer of the innermost object.
+    std::string pointer() const {
+        std::string out;
+        for (size_t i = 0; i + 1 < frames_.size(); ++i)
+            out += "/" + (frames_[i].object ? escape_token(frames_[i].key)
+                                            : std::to_string(frames_[i].index));
+        return out.empty() ? "/" : out;
+    }
+    std::string file_;
+    std::vector<Frame> frames_;
+};
+
+}  // namespace
+
+void check_json_nesting(std::string_view text, const std::string& file) {
+    int depth = 0;
+    bool in_string = false, escaped = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (escaped)
+                escaped = false;
+            else if (c == '\\')
+                escaped = true;
+            else if (c == '"')
+                in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonNesting)
+                throw InputError(
+                    file, line_column(std::string(text.substr(0, i + 1)), i),
+                    "JSON nested deeper than " + std::to_string(kMaxJsonNesting) + " levels");
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
 nlohmann::json parse_json(const std::string& text, const std::string& file) {
+    check_json_nesting(text, file);
     try {
-        return nlohmann::json::parse(text);
+        return nlohmann::json::parse(text, DuplicateMemberCheck(file));
     } catch (const nlohmann::json::out_of_range& e) {
         // A number too large for a double ("1e999"); nlohmann gives no position, so find it.
         std::string what = e.what();

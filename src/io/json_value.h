@@ -5,6 +5,7 @@
 #include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "core/math.h"
 
@@ -57,7 +58,15 @@ class JsonValue {
     std::string pointer_;
 };
 
-// Parses JSON text; a syntax error names the file, line and column.
+// Parses JSON text; a syntax error names the file, line and column, a member given twice in
+// one object names the object (nlohmann would keep the last silently).
 nlohmann::json parse_json(const std::string& text, const std::string& file);
+
+// The deepest nesting of arrays and objects glint accepts in JSON (scene files, glTF): far
+// beyond what any scene writes, far below what the recursive parsers' stacks hold.
+inline constexpr int kMaxJsonNesting = 256;
+// Throws InputError at the first bracket nested deeper than kMaxJsonNesting; call it before
+// handing text to any JSON parser.
+void check_json_nesting(std::string_view text, const std::string& file);
 
 }  // namespace glint

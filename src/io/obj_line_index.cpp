@@ -1,5 +1,6 @@
 #include "io/obj_line_index.h"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -46,9 +47,56 @@ void check_numbers(const std::vector<std::string>& args, size_t minimum, const s
     }
 }
 
+// Face corners "v", "v/vt", "v//vn" or "v/vt/vn" are checked against the elements defined:
+// negative indices count back from the last one so far, positive ones from the file's first
+// (they may point ahead, so the largest of each kind is checked at the end). tinyobjloader reads
+// an index into an int and would wrap 4294967299 round to 3.
+const char* const kElementKinds[3] = {"vertex", "texture coordinate", "normal"};
+
+struct LargestIndex {
+    long long index = 0;
+    size_t line = 0;
+};
+
+// The message of the loader's own check after parsing (obj_loader.cpp), which stays as a guard
+// for the indices tinyobjloader resolves.
+void out_of_range(const std::string& source, size_t line, int kind, const std::string& token,
+                  size_t count, bool counting_back) {
+    throw InputError(source, std::to_string(line),
+                     std::string(kElementKinds[kind]) + " index " + token + " is out of range (" +
+                         (counting_back ? std::to_string(count) + " before this line"
+                                        : "the file has " + std::to_string(count)) +
+                         ")");
+}
+
+void check_corners(const std::vector<std::string>& corners, const size_t defined[3],
+                   LargestIndex largest[3], const std::string& source, size_t line) {
+    for (const std::string& corner : corners) {
+        size_t start = 0;
+        for (int kind = 0; kind < 3 && start <= corner.size(); ++kind) {
+            const size_t slash = corner.find('/', start);
+            const std::string token = corner.substr(
+                start, slash == std::string::npos ? std::string::npos : slash - start);
+            start = slash == std::string::npos ? corner.size() + 1 : slash + 1;
+            if (token.empty() && kind > 0) continue;  // "v//vn": no texture coordinate
+            char* end = nullptr;
+            errno = 0;
+            const long long index = std::strtoll(token.c_str(), &end, 10);
+            if (token.empty() || end != token.c_str() + token.size())
+                throw InputError(
+                    source, std::to_string(line),
+                    std::string(kElementKinds[kind]) + " index '" + token + "' is not a number");
+            if (errno != 0 || index == 0 || (index < 0 && -index > (long long)defined[kind]))
+                out_of_range(source, line, kind, token, defined[kind], index < 0);
+            if (index > largest[kind].index) largest[kind] = {index, line};
+        }
+    }
+}
+
 }  // namespace
 
 ObjLineIndex::ObjLineIndex(const std::string& text, const std::string& source) {
+    LargestIndex largest[3];
     size_t line_number = 1;
     size_t start = 0;
     for (size_t i = 0; i <= text.size(); ++i) {
@@ -61,15 +109,24 @@ ObjLineIndex::ObjLineIndex(const std::string& text, const std::string& source) {
                           line_number);
             lines_[keyword].push_back(line_number);
         } else if (keyword == "f") {
-            if (arguments_of(line).size() < 3)
+            std::vector<std::string> corners = arguments_of(line);
+            if (corners.size() < 3)
                 throw InputError(source, std::to_string(line_number),
                                  "a face needs at least 3 corners");
+            const size_t defined[3] = {lines_["v"].size(), lines_["vt"].size(),
+                                       lines_["vn"].size()};
+            check_corners(corners, defined, largest, source, line_number);
             lines_[keyword].push_back(line_number);
         }
         if (i < text.size() && text[i] == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
         start = i + 1;
         ++line_number;
     }
+    const size_t total[3] = {lines_["v"].size(), lines_["vt"].size(), lines_["vn"].size()};
+    for (int kind = 0; kind < 3; ++kind)
+        if (largest[kind].index > (long long)total[kind])
+            out_of_range(source, largest[kind].line, kind, std::to_string(largest[kind].index),
+                         total[kind], false);
 }
 
 std::string ObjLineIndex::element_place(const std::string& keyword, size_t n) const {

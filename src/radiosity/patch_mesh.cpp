@@ -1,8 +1,11 @@
 #include "radiosity/patch_mesh.h"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "scene/tessellation.h"
 #include "shading/classic_shading.h"
 
@@ -26,6 +29,9 @@ struct WorldVertex {
     Vec2 uv;
 };
 
+// Far beyond the 8,564 patches of the Cornell box's default (2.4 s); 32,008 took 51 s.
+constexpr size_t kMaxPatches = 100000;
+
 class PatchBuilder {
   public:
     PatchBuilder(const Scene& scene, float patch_size, PatchMesh& out)
@@ -39,7 +45,14 @@ class PatchBuilder {
         // Slivers (a sphere's poles) have no area to speak of, and a normal that rounding
         // decides: they would only be dark specks.
         if (!(glm::length(glm::cross(e0, e1)) > 1e-4f * longest * longest)) return;
-        int n = std::clamp(int(std::ceil(longest / patch_size_)), 1, 1024);
+        // Clamped as a float: a tiny patch size must not overflow the conversion.
+        const int n = int(std::clamp(std::ceil(longest / patch_size_), 1.0f, 1024.0f));
+        if (out_.cells.size() + size_t(n) * size_t(n) > kMaxPatches)
+            throw InputError(
+                "", "radiosity",
+                fmt::format("a patch size of {:g} makes more than {}", patch_size_, kMaxPatches) +
+                    " patches (form factors cost patches squared); give a larger "
+                    "patch size");
         const Material& m = scene_.materials[size_t(material_index)];
         auto at = [&](int i, int j) {  // grid point i steps along e0, j along e1
             float a = float(i) / float(n), b = float(j) / float(n);

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "render/method.h"
+#include "scene/scene_checks.h"
 
 namespace glint {
 
@@ -43,6 +44,7 @@ Image render(const Scene& scene, const RenderSettings& settings, Progress* progr
     RenderStatus& out = status ? *status : own_status;
     out = RenderStatus{};
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
+    check_scene_coordinates(scene);
     const MethodInfo& method = method_info(settings.method);
     std::unique_ptr<Accelerator> accelerator;
     if (method.needs_accelerator) accelerator = make_accelerator(scene, settings.accelerator);

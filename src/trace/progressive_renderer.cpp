@@ -37,8 +37,9 @@ ProgressiveResult render_progressive(const Scene& scene, const TraceSettings& s,
                                      const std::string& method, const PassFunction& pass,
                                      Progress* progress, const ProgressiveOptions& options) {
     const uint64_t fingerprint = checkpoint_fingerprint(scene, s, method);
-    Accumulator film = options.resume ? load_checkpoint(options.checkpoint_path, fingerprint)
-                                      : Accumulator(s.width, s.height);
+    Accumulator film =
+        options.resume ? load_checkpoint(options.checkpoint_path, fingerprint, s.width, s.height)
+                       : Accumulator(s.width, s.height);
     const uint32_t total = uint32_t(s.samples_per_pixel);
     auto last_checkpoint = Clock::now(), last_preview = Clock::now();
     auto seconds_since = [](Clock::time_point t) {

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/file_writer.h"
 
 namespace glint {
 
@@ -58,8 +59,7 @@ void write_cull_stats_json(const std::string& path, const std::vector<CullStats>
                        {"triangles_drawn", s.triangles_drawn},
                        {"milliseconds", s.milliseconds}});
     }
-    std::ofstream file(path);
-    if (!(file << out.dump(2) << '\n')) throw InputError(path, "", "cannot write the statistics");
+    write_file(path, out.dump(2) + '\n');
 }
 
 }  // namespace glint
