@@ -169,6 +169,40 @@ TEST(Hardening, ObjIndicesOutOfRangeAreErrorsWithTheLine) {
               0);
 }
 
+// AddressSanitizer reserves terabytes of address space and cannot run under ulimit -v.
+#if !defined(__SANITIZE_ADDRESS__)
+TEST(Hardening, OutOfMemoryIsExitTwoWithWhatWasBeingDone) {
+    test::TempDir dir;
+    const std::string level = (dir.path() / "l.json").string();
+    ASSERT_EQ(run_glint("gen-level --rooms 8000 -o " + quote(level)).status, 0);
+    // The JSON document would not fit: refused before parsing (nlohmann cannot unwind out of
+    // memory: it aborted here before).
+    expect_refused(run_glint("info " + quote(level), "ulimit -v 250000"),
+                   "out of memory while parsing its JSON");
+    // An image that the limit cannot hold.
+    expect_refused(run_glint("render --width 16384 --height 16384 -o " +
+                                 quote((dir.path() / "big.png").string()),
+                             "ulimit -v 2000000"),
+                   "out of memory while rendering");
+}
+#endif
+
+TEST(Hardening, AGltfAccessorCannotAskForMoreThanTheFileJustifies) {
+    test::TempDir dir;
+    // 385 bytes that asked for 51 GB (count 1e8: 3.1 GB, loaded).
+    for (const char* count : {"4294967295", "100000000"}) {
+        const std::string gltf =
+            write(dir, std::string("big") + count + ".gltf",
+                  std::string(R"({"asset":{"version":"2.0"},
+            "meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],
+            "nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0,
+            "accessors":[{"componentType":5126,"count":)") +
+                      count + R"(,"type":"VEC3","min":[0,0,0],"max":[0,0,0]}]})");
+        expect_refused(run_glint("info " + quote(gltf)),
+                       "accessors[0]: count " + std::string(count) + " without a bufferView");
+    }
+}
+
 TEST(Hardening, ATinyPatchSizeIsRefusedNotWrappedRound) {
     GLINT_REQUIRE_SHARED();
     test::TempDir dir;

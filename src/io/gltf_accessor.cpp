@@ -1,9 +1,11 @@
 #include "io/gltf_accessor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 
 namespace glint {
 
@@ -101,11 +103,28 @@ const uint8_t* view_data(const tinygltf::Model& model, int view, size_t offset) 
 
 }  // namespace
 
+void GltfAccessorReader::check_zeros_are_justified(const tinygltf::Accessor& a,
+                                                   const std::string& source,
+                                                   const std::string& place) const {
+    size_t largest = size_t(1) << 16;
+    for (const tinygltf::Accessor& other : model_.accessors)
+        if (other.bufferView >= 0) largest = std::max(largest, other.count);
+    if (a.count > largest)
+        throw InputError(source, place,
+                         "count " + std::to_string(a.count) +
+                             " without a bufferView (all zeros) is more than any accessor with "
+                             "data holds (" +
+                             std::to_string(largest) + ")");
+    check_memory_for(a.count * size_t(gltf_component_count(a.type)) * sizeof(float), source,
+                     "reading " + place);
+}
+
 std::vector<float> GltfAccessorReader::read_floats(int index, const std::string& source,
                                                    const std::string& place) const {
     const tinygltf::Accessor& a = model_.accessors[size_t(index)];
     const size_t components = size_t(gltf_component_count(a.type));
     const size_t element_size = components * size_t(gltf_component_size(a.componentType));
+    if (a.bufferView < 0) check_zeros_are_justified(a, source, place);
     std::vector<float> out(a.count * components, 0.0f);
     if (a.bufferView >= 0) {
         size_t stride = model_.bufferViews[size_t(a.bufferView)].byteStride;

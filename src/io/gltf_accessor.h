@@ -22,6 +22,11 @@ class GltfAccessorReader {
     std::vector<uint32_t> read_indices(int accessor) const;
 
   private:
+    // An accessor without a bufferView is zeros (sparse values on top): as many as any accessor
+    // with data holds (at least 65,536), and what fits in memory, or a 385-byte file could ask
+    // for gigabytes.
+    void check_zeros_are_justified(const tinygltf::Accessor& a, const std::string& source,
+                                   const std::string& place) const;
     const tinygltf::Model& model_;
 };
 

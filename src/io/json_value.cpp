@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/memory_budget.h"
 #include "io/file_reader.h"
 
 namespace glint {
@@ -241,6 +242,9 @@ void check_json_nesting(std::string_view text, const std::string& file) {
 
 nlohmann::json parse_json(const std::string& text, const std::string& file) {
     check_json_nesting(text, file);
+    // nlohmann's document takes about 5.4 times the text (a generated level of 20,000 rooms:
+    // 88 MB of text, 477 MB at the peak); with a margin.
+    check_memory_for(8 * text.size(), file, "parsing its JSON");
     try {
         return nlohmann::json::parse(text, DuplicateMemberCheck(file));
     } catch (const nlohmann::json::out_of_range& e) {
