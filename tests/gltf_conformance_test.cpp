@@ -296,6 +296,13 @@ TEST(GltfConformance, ValidatorCorpusLoadsOrFailsWithAMessage) {
         if (!error.empty()) {
             EXPECT_EQ(error.rfind(entry.path().string(), 0), 0u)
                 << "message must name the file: " << error;
+            // One line, "FILE:PLACE: what is wrong" (only a document that is no object at all
+            // has no place in it).
+            EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+            const std::string rest = error.substr(entry.path().string().size());
+            EXPECT_TRUE(rest == ": a glTF document must be a JSON object" ||
+                        (rest.size() > 2 && rest[0] == ':' && rest[1] != ' '))
+                << "message must name the place: " << error;
         }
     }
     EXPECT_GT(files, 350u);

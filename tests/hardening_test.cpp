@@ -203,6 +203,22 @@ TEST(Hardening, AGltfAccessorCannotAskForMoreThanTheFileJustifies) {
     }
 }
 
+TEST(Hardening, MessagesAreOneShortLineNamingThePath) {
+    test::TempDir dir;
+    // A 5 MB value is not echoed whole.
+    const std::string huge = write(
+        dir, "huge.json", R"({"objects": [{"type": ")" + std::string(5 << 20, 'x') + R"("}]})");
+    const test::CliResult r = run_glint("info " + quote(huge));
+    expect_refused(r, "huge.json:/objects/0/type: unknown object type 'xxx");
+    EXPECT_LT(r.output.size(), 1000u);
+    EXPECT_NE(r.output.find("more characters)"), std::string::npos) << r.output;
+    // A folder named as an object file.
+    std::filesystem::create_directory(dir.path() / "model.obj");
+    const std::string scene = write(dir, "s.json", R"({"objects": [
+        {"type": "obj", "file": "model.obj"}]})");
+    expect_refused(run_glint("info " + quote(scene)), "model.obj: is a directory, not a file");
+}
+
 TEST(Hardening, ATinyPatchSizeIsRefusedNotWrappedRound) {
     GLINT_REQUIRE_SHARED();
     test::TempDir dir;

@@ -16,9 +16,9 @@
 #include "io/glb_container.h"
 #include "io/gltf_accessor.h"
 #include "io/gltf_camera_light.h"
+#include "io/gltf_json_check.h"
 #include "io/gltf_validate.h"
 #include "io/image_io.h"
-#include "io/json_value.h"
 
 namespace glint {
 
@@ -75,9 +75,18 @@ bool refuse_to_write(std::string* err, const std::string&, const std::vector<uns
     return false;
 }
 
-std::string trim(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-    return s;
+// tinygltf's error text for the cases check_gltf_json does not foresee, as one line: its lines
+// joined, the same line once.
+std::string one_line(const std::string& text) {
+    std::string out, line;
+    std::istringstream lines(text);
+    while (std::getline(lines, line)) {
+        while (!line.empty() && (line.back() == ' ' || line.back() == '.' || line.back() == '\r'))
+            line.pop_back();
+        if (line.empty() || out.find(line) != std::string::npos) continue;
+        out += (out.empty() ? "" : "; ") + line;
+    }
+    return out.empty() ? "cannot parse glTF" : out;
 }
 
 double number_or(const tinygltf::Value& object, const char* key, double fallback) {
@@ -550,12 +559,20 @@ void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& 
         validate_glb_container(data, size, source);
         uint32_t json_length;  // the first chunk's, after the 12-byte header
         std::memcpy(&json_length, data + 12, sizeof json_length);
-        check_json_nesting(std::string_view(reinterpret_cast<const char*>(data) + 20, json_length),
-                           source);
+        const size_t bin_header = 20 + size_t(json_length);
+        long long bin_chunk = -1;  // validate_glb_container checked that a next chunk is BIN
+        if (size >= bin_header + 8) {
+            uint32_t length;
+            std::memcpy(&length, data + bin_header, sizeof length);
+            bin_chunk = length;
+        }
+        check_gltf_json(std::string_view(reinterpret_cast<const char*>(data) + 20, json_length),
+                        source, true, bin_chunk, base_dir);
     } else if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {
         throw InputError(source, "1:1", "glTF JSON must not start with a byte order mark");
     } else {
-        check_json_nesting(std::string_view(reinterpret_cast<const char*>(data), size), source);
+        check_gltf_json(std::string_view(reinterpret_cast<const char*>(data), size), source, false,
+                        -1, base_dir);
     }
     try {
         if (has_glb_magic(data, size)) {
@@ -569,7 +586,7 @@ void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& 
         // tinygltf throws (bad_alloc, nlohmann's errors) on some malformed input.
         throw InputError(source, "", std::string("malformed glTF: ") + e.what());
     }
-    if (!ok) throw InputError(source, "", trim(err.empty() ? "cannot parse glTF" : err));
+    if (!ok) throw InputError(source, "", one_line(err.empty() ? "cannot parse glTF" : err));
     std::istringstream warnings(warn);
     for (std::string line; std::getline(warnings, line);)
         if (!line.empty()) diagnostics.warn(source + ": " + line);
