@@ -68,4 +68,17 @@ void validate_glb_container(const uint8_t* data, size_t size, const std::string&
     if (chunk_index == 0) fail(source, 12, "no JSON chunk");
 }
 
+GlbChunks glb_chunks(const uint8_t* data, size_t size) {
+    GlbChunks out{{}, -1};
+    for (size_t offset = 12; offset + 8 <= size;) {
+        const uint32_t length = read_u32(data + offset), type = read_u32(data + offset + 4);
+        if (type == kJsonChunk)
+            out.json = std::string_view(reinterpret_cast<const char*>(data) + offset + 8, length);
+        else if (type == kBinChunk)
+            out.bin_length = length;
+        offset += 8 + size_t(length);
+    }
+    return out;
+}
+
 }  // namespace glint

@@ -557,17 +557,8 @@ void load_gltf_from_memory(const uint8_t* data, size_t size, const std::string& 
     bool ok;
     if (has_glb_magic(data, size)) {
         validate_glb_container(data, size, source);
-        uint32_t json_length;  // the first chunk's, after the 12-byte header
-        std::memcpy(&json_length, data + 12, sizeof json_length);
-        const size_t bin_header = 20 + size_t(json_length);
-        long long bin_chunk = -1;  // validate_glb_container checked that a next chunk is BIN
-        if (size >= bin_header + 8) {
-            uint32_t length;
-            std::memcpy(&length, data + bin_header, sizeof length);
-            bin_chunk = length;
-        }
-        check_gltf_json(std::string_view(reinterpret_cast<const char*>(data) + 20, json_length),
-                        source, true, bin_chunk, base_dir);
+        const GlbChunks chunks = glb_chunks(data, size);
+        check_gltf_json(chunks.json, source, true, chunks.bin_length, base_dir);
     } else if (size >= 3 && std::memcmp(data, "\xEF\xBB\xBF", 3) == 0) {
         throw InputError(source, "1:1", "glTF JSON must not start with a byte order mark");
     } else {
