@@ -1,7 +1,5 @@
 #include <fmt/core.h>
 
-#include <filesystem>
-#include <fstream>
 #include <optional>
 #include <regex>
 

@@ -1,6 +1,5 @@
 #include "film/checkpoint.h"
 
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
