@@ -216,9 +216,8 @@ TEST(Cli, SceneFileKeysTheMethodDoesNotReadAreWarnedAbout) {
     Result r = run("render " + quote(scene) + " --integrator normals -o " +
                    quote((dir.path() / "m.png").string()));
     EXPECT_EQ(r.status, 0) << r.output;
-    EXPECT_NE(r.output.find("m.json:/render/mlt/sigma: not used by integrator 'normals'"),
-              std::string::npos)
-        << r.output;
+    // mlt/sigma is for the file's own mlt, which --integrator replaced: no mistake in the file.
+    EXPECT_EQ(r.output.find("mlt/sigma"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("m.json:/render/shading: not used by integrator 'normals'"),
               std::string::npos)
         << r.output;

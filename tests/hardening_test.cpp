@@ -257,24 +257,30 @@ TEST(Hardening, DamagedCheckpointsAreRefused) {
     expect_refused(resume_with(good.substr(0, good.size() - 8)), "truncated or too long");
 }
 
-TEST(Hardening, APathRenderStoppedWithoutCheckpointsWritesItsImageAndExits130) {
-    test::TempDir dir;
-    const std::string out = (dir.path() / "p.pfm").string(), log = (dir.path() / "log").string();
-    const std::string command = "exec " + quote(GLINT_EXE) +
-                                " render --integrator path --spp 1000000 --width 32 --height 32 "
-                                "--quiet -o " +
-                                quote(out) + " 2> " + quote(log);
-    const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
-    pid_t pid;
-    ASSERT_EQ(posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
-    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    kill(pid, SIGTERM);
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
-    EXPECT_NE(test::read_bytes(log).find("interrupted after"), std::string::npos);
-    EXPECT_TRUE(std::filesystem::exists(out));
+// Every method that can run for long (all but raster) stops on SIGTERM at the end of its pass,
+// round or shot, writes the image so far and exits 130.
+TEST(Hardening, ALongRenderStoppedWithoutCheckpointsWritesItsImageAndExits130) {
+    for (const char* method : {"path --spp 1000000", "light --spp 1000000", "mlt --spp 100000",
+                               "radiosity --patch-size 10"}) {
+        SCOPED_TRACE(method);
+        test::TempDir dir;
+        const std::string out = (dir.path() / "p.pfm").string(),
+                          log = (dir.path() / "log").string();
+        const std::string command = "exec " + quote(GLINT_EXE) + " render --integrator " + method +
+                                    " --width 32 --height 32 --quiet -o " + quote(out) + " 2> " +
+                                    quote(log);
+        const char* argv[] = {"sh", "-c", command.c_str(), nullptr};
+        pid_t pid;
+        ASSERT_EQ(posix_spawnp(&pid, "sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+        kill(pid, SIGTERM);
+        int status = 0;
+        ASSERT_EQ(waitpid(pid, &status, 0), pid);
+        ASSERT_TRUE(WIFEXITED(status));
+        EXPECT_EQ(WEXITSTATUS(status), 130);
+        EXPECT_NE(test::read_bytes(log).find("interrupted after"), std::string::npos);
+        EXPECT_TRUE(std::filesystem::exists(out));
+    }
 }
 
 }  // namespace

@@ -193,18 +193,17 @@ int run_render(const RenderArgs& args) {
     if (!progressive.checkpoint_path.empty()) prepare_output(progressive.checkpoint_path);
     ThreadLimit threads(args.threads);
 
-    // A progressive render stopped by Ctrl-C or kill finishes its pass and writes the image so
-    // far (and its checkpoint, when asked), then exits 130.
+    // A render stopped by Ctrl-C or kill finishes its pass (or round, or shot) and writes the
+    // image so far (and its checkpoint, when asked), then exits 130.
     std::optional<InterruptGuard> interrupts;
-    if (method.progressive) interrupts.emplace();
+    if (method.interruptible) interrupts.emplace();
     progressive.stop_requested = [] { return InterruptGuard::requested(); };
     Progress progress("render", Progress::style_for(stderr, args.quiet));
     RenderStatus status;
     Image image = render(scene, settings, &progress, progressive, &status);
     write_image(args.output, image, write_options);
     if (!status.complete) {
-        fmt::print(stderr, "interrupted after {} of {} passes: wrote {}{}\n", status.passes,
-                   settings.samples_per_pixel, args.output,
+        fmt::print(stderr, "interrupted after {}: wrote {}{}\n", status.done, args.output,
                    progressive.checkpoint_path.empty()
                        ? ""
                        : "; --resume continues from " + progressive.checkpoint_path);

@@ -215,7 +215,7 @@ Scene patch_scene(const PatchMesh& mesh) {
 
 RadiositySolution solve_radiosity(const PatchMesh& mesh, const Scene& scene,
                                   const Accelerator& visibility, const RadiositySettings& settings,
-                                  Progress* progress) {
+                                  Progress* progress, const std::function<bool()>& stop_requested) {
     const auto start = std::chrono::steady_clock::now();
     const std::vector<Patch>& patches = mesh.patches;
     const size_t n = patches.size();
@@ -276,6 +276,11 @@ RadiositySolution solve_radiosity(const PatchMesh& mesh, const Scene& scene,
                             std::min(1.0, std::log(initial / std::max(unshot_power, 1e-300)) /
                                               std::log(1.0 / settings.threshold))),
                     1000);
+        }
+        // Asked after every shot: on a fine mesh one shot may take a second.
+        if (stop_requested && stop_requested()) {
+            out.stopped = true;
+            break;
         }
     }
     for (size_t i = 0; i < n; ++i) out.unshot += kPi * double(patches[i].area) * dvec(unshot[i]);

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <vector>
 
 #include "accel/accelerator.h"
@@ -23,6 +24,7 @@ struct RadiositySolution {
     int shots = 0;
     double residual = 0.0;  // unshot power over emitted power (luminance) when it stopped
     bool converged = false;
+    bool stopped = false;  // stop_requested ended it before it converged or ran out of shots
     double seconds = 0.0;
     // Power bookkeeping (W, per channel) of the emissive patches: what they emitted, what the
     // patches absorbed, what left the scene (shot but received by no patch), and what is still
@@ -46,8 +48,12 @@ Scene patch_scene(const PatchMesh& mesh);
 // approximation of Wallace et al. 1989, finite as r → 0), each visibility V one ray through
 // `visibility`. A shooter's factors are computed once, in parallel over receivers, and kept
 // while they fit in memory, so a patch that shoots again pays no rays.
+//
+// `stop_requested` (Ctrl-C) is asked after every shot: the solution so far is a valid
+// one, only darker where light has not yet bounced.
 RadiositySolution solve_radiosity(const PatchMesh& mesh, const Scene& scene,
                                   const Accelerator& visibility, const RadiositySettings& settings,
-                                  Progress* progress = nullptr);
+                                  Progress* progress = nullptr,
+                                  const std::function<bool()>& stop_requested = {});
 
 }  // namespace glint

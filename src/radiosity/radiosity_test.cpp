@@ -165,6 +165,31 @@ TEST(Radiosity, EmittedPowerIsAbsorbedOrEscapes) {
     EXPECT_GT(escaped, 0.1 * emitted);                           // the opening matters
 }
 
+// Ctrl-C ends the shooting early with a valid, darker solution: light only ever adds.
+TEST(Radiosity, AStoppedSolutionHoldsTheLightShotSoFar) {
+    test::SceneJob scene = test::scene_from_json(open_room());
+    auto finished = solve(scene, 0.1f);
+    ASSERT_GT(finished->solution.shots, 600);
+    const Solved& s = *finished;
+    int asked = 0;
+    RadiositySettings settings;
+    settings.threshold = 1e-4f;
+    RadiositySolution stopped = solve_radiosity(s.mesh, scene, *s.accelerator, settings, nullptr,
+                                                [&] { return ++asked == 300; });
+    EXPECT_TRUE(stopped.stopped);
+    EXPECT_FALSE(stopped.converged);
+    EXPECT_EQ(stopped.shots, 300);  // asked after every shot
+    double sum_stopped = 0.0, sum_finished = 0.0;
+    for (size_t i = 0; i < s.mesh.patches.size(); ++i) {
+        for (int c = 0; c < 3; ++c)
+            ASSERT_LE(stopped.radiance[i][c], s.solution.radiance[i][c] * (1.0f + 1e-5f)) << i;
+        sum_stopped += luminance(stopped.radiance[i]);
+        sum_finished += luminance(s.solution.radiance[i]);
+    }
+    EXPECT_LT(sum_stopped, sum_finished);
+    EXPECT_GT(stopped.residual, finished->solution.residual);
+}
+
 // The diffuse Cornell box converges to the path-traced image: relMSE below the 5 % of the
 // issue, and the mean within 2 %.
 TEST(Radiosity, CornellBoxMatchesPathTracing) {

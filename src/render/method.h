@@ -59,9 +59,10 @@ struct MethodInfo {
     bool needs_accelerator;
     uint32_t options;  // OptionGroup: the settings it reads
     SampleCount samples;
-    bool progressive;  // renders in passes: checkpoints, --resume, previews, Ctrl-C keeps the image
-    bool culls;        // visibility culling, its statistics and debug views
-    bool fog;          // applies the scene's fog
+    bool progressive;    // renders in passes: checkpoints, --resume, previews
+    bool interruptible;  // Ctrl-C or kill ends it early and keeps the image so far
+    bool culls;          // visibility culling, its statistics and debug views
+    bool fog;            // applies the scene's fog
     ImageContent output;
     Image (*render)(const RenderRequest& request, RenderStatus& status);
     // Methods that give each camera ray its value (render = render_ray_integrator): that value.

@@ -109,12 +109,17 @@ Image render_radiosity_view(const RenderRequest& request, RenderStatus& status) 
     Scene patches = patch_scene(mesh);
     std::unique_ptr<Accelerator> accelerator =
         make_accelerator(patches, request.settings.accelerator);
-    RadiositySolution solution =
-        solve_radiosity(mesh, scene, *accelerator, settings, request.progress);
+    RadiositySolution solution = solve_radiosity(
+        mesh, scene, *accelerator, settings, request.progress, request.progressive.stop_requested);
+    status.complete = !solution.stopped;
+    status.done = fmt::format("{} shots, residual {:.3g}", solution.shots, solution.residual);
     status.report =
         fmt::format("radiosity: {} patches (size {:.4g}), {} shots, residual {:.3g}{}, {:.2f} s",
                     mesh.patches.size(), patch_size, solution.shots, solution.residual,
-                    solution.converged ? "" : " (stopped at max_shots)", solution.seconds);
+                    solution.converged ? ""
+                    : solution.stopped ? " (stopped)"
+                                       : " (stopped at max_shots)",
+                    solution.seconds);
     return request.settings.radiosity_view == RadiosityView::kRaster
                ? draw_radiosity(scene, request.settings.width, request.settings.height, mesh,
                                 solution)

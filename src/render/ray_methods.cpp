@@ -18,7 +18,7 @@ Image progressive_image(const RenderRequest& request, const TraceSettings& setti
     ProgressiveResult result = render_progressive(request.scene, settings, method, pass,
                                                   request.progress, request.progressive);
     status.complete = result.complete;
-    status.passes = result.passes;
+    status.done = fmt::format("{} of {} passes", result.passes, settings.samples_per_pixel);
     result.image.content = method_info(request.settings.method).output;
     return std::move(result.image);
 }
@@ -42,7 +42,9 @@ Image render_light_tracing(const RenderRequest& request, RenderStatus& status) {
 Image render_metropolis(const RenderRequest& request, RenderStatus& status) {
     RenderContext context(request.scene, request.settings.trace(), *request.accelerator);
     MltStatistics stats;
-    Image image = render_mlt(context, request.progress, &stats);
+    Image image = render_mlt(context, request.progress, &stats, request.progressive.stop_requested);
+    status.complete = stats.complete();
+    status.done = fmt::format("{} of {} rounds of mutations", stats.rounds, stats.planned_rounds);
     status.report = fmt::format(
         "mlt: normalisation b = {:.6g}, {} mutations, {:.1f}% accepted, {:.2f} s",
         stats.normalization, stats.mutations,

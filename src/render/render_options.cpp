@@ -272,10 +272,13 @@ RenderSettings read_render_settings(const RenderSection& section) {
 void report_unused_render_keys(const RenderSection& section, const RenderSettings& settings,
                                Diagnostics& diagnostics) {
     if (section.value.is_null()) return;
+    // A file's settings for its own integrator are no mistake when --integrator picks another.
+    const RenderSettings file_settings = read_render_settings(section);
     JsonValue root(section.value, section.file, "/render");
     const char* method = method_info(settings.method).name;
     for (const RenderOption& o : table())
-        if (o.key && !method_reads(settings, o) && find_key(root, o.key))
+        if (o.key && !method_reads(settings, o) && !method_reads(file_settings, o) &&
+            find_key(root, o.key))
             diagnostics.warn(section.file + ":/render/" + o.key + ": not used by integrator '" +
                              method + "'");
 }

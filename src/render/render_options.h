@@ -55,8 +55,9 @@ std::span<const RenderOption> render_options();
 // a bad value throws InputError naming its place.
 RenderSettings read_render_settings(const RenderSection& section);
 
-// Keys of `section` that `settings.method` does not read (after command-line changes), as
-// "file:/render/key: not used by integrator 'name'" warnings.
+// Keys of `section` that `settings.method` does not read, as "file:/render/key: not used by
+// integrator 'name'" warnings, unless the file's own integrator (which the command line may have
+// replaced) reads them.
 void report_unused_render_keys(const RenderSection& section, const RenderSettings& settings,
                                Diagnostics& diagnostics);
 

@@ -120,6 +120,14 @@ TEST(RenderOptions, KeysTheMethodDoesNotReadAreWarnedAboutByPlace) {
     EXPECT_EQ(diagnostics.warnings[0],
               "r.json:/render/light_samples: not used by integrator 'path'");
     EXPECT_EQ(diagnostics.warnings[1], "r.json:/render/mlt/chains: not used by integrator 'path'");
+
+    // --integrator raster over the file's path: spp was the file's path's, no mistake.
+    settings.method = Method::kRaster;
+    Diagnostics overridden;
+    report_unused_render_keys(section, settings, overridden);
+    ASSERT_EQ(overridden.warnings.size(), 2u);
+    EXPECT_EQ(overridden.warnings[0],
+              "r.json:/render/light_samples: not used by integrator 'raster'");
 }
 
 }  // namespace

@@ -25,8 +25,8 @@ struct RenderRequest {
 
 // What a render tells besides its image.
 struct RenderStatus {
-    bool complete = true;            // false after a requested stop (progressive methods)
-    uint32_t passes = 0;             // progressive methods: the passes the image holds
+    bool complete = true;            // false after a requested stop (interruptible methods)
+    std::string done;                // how much it rendered: "12 of 64 passes"
     std::string report;              // what mlt and radiosity tell about their run (one line)
     std::optional<CullStats> cull;   // raster: the frame's visibility culling
     std::optional<Image> level_map;  // raster with settings.level_map

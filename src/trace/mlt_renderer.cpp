@@ -124,7 +124,8 @@ bool mutate(Chain& chain, const PrimaryPath& path, Film& lanes, int lane) {
 
 }  // namespace
 
-Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics) {
+Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics,
+                 const std::function<bool()>& stop_requested) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const TraceSettings& s = ctx.settings;
@@ -132,6 +133,7 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
 
     const std::vector<double> cdf = bootstrap_cdf(path, s);
     MltStatistics stats;
+    stats.planned_rounds = uint32_t(kRounds);
     stats.normalization = cdf.empty() ? 0.0 : cdf.back() / double(cdf.size());
     const uint64_t mutations_per_pixel = uint64_t(s.samples_per_pixel);
     const uint64_t mutations = mutations_per_pixel * uint64_t(s.width) * uint64_t(s.height);
@@ -141,7 +143,8 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
         Film lanes(s.width, s.height, s.filter);
         lanes.clear_splats();
         std::vector<uint64_t> accepted(kSplatLanes, 0);
-        for (uint64_t round = 0; round < kRounds; ++round) {
+        for (uint64_t round = 0; round < kRounds; ++round, ++stats.rounds) {
+            if (round > 0 && stop_requested && stop_requested()) break;
             tbb::parallel_for(0, kSplatLanes, [&](int lane) {
                 auto [first, last] = lane_range(lane, chains.size());
                 for (size_t c = first; c < last; ++c) {
@@ -154,12 +157,17 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
             });
             if (progress) progress->update(int64_t(round + 1), int64_t(kRounds));
         }
-        const float scale = float(stats.normalization / double(mutations_per_pixel));
+        for (const std::optional<Chain>& chain : chains)
+            stats.mutations += chain->steps * stats.rounds / kRounds;
+        // b / mutations per pixel when complete; a stopped render made fewer.
+        const double pixels = double(s.width) * double(s.height);
+        const float scale =
+            stats.mutations ? float(stats.normalization * pixels / double(stats.mutations)) : 0.0f;
         image = lanes.sum_splats();
         for (Color& p : image.pixels) p *= scale;
-        stats.mutations = mutations;
         for (uint64_t a : accepted) stats.accepted += a;
-    }
+    } else
+        stats.rounds = stats.planned_rounds;
     if (progress) progress->finish();
     stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (statistics) *statistics = stats;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
 #include "core/progress.h"
 #include "film/image.h"
@@ -10,9 +11,11 @@ namespace glint {
 
 struct MltStatistics {
     double normalization = 0.0;  // b: the mean luminance over the whole film, from the bootstrap
-    uint64_t mutations = 0;
+    uint64_t mutations = 0;      // made (fewer than planned when stopped)
     uint64_t accepted = 0;
     double seconds = 0.0;
+    uint32_t rounds = 0, planned_rounds = 0;  // the lanes join after each round
+    bool complete() const { return rounds == planned_rounds; }
 };
 
 // Primary-sample-space Metropolis light transport (Kelemen et al. 2002) over `path`'s paths,
@@ -31,7 +34,11 @@ struct MltStatistics {
 //
 // Chains run in a fixed number of lanes, each splatting into its own film, summed in order:
 // the image depends on the seed and the settings, not on the thread count.
+//
+// `stop_requested` (Ctrl-C) is asked after every round; a stopped render's image is scaled by
+// the mutations it made, so it is as bright as the full one, only noisier.
 Image render_mlt(const RenderContext& context, Progress* progress,
-                 MltStatistics* statistics = nullptr);
+                 MltStatistics* statistics = nullptr,
+                 const std::function<bool()>& stop_requested = {});
 
 }  // namespace glint

@@ -171,6 +171,26 @@ TEST(Mlt, ImagesAreIdenticalForOneAndTwoThreads) {
     }
 }
 
+// Ctrl-C between rounds keeps the image so far, scaled by the mutations it made: as bright as a
+// finished render (the furnace's emission / (1 − albedo)), only noisier.
+TEST(Mlt, AStoppedRenderIsAsBrightAsAFinishedOne) {
+    const Color emission(0.3f, 0.6f, 1.0f);
+    const float albedo = 0.7f;
+    test::SceneJob scene = test::furnace_scene(albedo, emission, "mlt");
+    scene.settings.samples_per_pixel = 64;
+    ProgressiveOptions options;
+    int asked = 0;
+    options.stop_requested = [&] { return ++asked == 8; };  // asked after every round
+    RenderStatus status;
+    Image image = test::render(scene, 0, nullptr, AcceleratorKind::kEmbree, options, &status);
+    EXPECT_FALSE(status.complete);
+    EXPECT_EQ(status.done, "8 of 64 rounds of mutations");
+    for (int c = 0; c < 3; ++c) {
+        double expected = emission[c] / (1.0 - albedo);
+        EXPECT_NEAR(channel_stats(image, c).mean, expected, 0.02 * expected) << c;
+    }
+}
+
 // With no light anywhere no bootstrap path has a contribution: the image is black, at once.
 TEST(Mlt, ASceneWithoutLightIsBlack) {
     test::SceneJob scene = test::furnace_scene(0.5f, Color(0.0f), "mlt");

@@ -46,7 +46,7 @@ TEST(ProgressiveRender, ResumedRenderIsBitIdenticalToAnUninterruptedOne) {
         RenderStatus status;
         Image partial = render(scene, 2, nullptr, AcceleratorKind::kBvh, options, &status);
         EXPECT_FALSE(status.complete);
-        EXPECT_EQ(status.passes, 4u);
+        EXPECT_EQ(status.done, "4 of 9 passes");
         EXPECT_FALSE(same_pixels(partial, uninterrupted));
 
         ProgressiveOptions resume;
@@ -54,7 +54,7 @@ TEST(ProgressiveRender, ResumedRenderIsBitIdenticalToAnUninterruptedOne) {
         resume.resume = true;
         Image resumed = render(scene, 1, nullptr, AcceleratorKind::kBvh, resume, &status);
         EXPECT_TRUE(status.complete);
-        EXPECT_EQ(status.passes, 9u);
+        EXPECT_EQ(status.done, "9 of 9 passes");
         EXPECT_TRUE(same_pixels(resumed, uninterrupted));
     }
 }
