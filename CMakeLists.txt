@@ -41,6 +41,6 @@ if(GLINT_BUILD_BENCH)
     add_subdirectory(bench)
 endif()
 
-if(GLINT_BUILD_FUZZERS)
+if(GLINT_BUILD_TESTS OR GLINT_BUILD_FUZZERS)
     add_subdirectory(fuzz)
 endif()

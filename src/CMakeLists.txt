@@ -7,7 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${PROJECT_SOURCE
 # The layers, bottom up (docs/architecture.md). trace/, raster/, radiosity/ and visibility/ stand
 # side by side; render/ combines them; app/ wires render/ to the command line.
 glint_layer(core
-    SOURCES core/file_writer.cpp core/memory_budget.cpp core/parallel.cpp core/progress.cpp
+    SOURCES core/error.cpp core/file_writer.cpp core/memory_budget.cpp core/parallel.cpp core/progress.cpp
             core/transform.cpp
     LIBRARIES glm::glm fmt::fmt TBB::tbb)
 target_compile_definitions(glint_core PUBLIC GLM_ENABLE_EXPERIMENTAL)

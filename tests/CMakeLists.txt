@@ -11,7 +11,7 @@ target_compile_definitions(glint_tests PRIVATE
     GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLINT_EXE="$<TARGET_FILE:glint>")
-target_link_libraries(glint_tests PRIVATE glint_app glint_test_support nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+target_link_libraries(glint_tests PRIVATE glint_app glint_fuzz_targets glint_test_support nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                                           PkgConfig::STB GTest::gtest_main)
 add_dependencies(glint_tests glint)
 include(GoogleTest)

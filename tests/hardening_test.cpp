@@ -211,12 +211,46 @@ TEST(Hardening, MessagesAreOneShortLineNamingThePath) {
     const test::CliResult r = run_glint("info " + quote(huge));
     expect_refused(r, "huge.json:/objects/0/type: unknown object type 'xxx");
     EXPECT_LT(r.output.size(), 1000u);
-    EXPECT_NE(r.output.find("more characters)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("more bytes)"), std::string::npos) << r.output;
     // A folder named as an object file.
     std::filesystem::create_directory(dir.path() / "model.obj");
     const std::string scene = write(dir, "s.json", R"({"objects": [
         {"type": "obj", "file": "model.obj"}]})");
     expect_refused(run_glint("info " + quote(scene)), "model.obj: is a directory, not a file");
+}
+
+// Control characters (a terminal's escape sequences) and bytes that are not UTF-8, from a file,
+// reach the terminal escaped: in errors and in warnings alike.
+TEST(Hardening, MessagesEchoingAFileAreEscapedToPrintableUtf8) {
+    test::TempDir dir;
+    auto expect_printable = [](const test::CliResult& r) {
+        for (char c : r.output)
+            EXPECT_TRUE(c == '\n' || uint8_t(c) >= 0x20) << int(c) << " in " << r.output;
+        EXPECT_EQ(r.output.find('\xff'), std::string::npos) << r.output;
+    };
+    const std::string gltf =
+        write(dir, "evil.gltf",
+              "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":4,"
+              "\"uri\":\"\\u001b[2J.bin\"}]}");
+    test::CliResult r = run_glint("info " + quote(gltf));
+    expect_refused(r, "buffers[0].uri: no file '\\x1b[2J.bin' beside the glTF");
+    expect_printable(r);
+    const std::string broken = write(dir, "broken.json", "{\"objects\": [\xff]}");
+    r = run_glint("info " + quote(broken));
+    expect_refused(r, "broken.json:1:14: invalid JSON");
+    expect_printable(r);
+    const std::string warned = write(dir, "warned.gltf",
+                                     "{\"asset\":{\"version\":\"2.0\"},"
+                                     "\"extensionsUsed\":[\"EXT_\\u0007\"]}");
+    r = run_glint("info " + quote(warned));
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("EXT_\\x07"), std::string::npos) << r.output;
+    expect_printable(r);
+    const std::string obj =
+        write(dir, "names.obj", "mtllib \x1b\xfe.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    r = run_glint("info " + quote(obj));
+    EXPECT_NE(r.output.find("\\x1b\\xfe.mtl"), std::string::npos) << r.output;
+    expect_printable(r);
 }
 
 TEST(Hardening, ATinyPatchSizeIsRefusedNotWrappedRound) {

@@ -13,20 +13,13 @@ class InputError : public std::runtime_error {
         : std::runtime_error(format(file, place, what)) {}
 
   private:
-    // One line, and a readable one: a value echoed from a hostile file (a 5 MB string) is cut.
     static std::string format(const std::string& file, const std::string& place,
-                              const std::string& what) {
-        constexpr size_t kLongest = 600;
-        std::string out = file;
-        if (!place.empty()) out += (out.empty() ? "" : ":") + place;
-        out = out.empty() ? what : out + ": " + what;
-        for (char& c : out)
-            if (c == '\n' || c == '\r') c = ' ';
-        if (out.size() > kLongest)
-            out = out.substr(0, kLongest) + "… (" + std::to_string(out.size() - kLongest) +
-                  " more characters)";
-        return out;
-    }
+                              const std::string& what);
 };
+
+// One line a terminal shows as it is, whatever a hostile file put in it: line breaks become
+// spaces, other control characters and bytes that are not UTF-8 become \xNN, and text beyond
+// `longest` bytes is cut (at a character) with a count of what was left out.
+std::string printable_line(const std::string& text, size_t longest);
 
 }  // namespace glint

@@ -1,5 +1,6 @@
 #include "film/checkpoint.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -32,13 +33,17 @@ uint64_t checksum(Header h, const Accumulator& film) {
     return hash.hash();
 }
 
+size_t file_size_for(int width, int height) {
+    return sizeof(Header) + size_t(width) * size_t(height) * sizeof(glm::dvec3);
+}
+
 [[noreturn]] void damaged(const std::string& path, const std::string& what) {
     throw InputError(path, "", "damaged checkpoint (" + what + "); render without --resume");
 }
 
 }  // namespace
 
-void save_checkpoint(const std::string& path, const Accumulator& film, uint64_t fingerprint) {
+std::string checkpoint_bytes(const Accumulator& film, uint64_t fingerprint) {
     Header h{};
     std::memcpy(h.magic, kMagic, sizeof kMagic);
     h.fingerprint = fingerprint;
@@ -49,7 +54,39 @@ void save_checkpoint(const std::string& path, const Accumulator& film, uint64_t 
     std::string bytes(reinterpret_cast<const char*>(&h), sizeof h);
     bytes.append(reinterpret_cast<const char*>(film.sum.data()),
                  film.sum.size() * sizeof(glm::dvec3));
-    write_file(path, bytes);  // renamed into place: a kill mid-write keeps the last checkpoint
+    return bytes;
+}
+
+void save_checkpoint(const std::string& path, const Accumulator& film, uint64_t fingerprint) {
+    // Renamed into place: a kill mid-write keeps the last checkpoint.
+    write_file(path, checkpoint_bytes(film, fingerprint));
+}
+
+Accumulator parse_checkpoint(std::string_view bytes, const std::string& name, uint64_t fingerprint,
+                             int width, int height) {
+    Header h{};
+    if (bytes.size() < sizeof h || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+        throw InputError(name, "", "not a glint checkpoint (or one of an older glint)");
+    std::memcpy(&h, bytes.data(), sizeof h);
+    if (h.fingerprint != fingerprint)
+        throw InputError(name, "",
+                         "the checkpoint was written by a render of another scene or with other "
+                         "settings; render without --resume to start again");
+    // Every field against the job, before the size of anything is taken from the file.
+    if (h.width != width || h.height != height)
+        damaged(name, "its image is " + std::to_string(h.width) + "x" + std::to_string(h.height) +
+                          ", the render's " + std::to_string(width) + "x" + std::to_string(height));
+    if (bytes.size() != file_size_for(width, height)) damaged(name, "truncated or too long");
+    Accumulator film(width, height);
+    film.passes = h.passes;
+    std::memcpy(film.sum.data(), bytes.data() + sizeof h, film.sum.size() * sizeof(glm::dvec3));
+    if (checksum(h, film) != h.checksum) damaged(name, "checksum mismatch");
+    // A checksum is no proof: what would make the image NaN or a division by zero is refused too.
+    if (film.passes == 0) damaged(name, "no passes");
+    for (const glm::dvec3& s : film.sum)
+        if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.z))
+            damaged(name, "a sum is not finite");
+    return film;
 }
 
 Accumulator load_checkpoint(const std::string& path, uint64_t fingerprint, int width, int height) {
@@ -57,31 +94,15 @@ Accumulator load_checkpoint(const std::string& path, uint64_t fingerprint, int w
     if (!std::filesystem::exists(path, missing))
         throw InputError(path, "", "no checkpoint to resume from");
     require_regular_file(path);
-    const size_t expected = sizeof(Header) + size_t(width) * size_t(height) * sizeof(glm::dvec3);
-    std::error_code error;
-    const uintmax_t size = std::filesystem::file_size(path, error);
+    // Never read more than the job's checkpoint can be: the file's size decides nothing.
+    const size_t limit = file_size_for(width, height) + 1;
     std::ifstream in(path, std::ios::binary);
-    if (error || !in) throw InputError(path, "", "cannot read the checkpoint");
-    Header h{};
-    in.read(reinterpret_cast<char*>(&h), sizeof h);
-    if (!in || std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
-        throw InputError(path, "", "not a glint checkpoint (or one of an older glint)");
-    if (h.fingerprint != fingerprint)
-        throw InputError(path, "",
-                         "the checkpoint was written by a render of another scene or with other "
-                         "settings; render without --resume to start again");
-    // Every field against the job, before the size of anything is taken from the file.
-    if (h.width != width || h.height != height)
-        damaged(path, "its image is " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-                          ", the render's " + std::to_string(width) + "x" + std::to_string(height));
-    if (size != expected) damaged(path, "truncated or too long");
-    Accumulator film(width, height);
-    film.passes = h.passes;
-    in.read(reinterpret_cast<char*>(film.sum.data()),
-            std::streamsize(film.sum.size() * sizeof(glm::dvec3)));
-    if (!in) damaged(path, "truncated");
-    if (checksum(h, film) != h.checksum) damaged(path, "checksum mismatch");
-    return film;
+    if (!in) throw InputError(path, "", "cannot read the checkpoint");
+    std::string bytes(limit, '\0');
+    in.read(bytes.data(), std::streamsize(limit));
+    if (in.bad()) throw InputError(path, "", "cannot read the checkpoint");
+    bytes.resize(size_t(in.gcount()));
+    return parse_checkpoint(bytes, path, fingerprint, width, height);
 }
 
 }  // namespace glint

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "film/accumulator.h"
 
@@ -16,5 +17,11 @@ void save_checkpoint(const std::string& path, const Accumulator& film, uint64_t 
 // Throws InputError naming the file when it is missing, damaged (checksum, size, any header
 // field that does not match the job), or made by another render.
 Accumulator load_checkpoint(const std::string& path, uint64_t fingerprint, int width, int height);
+
+// The file's bytes, and back: what save_checkpoint writes and load_checkpoint reads. `name`
+// (the file) is for the messages; width and height are the job's, at least 1 each.
+std::string checkpoint_bytes(const Accumulator& film, uint64_t fingerprint);
+Accumulator parse_checkpoint(std::string_view bytes, const std::string& name, uint64_t fingerprint,
+                             int width, int height);
 
 }  // namespace glint

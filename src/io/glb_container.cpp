@@ -56,6 +56,9 @@ void validate_glb_container(const uint8_t* data, size_t size, const std::string&
             if (chunk_length == 0) fail(source, offset, "the JSON chunk is empty");
             if (chunk_length >= 3 && std::memcmp(data + offset + 8, "\xEF\xBB\xBF", 3) == 0)
                 fail(source, offset + 8, "JSON must not start with a byte order mark");
+        } else if (chunk_index == 1 && chunk_type != kBinChunk) {
+            fail(source, offset,
+                 "the second chunk must be BIN; chunks of other types may only follow it");
         } else if (chunk_type == kBinChunk) {
             if (seen_bin) fail(source, offset, "a second BIN chunk");
             if (chunk_index != 1)

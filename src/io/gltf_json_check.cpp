@@ -46,6 +46,7 @@ class GltfJsonCheck {
             const std::string at = path("bufferViews", i);
             if (!member(view, "buffer")) fail(at + ".buffer", "missing");
             reference(view, "buffer", "buffers", at);
+            positive_integer(view, "byteLength", at);
             if (const Json* stride = member(view, "byteStride")) {
                 const int64_t s = stride->is_number_integer() ? stride->get<int64_t>() : -1;
                 if (s < 4 || s > 252 || s % 4 != 0)
@@ -83,7 +84,21 @@ class GltfJsonCheck {
                 fail(at + ".type", (type ? "'" + shown(*type) + "'" : std::string("missing")) +
                                        " is not one of SCALAR, VEC2, VEC3, VEC4, MAT2, MAT3, MAT4");
             reference(a, "bufferView", "bufferViews", at);
+            component_type(a, at, false);
+            count_of(a, at);
+            if (const Json* sparse = member(a, "sparse"); sparse && sparse->is_object()) {
+                count_of(*sparse, at + ".sparse");
+                for (const char* part : {"indices", "values"}) {
+                    const std::string where = at + ".sparse." + part;
+                    const Json* p = member(*sparse, part);
+                    if (!p || !p->is_object()) fail(where, "missing, or not an object");
+                    required(*p, "bufferView", where);
+                    reference(*p, "bufferView", "bufferViews", where);
+                    if (std::string(part) == "indices") component_type(*p, where, true);
+                }
+            }
         }
+        for (size_t i = 0; i < count("materials"); ++i) check_material_factors(i);
         for (size_t i = 0; i < count("images"); ++i) {
             const Json& image = doc_["images"][i];
             const std::string at = path("images", i);
@@ -139,6 +154,50 @@ class GltfJsonCheck {
             if (*type == "spot" && !member(light, "spot"))
                 fail(at + ".spot", "missing (a spot light needs its cone angles)");
         }
+    }
+
+    // tinygltf refuses factors of the wrong length; glint says where they are.
+    void check_material_factors(size_t i) const {
+        const Json& material = doc_["materials"][i];
+        const std::string at = path("materials", i);
+        numbers(material, "emissiveFactor", 3, at);
+        if (const Json* pbr = member(material, "pbrMetallicRoughness"); pbr && pbr->is_object())
+            numbers(*pbr, "baseColorFactor", 4, at + ".pbrMetallicRoughness");
+    }
+
+    void numbers(const Json& object, const char* key, size_t n, const std::string& at) const {
+        const Json* value = member(object, key);
+        if (!value) return;
+        bool ok = value->is_array() && value->size() == n;
+        for (size_t k = 0; ok && k < n; ++k) ok = (*value)[k].is_number();
+        if (!ok)
+            fail(at + "." + key,
+                 "'" + shown(*value) + "' is not an array of " + std::to_string(n) + " numbers");
+    }
+
+    void positive_integer(const Json& object, const char* key, const std::string& at) const {
+        const Json* value = member(object, key);
+        if (!value || !value->is_number_integer() || value->get<int64_t>() < 1)
+            fail(at + "." + key, "missing, or not a positive integer");
+    }
+
+    void count_of(const Json& object, const std::string& at) const {
+        const Json* value = member(object, "count");
+        if (!value || !value->is_number_integer() || value->get<int64_t>() < 0)
+            fail(at + ".count", "missing, or not a count");
+    }
+
+    // 5120..5126 but 5124 (signed 32-bit is not in glTF); index types are unsigned.
+    void component_type(const Json& object, const std::string& at, bool index) const {
+        const Json* value = member(object, "componentType");
+        const int64_t t = value && value->is_number_integer() ? value->get<int64_t>() : int64_t(-1);
+        const bool valid =
+            index ? t == 5121 || t == 5123 || t == 5125 : t >= 5120 && t <= 5126 && t != 5124;
+        if (!valid)
+            fail(at + ".componentType",
+                 (value ? "'" + shown(*value) + "'" : std::string("missing")) +
+                     (index ? " is not an unsigned integer type (5121, 5123, 5125)"
+                            : " is not a glTF component type (5120-5123, 5125, 5126)"));
     }
 
     void check_buffer(size_t i) const {

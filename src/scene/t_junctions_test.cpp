@@ -47,8 +47,11 @@ TEST(TJunctions, ACornerOnAnotherMeshsEdgeBecomesACornerOfThatEdge) {
     EXPECT_FALSE(clockwise);                                // counter-clockwise
     EXPECT_EQ(wall.indices.size(), 3u * (1 + 4));           // one triangle kept, one fanned
     // The inserted corner's attributes are the edge's, interpolated.
-    for (const SurfaceVertex& v : wall.vertices)
-        if (v.position == Vec3(2, 2, 0)) EXPECT_EQ(v.uv, Vec2(2, 2));
+    for (const SurfaceVertex& v : wall.vertices) {
+        if (v.position == Vec3(2, 2, 0)) {
+            EXPECT_EQ(v.uv, Vec2(2, 2));
+        }
+    }
     EXPECT_EQ(lintel.indices, lintel_before.indices);  // no corner of the wall inside its edges
     EXPECT_EQ(far_away.indices, far_before.indices);
 }
