@@ -169,6 +169,8 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
          "key.json:/render/mlt/sigmma: unknown member 'sigmma' (expected one of: "},
         {"render --eye 1,2", "--eye"},
         {"render --fov 200", "--fov"},
+        {"render --exposure nan", "--exposure: must be between -64 and 64 stops"},
+        {"render --exposure 1e30", "--exposure: must be between -64 and 64 stops"},
         {"render -o out.bmp", "unknown image format"},
         {"render scene.txt", "unknown scene format"},
         {"render --no-such-flag", "no-such-flag"},

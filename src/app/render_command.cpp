@@ -179,6 +179,10 @@ int run_render(const RenderArgs& args) {
         scene.fog.evaluation = parse_named(kFogEvaluationNames, *args.fog_evaluation,
                                            "fog evaluation", "", "--fog-eval");
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
+    // Beyond ±64 stops no pixel is left between black and white (2^1e30 is infinite); the test
+    // refuses NaN too.
+    if (!(std::abs(args.exposure) <= 64.0f))
+        throw InputError("", "--exposure", "must be between -64 and 64 stops");
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     const MethodInfo& method = method_info(settings.method);
     check_method_support(args, method);
