@@ -149,11 +149,13 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--look-at", a.look_at, "Point the camera looks at, x,y,z");
     cmd.add_option("--up", a.up, "Camera up direction x,y,z");
     cmd.add_option("--fov", a.fov, "Vertical field of view in degrees");
-    cmd.add_option("--checkpoint-every", a.checkpoint_every,
-                   "Progressive methods: save the accumulated state to OUTPUT.checkpoint every SECONDS");
+    cmd.add_option(
+        "--checkpoint-every", a.checkpoint_every,
+        "Progressive methods: save the accumulated state to OUTPUT.checkpoint every SECONDS");
     cmd.add_flag("--resume", a.resume, "Progressive methods: continue from OUTPUT.checkpoint");
-    cmd.add_option("--preview-every", a.preview_every,
-                   "Progressive methods: write the running image to OUTPUT.preview.png every SECONDS");
+    cmd.add_option(
+        "--preview-every", a.preview_every,
+        "Progressive methods: write the running image to OUTPUT.preview.png every SECONDS");
     cmd.add_flag("--stats", a.stats, "raster: print the frame's culling statistics");
     cmd.add_option("--stats-json", a.stats_json, "raster: write the culling statistics to FILE");
     cmd.add_flag("--overlay", a.overlay,
