@@ -104,6 +104,29 @@ TEST(Cli, OneAndTwoThreadsWriteIdenticalFiles) {
     EXPECT_EQ(read_bytes(one), read_bytes(two));
 }
 
+// Exposure and tone map are the scene's to choose too (its README picture needs them), and the
+// command line overrides them as it does every render setting.
+TEST(Cli, ExposureAndToneMapComeFromTheSceneOrTheCommandLine) {
+    test::TempDir dir;
+    auto scene = [&](const std::string& name, const std::string& extra) {
+        return dir.file(name, R"({"render": {"width": 24, "height": 16, "integrator": "raycast")" +
+                                  extra + R"(}, "objects": [{"type": "sphere"}],
+            "lights": [{"type": "point", "position": [2, 3, 4], "intensity": 40}]})");
+    };
+    const std::string plain = scene("plain.json", ""),
+                      toned = scene("toned.json", R"(, "exposure": 2, "tonemap": "reinhard")");
+    auto png = [&](const std::string& file, const std::string& flags, const std::string& out) {
+        const std::string path = (dir.path() / out).string();
+        Result r = run("render " + quote(file) + flags + " --quiet -o " + quote(path));
+        EXPECT_EQ(r.status, 0) << r.output;
+        return read_bytes(path);
+    };
+    const std::string from_scene = png(toned, "", "a.png");
+    EXPECT_EQ(from_scene, png(plain, " --exposure 2 --tonemap reinhard", "b.png"));
+    EXPECT_NE(from_scene, png(plain, "", "c.png"));
+    EXPECT_EQ(png(toned, " --exposure 0 --tonemap clamp", "d.png"), png(plain, "", "e.png"));
+}
+
 TEST(Cli, InfoPrintsCountsAndBounds) {
     GLINT_REQUIRE_SHARED();
     Result r = run("info " + quote(cornell_obj()));
@@ -169,8 +192,9 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
          "key.json:/render/mlt/sigmma: unknown member 'sigmma' (expected one of: "},
         {"render --eye 1,2", "--eye"},
         {"render --fov 200", "--fov"},
-        {"render --exposure nan", "--exposure: must be between -64 and 64 stops"},
-        {"render --exposure 1e30", "--exposure: must be between -64 and 64 stops"},
+        {"render --exposure nan", "--exposure: expected a finite number, got 'nan'"},
+        {"render --exposure 1e30", "--exposure: must be between -64 and 64"},
+        {"render --tonemap filmic", "unknown tone map 'filmic'"},
         {"render -o out.bmp", "unknown image format"},
         {"render scene.txt", "unknown scene format"},
         {"render --no-such-flag", "no-such-flag"},

@@ -253,6 +253,29 @@ TEST(Hardening, MessagesEchoingAFileAreEscapedToPrintableUtf8) {
     expect_printable(r);
 }
 
+// One range per option, the same from the command line and the scene file; the largest value
+// allowed must itself be safe: 1,024 bounces between two facing mirrors, in both builds.
+TEST(Hardening, OptionsHaveOneRangeAndItsLimitIsSafe) {
+    test::TempDir dir;
+    const std::string mirrors = write(dir, "mirrors.json", R"({
+        "render": {"width": 8, "height": 8, "integrator": "whitted"},
+        "camera": {"eye": [0, 0, 0.5], "look_at": [0, 0, -1], "fov": 10},
+        "materials": {"mirror": {"base_color": [0, 0, 0], "reflectivity": 1}},
+        "lights": [{"type": "point", "position": [0, 0, 0], "intensity": 1}],
+        "objects": [
+            {"type": "plane", "point": [0, 0, -1], "normal": [0, 0, 1], "material": "mirror"},
+            {"type": "plane", "point": [0, 0, 1], "normal": [0, 0, -1], "material": "mirror"}]})");
+    const std::string out = quote((dir.path() / "m.pfm").string());
+    expect_refused(run_glint("render " + quote(mirrors) + " --max-depth 100000000 -o " + out),
+                   "--max-depth: must be between 0 and 1024, got 100000000");
+    EXPECT_EQ(run_glint("render " + quote(mirrors) + " --max-depth 1024 -q -o " + out).status, 0);
+    const std::string deep = write(dir, "deep.json", R"({"render": {"max_depth": 1025}})");
+    expect_refused(run_glint("render " + quote(deep) + " -o " + out),
+                   "deep.json:/render/max_depth: must be between 0 and 1024");
+    expect_refused(run_glint("render --integrator mlt --mlt-chains 2147483647 -o " + out),
+                   "--mlt-chains: must be between 1 and 16777216");
+}
+
 TEST(Hardening, ATinyPatchSizeIsRefusedNotWrappedRound) {
     GLINT_REQUIRE_SHARED();
     test::TempDir dir;

@@ -23,8 +23,6 @@ struct RenderArgs {
     std::vector<TableFlag> table_flags;  // the render settings, one per flag of the table
     std::optional<std::string> fog_evaluation;
     int threads = 0;
-    float exposure = 0.0f;
-    std::string tone_map = "clamp";
     bool exr_half = false;
     bool png_linear = false;
     bool dither = false;

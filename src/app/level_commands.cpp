@@ -105,7 +105,8 @@ int run_walk(const WalkArgs& args) {
         if (args.output_pattern) {
             std::string name = frame_name(*args.output_pattern, f);
             prepare_output(name);
-            write_image(name, renderer.render(camera, shading, &draw), ImageWriteOptions{});
+            write_image(name, renderer.render(camera, shading, &draw),
+                        ImageWriteOptions{settings.exposure, settings.tone_map});
         }
     }
     if (args.stats_json) write_cull_stats_json(*args.stats_json, frames);

@@ -141,9 +141,6 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
                  "PNG holds clamped linear values, no exposure, tone map or sRGB");
     cmd.add_flag("--dither", a.dither, "Dither before 8-bit PNG output against banding");
     cmd.add_option("--threads", a.threads, "Worker threads (0: all cores)")->capture_default_str();
-    cmd.add_option("--exposure", a.exposure, "Exposure in stops, PNG only")->capture_default_str();
-    cmd.add_option("--tonemap", a.tone_map, "PNG tone map: " + names_of(kToneMapNames))
-        ->capture_default_str();
     cmd.add_flag("--exr-half", a.exr_half, "Write EXR channels as half floats");
     cmd.add_option("--eye", a.eye, "Camera position x,y,z");
     cmd.add_option("--look-at", a.look_at, "Point the camera looks at, x,y,z");
@@ -181,16 +178,11 @@ int run_render(const RenderArgs& args) {
         scene.fog.evaluation = parse_named(kFogEvaluationNames, *args.fog_evaluation,
                                            "fog evaluation", "", "--fog-eval");
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
-    // Beyond ±64 stops no pixel is left between black and white (2^1e30 is infinite); the test
-    // refuses NaN too.
-    if (!(std::abs(args.exposure) <= 64.0f))
-        throw InputError("", "--exposure", "must be between -64 and 64 stops");
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     const MethodInfo& method = method_info(settings.method);
     check_method_support(args, method);
-    ImageWriteOptions write_options{
-        args.exposure, parse_named(kToneMapNames, args.tone_map, "tone map", "", "--tonemap"),
-        args.exr_half, args.png_linear, args.dither};
+    ImageWriteOptions write_options{settings.exposure, settings.tone_map, args.exr_half,
+                                    args.png_linear, args.dither};
     ProgressiveOptions progressive = progressive_options(args, write_options);
     // Every output is checked before the render, not after minutes of it.
     check_image_output(args.output);

@@ -99,7 +99,10 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
     if (keys.has(m.name, "Pm")) out.metallic = glm::clamp(float(m.metallic), 0.0f, 1.0f);
     out.metallic_roughness = keys.has(m.name, "Pr") || keys.has(m.name, "Pm");
 
-    switch (m.illum) {
+    // tinyobjloader reports 0 for an MTL without `illum`; only a written illum selects a model,
+    // else Kd, Ks and Ns decide, as illum 2 does.
+    const int illum = keys.has(m.name, "illum") ? m.illum : 2;
+    switch (illum) {
         case 0:
             out.unlit = true;
             break;  // colour on, no lighting
@@ -116,7 +119,7 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
         case 7:
         case 9:  // glass: reflection and refraction
             out.reflectivity = glm::clamp(max3(m.specular), 0.0f, 1.0f);
-            if (m.illum != 4 && m.illum != 9)
+            if (illum != 4 && illum != 9)
                 out.transmission =
                     std::max(out.transmission, glm::clamp(max3(m.transmittance), 0.0f, 1.0f));
             break;

@@ -38,6 +38,7 @@ TEST(ObjLoader, CornellBoxHasItsObjectsMaterialsAndLight) {
             EXPECT_EQ(m.ambient, m.base_color);  // no Ka: ambient follows the base colour
         }
     EXPECT_TRUE(found_light);
+    for (const Material& m : scene.materials) EXPECT_FALSE(m.unlit) << m.name;  // no illum lines
     Bounds3 b = scene.finite_bounds();
     EXPECT_FLOAT_EQ(b.max.x, 556.0f);
     EXPECT_FLOAT_EQ(b.max.z, 559.2f);
@@ -65,6 +66,22 @@ TEST(ObjLoader, MapsMtlTermsOntoMaterials) {
     EXPECT_EQ(plain.ambient, Vec3(0.2f, 0.4f, 0.6f));
     EXPECT_EQ(plain.specular, Vec3(0.0f));  // illum 1: no specular
     EXPECT_EQ(scene.meshes[0].face_materials, (std::vector<int32_t>{1, 2}));
+}
+
+// tinyobjloader reports illum 0 (unlit) when the key is missing: the Cornell box's MTL has none
+// and rendered flat in the classic integrators. Only a written illum picks the model.
+TEST(ObjLoader, AMaterialWithoutIllumIsLitAndIllumZeroIsNot) {
+    test::TempDir dir;
+    dir.file("m.mtl",
+             "newmtl lit\nKd 0.5 0.5 0.5\nKs 0.2 0.2 0.2\nNs 10\n"
+             "newmtl unlit\nKd 0.5 0.5 0.5\nillum 0\n");
+    Scene scene = load_text(
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl lit\nf 1 2 3\nusemtl unlit\nf 1 3 2\n",
+        nullptr, dir.path().string());
+    ASSERT_EQ(scene.materials.size(), 3u);
+    EXPECT_FALSE(scene.materials[1].unlit);
+    EXPECT_EQ(scene.materials[1].specular, Vec3(0.2f));  // as illum 2
+    EXPECT_TRUE(scene.materials[2].unlit);
 }
 
 TEST(ObjLoader, ConcaveFaceIsTriangulatedByEarClipping) {

@@ -83,6 +83,12 @@ const std::vector<RenderOption>& table() {
         o.push_back(integer(
             "height", "--height", "Image height in pixels", kImageOptions,
             [](RenderSettings& s) -> int& { return s.height; }, 1, 1 << 16));
+        o.push_back(number(
+            "exposure", "--exposure", "Exposure in stops, PNG only", kImageOptions,
+            [](RenderSettings& s) -> float& { return s.exposure; }, false, -64.0f, 64.0f));
+        o.push_back(choice(
+            "tonemap", "--tonemap", "PNG tone map", kImageOptions,
+            [](RenderSettings& s) -> ToneMap& { return s.tone_map; }, kToneMapNames, "tone map"));
         o.push_back(integer(
             "spp", "--spp",
             "Samples per pixel: passes of one camera sample (ray methods), mutations (mlt)",

@@ -25,6 +25,7 @@ std::pair<std::string, std::string> valid_value(const RenderOption& o) {
     if (key == "shading") return {"\"uv\"", "uv"};
     if (key == "cull") return {"\"portals\"", "portals"};
     if (key == "radiosity/view") return {"\"raycast\"", "raycast"};
+    if (key == "tonemap") return {"\"aces\"", "aces"};
     if (key == "next_event" || key == "local_viewer") return {"false", "false"};
     if (key.find("probability") != std::string::npos) return {"0.25", "0.25"};
     if (key.find("sigma") != std::string::npos || key.find("threshold") != std::string::npos ||
@@ -61,9 +62,11 @@ TEST(RenderOptions, SceneFileAndCommandLineGiveTheSameSettings) {
         EXPECT_EQ(from_file.cull, from_flag.cull);
         EXPECT_EQ(from_file.radiosity_view, from_flag.radiosity_view);
         EXPECT_EQ(from_file.radiosity.patch_size, from_flag.radiosity.patch_size);
+        EXPECT_EQ(from_file.exposure, from_flag.exposure);
+        EXPECT_EQ(from_file.tone_map, from_flag.tone_map);
         ++compared;
     }
-    EXPECT_GE(compared, 18);
+    EXPECT_GE(compared, 20);
 }
 
 // Random render objects, from known and unknown keys with values of every JSON type: each is

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "accel/accelerator.h"
+#include "film/tone_map.h"
 #include "radiosity/radiosity_solver.h"
 #include "raster/raster_settings.h"
 #include "render/method.h"
@@ -41,6 +42,8 @@ struct RenderSettings {
     MltSettings mlt;
     RadiositySettings radiosity;
     RadiosityView radiosity_view = RadiosityView::kRaster;
+    float exposure = 0.0f;  // stops; PNG only, as the tone map
+    ToneMap tone_map = ToneMap::kClamp;
 
     TraceSettings trace() const {
         return {width,      height, samples_per_pixel, seed, max_depth, light_samples,

@@ -95,19 +95,32 @@ struct EdgePoint {
 };
 
 // Corners lie on an edge when their distance from it is below this fraction of its length:
-// float rounding of corners that coincide in exact arithmetic stays far below it.
+// float rounding of corners that coincide in exact arithmetic stays below it...
 constexpr double kOnEdge = 1e-5;
+// ...and below 4 units in the last place of the coordinates there (the corner's and the edge's
+// at that point; rounding moves each by half a unit at most). Along a wall a million units tall
+// the share of its length alone would take in corners metres away and pull the wall out of its
+// plane to meet them; beside small features far from the origin the ulps alone would take in
+// corners near a diagonal and open a crack inside the mesh.
+constexpr double kUlpsOnEdge = 4.0 * 0x1p-23;
+
+double magnitude(const glm::dvec3& p) {
+    return std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+}
 
 // The candidates lying inside the edge a → b, sorted along it.
 std::vector<EdgePoint> corners_inside(const std::vector<Vec3>& candidates, Vec3 a, Vec3 b) {
-    const glm::dvec3 da(a), d = glm::dvec3(b) - da;
-    const double length2 = glm::dot(d, d), tolerance = kOnEdge * std::sqrt(length2);
+    const glm::dvec3 da(a), db(b), d = db - da;
+    const double length2 = glm::dot(d, d);
     std::vector<EdgePoint> out;
     if (length2 == 0.0) return out;
     for (Vec3 p : candidates) {
-        const glm::dvec3 ap = glm::dvec3(p) - da;
+        const glm::dvec3 dp(p), ap = dp - da;
         const double t = glm::dot(ap, d) / length2;
         if (t <= 0.0 || t >= 1.0) continue;
+        const double tolerance =
+            std::min(kOnEdge * std::sqrt(length2),
+                     kUlpsOnEdge * (magnitude(dp) + (1.0 - t) * magnitude(da) + t * magnitude(db)));
         if (glm::length(ap - t * d) <= tolerance) out.push_back({t, p});
     }
     std::sort(out.begin(), out.end(),

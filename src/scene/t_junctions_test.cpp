@@ -64,5 +64,25 @@ TEST(TJunctions, MeshesThatShareWholeEdgesOrOneCornerAreLeftAlone) {
     EXPECT_EQ(a.indices.size() + b.indices.size() + c.indices.size(), 18u);
 }
 
+// Found by fuzzing a level: a wall a million units tall took in the corners of everything
+// within 1e-5 of its height of its edges, and its faces were pulled out of their plane to meet
+// them. Only corners within float rounding of an edge lie on it, however long the edge.
+TEST(TJunctions, ALongEdgeTakesInOnlyCornersThatAreOnIt) {
+    const float tall = 1e6f;
+    TriangleBatch wall = quad({0, 0, 0}, {1, 0, 0}, {1, tall, 0}, {0, tall, 0});
+    // A box corner 0.5 beside the wall's right edge, and one that is on it (at y = 2).
+    TriangleBatch beside = quad({1.5f, 1, 0}, {2, 1, 0}, {2, 2, 0}, {1.5f, 2, 0});
+    TriangleBatch touching = quad({1, 2, 0}, {2, 2, 0}, {2, 3, 0}, {1, 3, 0});
+    EXPECT_EQ(split_t_junctions({&wall, &beside}), 0u);
+    EXPECT_EQ(wall.indices.size(), 6u);
+    EXPECT_EQ(split_t_junctions({&wall, &touching}), 1u);
+    EXPECT_TRUE(has_corner(wall, Vec3(1, 2, 0)));
+    EXPECT_TRUE(has_corner(wall, Vec3(1, 3, 0)));
+    for (const SurfaceVertex& v : wall.vertices) EXPECT_EQ(v.position.z, 0.0f);  // in its plane
+    bool clockwise = false;
+    EXPECT_FLOAT_EQ(doubled_area(wall, clockwise), 2.0f * tall);
+    EXPECT_FALSE(clockwise);
+}
+
 }  // namespace
 }  // namespace glint
