@@ -13,11 +13,12 @@ namespace glint {
 
 namespace {
 
-// The horizontal direction (+z, −z, +x or −x from the centre) to look from: the one the
-// surfaces' summed vector area (Σ area × front normal) points to most. A closed surface sums to
-// zero — any side will do, and +z (glTF's front) is kept — while a room or a Cornell box, wound
-// to be seen from inside and open on one side, sums to the opening's direction.
-Vec3 viewing_side(const Scene& scene) {
+// The direction from the centre to look from. A room or a Cornell box, wound to be seen from
+// inside and open on one side, is seen through its opening: the horizontal side (+z, −z, +x or
+// −x) that the surfaces' summed vector area (Σ area × front normal) points to most. A closed
+// surface sums to zero; it is seen from a three-quarter view above, 45° round from glTF's front
+// (+z) towards +x and 30° up, so a box shows three faces, not one square.
+Vec3 viewing_direction(const Scene& scene) {
     glm::dvec3 sum(0.0);
     double total = 0.0;
     auto add = [&](Vec3 a, Vec3 b, Vec3 c) {
@@ -42,7 +43,9 @@ Vec3 viewing_side(const Scene& scene) {
         }
     }
     const Vec3 sides[] = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(-1, 0, 0)};
-    Vec3 best = sides[0];
+    const float elevation = glm::radians(30.0f), azimuth = glm::radians(45.0f);
+    Vec3 best(std::cos(elevation) * std::sin(azimuth), std::sin(elevation),
+              std::cos(elevation) * std::cos(azimuth));
     double best_dot = 0.05 * total;  // below this the surface is (nearly) closed
     for (Vec3 side : sides)
         if (glm::dot(sum, glm::dvec3(side)) > best_dot) {
@@ -50,6 +53,22 @@ Vec3 viewing_side(const Scene& scene) {
             best = side;
         }
     return best;
+}
+
+// Most models (glTF samples, OBJ downloads) carry no light; rendered as they are they come out
+// black with no hint why. They get a uniform white sky instead: the background for the
+// physically based integrators, and the same radiance as global ambient light for the classic
+// ones (a Lambertian surface under a uniform sky of radiance L, unoccluded, reflects albedo · L).
+void light_the_unlit(Scene& scene, const std::string& path, Diagnostics& diagnostics) {
+    const SceneCounts counts = scene.counts();
+    if (counts.lights > 0 || counts.emissive_materials > 0 ||
+        max_component(scene.ambient_light) > 0.0f || max_component(scene.background) > 0.0f)
+        return;
+    scene.background = scene.ambient_light = Color(1.0f);
+    diagnostics.warn(path +
+                     ": no light, emissive surface, ambient or background: lit by a uniform "
+                     "white sky (background and ambient 1; the light and radiosity integrators "
+                     "cannot use it and stay black)");
 }
 
 }  // namespace
@@ -62,7 +81,7 @@ Camera framing_camera(const Scene& scene) {
     float fov = 45.0f;
     float distance = radius / std::sin(glm::radians(0.5f * fov));
     Camera camera =
-        Camera::look_at(center + distance * viewing_side(scene), center, Vec3(0, 1, 0), fov);
+        Camera::look_at(center + distance * viewing_direction(scene), center, Vec3(0, 1, 0), fov);
     camera.near_clip = std::max(1e-4f, 0.01f * radius);
     camera.far_clip = 2.0f * distance + 2.0f * radius;
     return camera;
@@ -87,6 +106,7 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics, RenderSectio
         scene.camera = framing_camera(scene);
         scene.has_camera = true;
     }
+    light_the_unlit(scene, path, diagnostics);
     return scene;
 }
 

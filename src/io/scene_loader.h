@@ -17,9 +17,8 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics,
 // The built-in default scene (scenes/default.json, compiled into the binary).
 Scene default_scene(Diagnostics& diagnostics, RenderSection* render = nullptr);
 
-// A camera that sees the scene's whole bounds, looking at their centre horizontally from the side
-// where the most surface faces it (along −z from +z unless another side shows more: a room or a
-// Cornell box is seen through its open side).
+// A camera that sees the scene's whole bounds, looking at their centre: through the open side of
+// a room or a Cornell box, horizontally; a closed object from a three-quarter view above.
 Camera framing_camera(const Scene& scene);
 
 }  // namespace glint
