@@ -17,6 +17,7 @@
 #include "io/gltf_accessor.h"
 #include "io/gltf_camera_light.h"
 #include "io/gltf_json_check.h"
+#include "io/gltf_texture_transform.h"
 #include "io/gltf_validate.h"
 #include "io/image_io.h"
 
@@ -430,31 +431,9 @@ class GltfImporter {
             m.base_color_texture = texture_of(pbr.baseColorTexture.index, place);
             auto t = pbr.baseColorTexture.extensions.find("KHR_texture_transform");
             if (t != pbr.baseColorTexture.extensions.end())
-                m.base_color_uv_transform = uv_transform(t->second);
+                m.base_color_uv_transform = gltf_texture_transform(t->second);
         }
         return scene_.add_material(m);
-    }
-
-    // KHR_texture_transform: uv' = T · R · S · uv, with the extension's own matrices.
-    static Mat3 uv_transform(const tinygltf::Value& e) {
-        auto pair = [&](const char* key, double fallback) {
-            glm::dvec2 v(fallback);
-            if (e.Has(key) && e.Get(key).IsArray() && e.Get(key).ArrayLen() == 2)
-                for (int i = 0; i < 2; ++i)
-                    if (e.Get(key).Get(i).IsNumber() || e.Get(key).Get(i).IsInt())
-                        v[i] = e.Get(key).Get(i).GetNumberAsDouble();
-            return Vec2(v);
-        };
-        Vec2 offset = pair("offset", 0.0), scale = pair("scale", 1.0);
-        float rotation = float(number_or(e, "rotation", 0.0));
-        Mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
-        Mat3 rotate(std::cos(rotation), std::sin(rotation), 0, -std::sin(rotation),
-                    std::cos(rotation), 0, 0, 0, 1);
-        Mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
-        Mat3 m = translation * rotate * scaling;
-        for (int c = 0; c < 3; ++c)
-            if (!is_finite(m[c])) return Mat3(1.0f);
-        return m;
     }
 
     int32_t texture_of(int texture_index, const std::string& material_place) {

@@ -187,6 +187,35 @@ TEST(GltfLoader, UnlitAndTextureTransformAreUnderstood) {
     EXPECT_TRUE(scene.materials[size_t(scene.instances[0].material)].unlit);
 }
 
+// KHR_texture_transform on the Khronos sample that tests it: rotation turns the UVs
+// counter-clockwise in the UV map (v down), the transpose of the extension's GLSL listing
+// (KhronosGroup/glTF issue 1563): (1, 0) goes to (cos r, −sin r). "All" is T · R · S.
+TEST(GltfLoader, TextureTransformRotatesTheWayTheSampleExpects) {
+    GLINT_REQUIRE_SHARED();
+    Scene scene;
+    Diagnostics diagnostics;
+    load_gltf((test::shared_dir() / "assets/gltf/khronos-sample-models/TextureTransformTest/glTF/"
+                                    "TextureTransformTest.gltf")
+                  .string(),
+              ImportOptions{}, scene, diagnostics);
+    auto transform = [&](const std::string& name) {
+        for (const Material& m : scene.materials)
+            if (m.name == name) return m.base_color_uv_transform;
+        ADD_FAILURE() << "no material " << name;
+        return Mat3(1.0f);
+    };
+    const float r = 0.39269908f;
+    const Vec3 rotated = transform("Rotation") * Vec3(1, 0, 1);
+    EXPECT_NEAR(rotated.x, std::cos(r), 1e-6f);
+    EXPECT_NEAR(rotated.y, -std::sin(r), 1e-6f);
+    const Vec3 all = transform("All") * Vec3(0, 1, 1);
+    EXPECT_NEAR(all.x, -0.2f + 1.5f * std::sin(0.3f), 1e-6f);
+    EXPECT_NEAR(all.y, -0.1f + 1.5f * std::cos(0.3f), 1e-6f);
+    const Vec3 offset = transform("Offset UV") * Vec3(0.25f, 0.25f, 1);
+    EXPECT_NEAR(offset.x, 0.75f, 1e-6f);
+    EXPECT_NEAR(offset.y, 0.75f, 1e-6f);
+}
+
 // Regression (tinygltf's issue 416, found again by the conformance corpus under ASan): an image
 // URI that decodes to nothing made tinygltf open the base folder as a file and allocate 2^63 bytes.
 TEST(GltfLoader, ImageUriNamingAFolderIsNotRead) {
