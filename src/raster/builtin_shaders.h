@@ -94,24 +94,26 @@ struct AmbientShader {
 };
 
 // Lighting per vertex, as the lecture's vertex shader and OpenGL 2.1's fixed function do it:
-// the colour is clamped to [0, 1] at each vertex and interpolated perspective-correctly. Like
-// GL's two-sided lighting, a two-sided material gets a second colour per vertex for the
-// reversed normal, which back faces show.
+// the colour is clamped to [0, 1] at each vertex and interpolated perspective-correctly, and the
+// texture modulates it per pixel (GL_MODULATE: sampled at every fragment, not at the vertices,
+// so a texture on a few large triangles is not lost). Like GL's two-sided lighting, a two-sided
+// material gets a second colour per vertex for the reversed normal, which back faces show.
 struct GouraudShader {
-    static constexpr int kVaryings = 6;
+    static constexpr int kVaryings = 8;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const {
         Vec3 p = u.world_position(in), n = u.world_normal(in);
-        Color texel = u.texel(in.uv);
         auto lit = [&](Vec3 normal) {
-            return glm::clamp(classic_lighting(u, p, normal, texel), 0.0f, 1.0f);
+            return glm::clamp(classic_lighting(u, p, normal, Color(1.0f)), 0.0f, 1.0f);
         };
         Color front = lit(n), back = u.material->one_sided ? Color(0.0f) : lit(-n);
-        return {u.clip_position(in), {{front.x, front.y, front.z, back.x, back.y, back.z}}};
+        return {u.clip_position(in),
+                {{front.x, front.y, front.z, back.x, back.y, back.z, in.uv.x, in.uv.y}}};
     }
+    bool uses_derivatives() const { return u.textured(); }
     Color pixel(const Fragment& f) const {
         const float* c = f.varyings.v + (f.front_facing ? 0 : 3);
-        return Color(c[0], c[1], c[2]);
+        return Color(c[0], c[1], c[2]) * fragment_texel(u, f, 6);  // × 1 without a texture
     }
 };
 
