@@ -157,6 +157,23 @@ TEST(GltfConformance, UnrenderedContentIsSkippedWithOneWarningEach) {
     EXPECT_EQ(count_containing(warnings_of("MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf"),
                                "points and lines"),
               1u);
+    // Material features glint does not render yet: warned once each, by name and first place.
+    const auto alpha = warnings_of("AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf");
+    EXPECT_EQ(count_containing(alpha, "alphaMode BLEND (materials[1]) is not supported"), 1u);
+    EXPECT_EQ(count_containing(alpha, "alphaMode MASK (materials[2]) is not supported"), 1u);
+    EXPECT_EQ(count_containing(alpha, "normalTexture"), 1u);
+    EXPECT_EQ(count_containing(alpha, "occlusionTexture"), 1u);
+    EXPECT_EQ(count_containing(warnings_of("Box With Spaces/glTF/Box With Spaces.gltf"),
+                               "metallicRoughnessTexture"),
+              1u);
+    EXPECT_EQ(count_containing(warnings_of("VertexColorTest/glTF/VertexColorTest.gltf"), "COLOR_0"),
+              1u);
+    EXPECT_EQ(count_containing(warnings_of("TextureSettingsTest/glTF/TextureSettingsTest.gltf"),
+                               "sampler wrap or filter mode"),
+              1u);
+    EXPECT_EQ(count_containing(warnings_of("LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"),
+                               "emissiveTexture"),
+              1u);
     // Understood extensions are not warned about.
     EXPECT_EQ(count_containing(warnings_of("UnlitTest/glTF/UnlitTest.gltf"), "KHR_materials_unlit"),
               0u);

@@ -18,6 +18,7 @@
 #include "io/gltf_camera_light.h"
 #include "io/gltf_json_check.h"
 #include "io/gltf_texture_transform.h"
+#include "io/gltf_unsupported.h"
 #include "io/gltf_validate.h"
 #include "io/image_io.h"
 
@@ -110,6 +111,7 @@ class GltfImporter {
     void run() {
         check_extensions();
         warn_unsupported_content();
+        for (const std::string& feature : unsupported_gltf_features(m_)) warn_once(feature);
         for (size_t i = 0; i < m_.materials.size(); ++i)
             material_of_.push_back(convert_material(i));
         // Every mesh is converted, placed or not, so that a bad one is reported either way.
