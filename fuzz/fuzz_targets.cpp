@@ -36,25 +36,26 @@ void fuzz_obj(std::string_view input) {
 }
 
 // The scene format with its render settings, read by the render layer's option table.
-void fuzz_json_scene(std::string_view input) {
-    Scene scene;
+RenderSettings read_json_scene(std::string_view input, Scene& scene) {
     Diagnostics diagnostics;
     RenderSection section;
     load_json_scene_from_string(std::string(input), "fuzz.json", kNoFolder, scene, diagnostics,
                                 &section);
     RenderSettings settings = read_render_settings(section);
     report_unused_render_keys(section, settings, diagnostics);
+    return settings;
+}
+
+void fuzz_json_scene(std::string_view input) {
+    Scene scene;
+    read_json_scene(input, scene);
 }
 
 // A level as `glint render` and `glint walk` use it: zones, portals and anti-portals culled and
 // rasterised, from the scene's camera and along the camera path, on a tiny image.
 void fuzz_level(std::string_view input) {
     Scene scene;
-    Diagnostics diagnostics;
-    RenderSection section;
-    load_json_scene_from_string(std::string(input), "fuzz.json", kNoFolder, scene, diagnostics,
-                                &section);
-    RenderSettings settings = read_render_settings(section);
+    RenderSettings settings = read_json_scene(input, scene);
     settings.method = Method::kRaster;
     settings.cull = CullLevel::kAll;
     settings.width = 16;
