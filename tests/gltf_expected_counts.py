@@ -8,7 +8,8 @@ Conventions (the same as glint's): the default scene (or scene 0, or every root 
 there are no scenes) is walked; one object per triangle primitive per node; strips and fans
 give n - 2 triangles; points and lines are skipped; materials count the file's materials
 plus one default when a triangle primitive has none; textures count the distinct images used
-as base-colour textures."""
+as base-colour textures (sRGB) and as metallic-roughness textures (linear: an image used both
+ways counts twice) that read the base colour's texture set."""
 import glob, json, os, struct, sys
 
 def load(path):
@@ -48,11 +49,20 @@ def counts(d):
             lights += 1
         stack.extend(n.get('children', []))
     default = any(prim_tris(p) and 'material' not in p for m in d.get('meshes', []) for p in m['primitives'])
+    def texcoord(info):
+        transform = info.get('extensions', {}).get('KHR_texture_transform', {})
+        return transform.get('texCoord', info.get('texCoord', 0))
     images = set()
     for m in d.get('materials', []):
-        t = m.get('pbrMetallicRoughness', {}).get('baseColorTexture')
-        if t is not None and 'source' in d['textures'][t['index']]:
-            images.add(d['textures'][t['index']]['source'])
+        pbr = m.get('pbrMetallicRoughness', {})
+        base = pbr.get('baseColorTexture')
+        for kind in ('baseColorTexture', 'metallicRoughnessTexture'):
+            t = pbr.get(kind)
+            if t is None or 'source' not in d['textures'][t['index']]:
+                continue
+            if kind == 'metallicRoughnessTexture' and texcoord(t) != texcoord(base or {}):
+                continue
+            images.add((d['textures'][t['index']]['source'], kind))
     return objects, triangles, lights, len(d.get('materials', [])) + int(default), len(images)
 
 root = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '../../shared/assets/gltf/khronos-sample-models')

@@ -342,8 +342,10 @@ class GltfImporter {
     // The texture coordinate set the base-colour texture reads (texCoord, or the transform's).
     int texcoord_set(const tinygltf::Primitive& prim) const {
         if (prim.material < 0) return 0;
-        const auto& info =
-            m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture;
+        return texcoord_of(
+            m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture);
+    }
+    static int texcoord_of(const tinygltf::TextureInfo& info) {
         auto ext = info.extensions.find("KHR_texture_transform");
         if (ext != info.extensions.end() && ext->second.Has("texCoord"))
             return int(number_or(ext->second, "texCoord", info.texCoord));
@@ -429,22 +431,33 @@ class GltfImporter {
             double ior = number_or(*e, "ior", 1.5);
             m.ior = ior >= 1.0 && std::isfinite(ior) ? float(ior) : 1.5f;
         }
-        if (pbr.baseColorTexture.index >= 0) {
-            m.base_color_texture = texture_of(pbr.baseColorTexture.index, place);
-            auto t = pbr.baseColorTexture.extensions.find("KHR_texture_transform");
-            if (t != pbr.baseColorTexture.extensions.end())
-                m.base_color_uv_transform = gltf_texture_transform(t->second);
-        }
+        if (pbr.baseColorTexture.index >= 0)
+            m.base_color_texture =
+                texture_of(pbr.baseColorTexture, place, true, m.base_color_uv_transform);
+        // Read from the base colour's texture set, the one the meshes carry.
+        const auto& mr = pbr.metallicRoughnessTexture;
+        if (mr.index >= 0 && texcoord_of(mr) == texcoord_of(pbr.baseColorTexture))
+            m.metallic_roughness_texture =
+                texture_of(mr, place, false, m.metallic_roughness_uv_transform);
+        else if (mr.index >= 0)
+            warn_once(place +
+                      ": metallicRoughnessTexture reads another texture set than the "
+                      "base colour; metallicFactor and roughnessFactor apply everywhere");
         return scene_.add_material(m);
     }
 
-    int32_t texture_of(int texture_index, const std::string& material_place) {
-        int image = m_.textures[size_t(texture_index)].source;
+    // The scene texture of a material's texture (decoded from sRGB for colours), and its
+    // KHR_texture_transform; -1 when it has no image.
+    int32_t texture_of(const tinygltf::TextureInfo& info, const std::string& material_place,
+                       bool srgb, Mat3& uv_transform) {
+        auto t = info.extensions.find("KHR_texture_transform");
+        if (t != info.extensions.end()) uv_transform = gltf_texture_transform(t->second);
+        int image = m_.textures[size_t(info.index)].source;
         if (image < 0) {
-            warn_once(material_place + ": texture has no image; using the base colour");
+            warn_once(material_place + ": texture has no image; using the factors alone");
             return -1;
         }
-        auto cached = textures_.find(image);
+        auto cached = textures_.find({image, srgb});
         if (cached != textures_.end()) return cached->second;
         const tinygltf::Image& img = m_.images[size_t(image)];
         std::string place = "images[" + std::to_string(image) + "]";
@@ -460,13 +473,13 @@ class GltfImporter {
             warn_once(place + ": image '" + img.uri + "' could not be read; using the base colour");
         } else {
             try {
-                scene_.textures.push_back(decode_texture(data, size, source_ + ":" + place, true));
+                scene_.textures.push_back(decode_texture(data, size, source_ + ":" + place, srgb));
                 result = int32_t(scene_.textures.size() - 1);
             } catch (const InputError& e) {
                 fail(place, std::string("cannot decode image: ") + e.what());
             }
         }
-        textures_[image] = result;
+        textures_[{image, srgb}] = result;
         return result;
     }
 
@@ -517,7 +530,7 @@ class GltfImporter {
     std::vector<int32_t> material_of_;
     int32_t default_material_ = -1;
     std::map<int, std::vector<std::pair<uint32_t, int32_t>>> meshes_;
-    std::map<int, int32_t> textures_;
+    std::map<std::pair<int, bool>, int32_t> textures_;  // by image and colour space
     std::vector<Light> lights_;
     std::set<std::string> warned_;
 };

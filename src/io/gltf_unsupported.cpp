@@ -36,9 +36,6 @@ std::vector<std::string> unsupported_gltf_features(const tinygltf::Model& model)
         const tinygltf::Material& m = model.materials[i];
         const std::string at = "materials[" + std::to_string(i) + "]";
         const auto& pbr = m.pbrMetallicRoughness;
-        if (pbr.metallicRoughnessTexture.index >= 0)
-            out.add("metallicRoughnessTexture", at,
-                    "metallicFactor and roughnessFactor apply everywhere");
         if (m.normalTexture.index >= 0)
             out.add("normalTexture", at, "the interpolated normals are used");
         if (m.occlusionTexture.index >= 0)

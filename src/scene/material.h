@@ -32,6 +32,9 @@ struct Material {
 
     float metallic = 0.0f;
     float roughness = 1.0f;
+    // glTF's metallicRoughnessTexture (linear): roughness × G, metallic × B.
+    int32_t metallic_roughness_texture = -1;
+    Mat3 metallic_roughness_uv_transform{1.0f};
     // How the physically based integrators read the material (docs/scene-format.md): the
     // classic terms above (diffuse, specular and shininess, reflectivity, transmission), or
     // glTF's metallic-roughness model (base colour, metallic, roughness, transmission, ior).

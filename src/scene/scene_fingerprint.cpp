@@ -12,6 +12,8 @@ void add_material(Fnv1a& h, const Material& m) {
         h.value(f);
     h.value(m.base_color_texture);
     h.value(m.base_color_uv_transform);
+    h.value(m.metallic_roughness_texture);
+    h.value(m.metallic_roughness_uv_transform);
     for (bool b : {m.two_sided_emission, m.one_sided, m.unlit, m.metallic_roughness}) h.value(b);
 }
 

@@ -215,7 +215,7 @@ TEST(Bsdf, ChiSquareCatchesAPdfThatDisagreesWithTheSampling) {
 TEST(Bsdf, MaterialsConserveEnergyAndReduceToTheirLobes) {
     Material white;
     white.set_base_color(Color(1.0f));
-    Bsdf lambert = make_bsdf(white, Color(1.0f), Vec3(0, 0, 1));
+    Bsdf lambert = make_bsdf(white, SurfaceTexels{}, Vec3(0, 0, 1));
     ASSERT_EQ(lambert.count, 1);
     Vec3 wo = glm::normalize(Vec3(0.3f, 0.1f, 0.9f)), wi = glm::normalize(Vec3(-0.5f, 0.2f, 0.6f));
     EXPECT_NEAR(lambert.eval(wo, wi).x, 1.0f / kPi, 1e-6f);
@@ -239,7 +239,7 @@ TEST(Bsdf, MaterialsConserveEnergyAndReduceToTheirLobes) {
     glass.reflectivity = 0.1f;
     Rng rng(3, 4);
     for (const Material* m : {&plastic, &gold, &coated, &frosted, &glass}) {
-        Bsdf bsdf = make_bsdf(*m, Color(1.0f), glm::normalize(Vec3(0.2f, 0.3f, 1.0f)));
+        Bsdf bsdf = make_bsdf(*m, SurfaceTexels{}, glm::normalize(Vec3(0.2f, 0.3f, 1.0f)));
         for (float cos_o : {0.95f, 0.5f, 0.1f}) {
             Vec3 o = bsdf.frame.to_world(direction_at(cos_o, 2.0f));
             double sum = 0.0;
@@ -252,6 +252,39 @@ TEST(Bsdf, MaterialsConserveEnergyAndReduceToTheirLobes) {
             }
             EXPECT_LE(sum / n, 1.02) << cos_o;
         }
+    }
+}
+
+// glTF's metallicRoughnessTexture scales roughness by its green and metallic by its blue
+// channel: a metal whose texture says "no metal, half as rough" is the dielectric of that
+// roughness. (Ignored, it left "Box With Spaces" dark metal.)
+TEST(MaterialBsdf, TheMetallicRoughnessTextureScalesTheFactors) {
+    Material textured;
+    textured.metallic_roughness = true;
+    textured.base_color = Color(0.6f, 0.5f, 0.4f);
+    textured.metallic = 1.0f;
+    textured.roughness = 0.8f;
+    textured.metallic_roughness_texture = 0;
+    Texture texture;
+    texture.width = texture.height = 1;
+    texture.texels = {Vec4(0.3f, 0.5f, 0.0f, 1.0f)};  // R unused (occlusion), G, B
+    const std::vector<Texture> textures = {texture};
+    const SurfaceTexels texels = surface_texels(textured, textures, Vec2(0.5f));
+    EXPECT_FLOAT_EQ(texels.roughness, 0.5f);
+    EXPECT_FLOAT_EQ(texels.metallic, 0.0f);
+
+    Material plain = textured;
+    plain.metallic_roughness_texture = -1;
+    plain.metallic = 0.0f;
+    plain.roughness = 0.4f;
+    const Vec3 n(0, 0, 1);
+    const Bsdf a = make_bsdf(textured, texels, n), b = make_bsdf(plain, SurfaceTexels{}, n);
+    Rng rng(3, 4);
+    for (int i = 0; i < 64; ++i) {
+        const Vec3 wo = glm::normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, 1));
+        const Vec3 wi = glm::normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, 1));
+        const Color fa = a.eval(wo, wi), fb = b.eval(wo, wi);
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(fa[c], fb[c], 1e-5f * (1.0f + fb[c])) << i;
     }
 }
 

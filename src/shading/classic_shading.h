@@ -47,6 +47,13 @@ GLINT_HD Vec4 sample_texture(const Tex& t, Vec2 uv) {
            ay * ((1 - ax) * t.texel(x0, y1) + ax * t.texel(x1, y1));
 }
 
+// What a material's textures say at a surface point: the base colour's multiplier, and the
+// factors metallic and roughness are scaled by (1 without a texture).
+struct SurfaceTexels {
+    Color base{1.0f};
+    float roughness = 1.0f, metallic = 1.0f;
+};
+
 // The base-colour multiplier at a surface point: the texture's texel, or white without one.
 // `Textures` indexes to textures: the scene's vector, or an array of TextureView on a GPU.
 template <typename Textures>
@@ -55,6 +62,21 @@ GLINT_HD Color base_color_texel(const Material& m, const Textures& textures, Vec
     Vec3 t = m.base_color_uv_transform * Vec3(uv, 1.0f);
     if (!is_finite(t)) return Color(1.0f);
     return Color(sample_texture(textures[size_t(m.base_color_texture)], Vec2(t)));
+}
+
+template <typename Textures>
+GLINT_HD SurfaceTexels surface_texels(const Material& m, const Textures& textures, Vec2 uv) {
+    SurfaceTexels out;
+    out.base = base_color_texel(m, textures, uv);
+    if (m.metallic_roughness_texture >= 0) {
+        Vec3 t = m.metallic_roughness_uv_transform * Vec3(uv, 1.0f);
+        if (is_finite(t)) {
+            Vec4 s = sample_texture(textures[size_t(m.metallic_roughness_texture)], Vec2(t));
+            out.roughness = s.y;
+            out.metallic = s.z;
+        }
+    }
+    return out;
 }
 
 }  // namespace glint

@@ -5,6 +5,7 @@
 
 #include "scene/material.h"
 #include "shading/bsdf.h"
+#include "shading/classic_shading.h"
 
 namespace glint {
 
@@ -45,11 +46,13 @@ GLINT_HD inline void add_classic(Bsdf& bsdf, const Material& m, Color texel) {
     bsdf.add(glass, t, t);
 }
 
-GLINT_HD inline void add_metallic_roughness(Bsdf& bsdf, const Material& m, Color texel) {
-    const Color base = glm::clamp(m.base_color * texel, 0.0f, 1.0f);
+GLINT_HD inline void add_metallic_roughness(Bsdf& bsdf, const Material& m,
+                                            const SurfaceTexels& texels) {
+    const Color base = glm::clamp(m.base_color * texels.base, 0.0f, 1.0f);
     const float min_alpha = kMinAlpha;  // a local, as in add_classic
-    const float alpha = std::max(min_alpha, m.roughness * m.roughness);
-    const float metal = std::clamp(m.metallic, 0.0f, 1.0f);
+    const float roughness = std::clamp(m.roughness * texels.roughness, 0.0f, 1.0f);
+    const float alpha = std::max(min_alpha, roughness * roughness);
+    const float metal = std::clamp(m.metallic * texels.metallic, 0.0f, 1.0f);
     const float transmission = (1.0f - metal) * std::clamp(m.transmission, 0.0f, 1.0f);
     const float dielectric = 1.0f - metal - transmission;
 
@@ -76,8 +79,8 @@ GLINT_HD inline void add_metallic_roughness(Bsdf& bsdf, const Material& m, Color
 }  // namespace material_bsdf_detail
 
 // The physically based reading of a material at a surface point (docs/scene-format.md, "How
-// `path` and `light` shade"), with `texel` the base-colour texture's value there and `normal`
-// the unit shading normal on the front side.
+// `path` and `light` shade"), with `texels` what the material's textures say there and
+// `normal` the unit shading normal on the front side.
 //
 // Classic materials: the share not given to reflectivity r and transmission t, d = 1 − r − t,
 // is Lambertian with reflectance d·diffuse plus a GGX lobe of constant colour d·specular and
@@ -90,13 +93,13 @@ GLINT_HD inline void add_metallic_roughness(Bsdf& bsdf, const Material& m, Color
 // glass of index ior tinted by the base colour, and the remainder a Lambertian base under a
 // GGX dielectric coat of index ior (the base weighted by (1 − F(θo))(1 − F(θi)): reciprocal and
 // energy-conserving).
-GLINT_HD inline Bsdf make_bsdf(const Material& material, Color texel, Vec3 normal) {
+GLINT_HD inline Bsdf make_bsdf(const Material& material, const SurfaceTexels& texels, Vec3 normal) {
     Bsdf bsdf;
     bsdf.frame = Frame::from_z(normal);
     if (material.metallic_roughness)
-        material_bsdf_detail::add_metallic_roughness(bsdf, material, texel);
+        material_bsdf_detail::add_metallic_roughness(bsdf, material, texels);
     else
-        material_bsdf_detail::add_classic(bsdf, material, texel);
+        material_bsdf_detail::add_classic(bsdf, material, texels.base);
     return bsdf;
 }
 

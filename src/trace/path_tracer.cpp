@@ -75,7 +75,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
             radiance += throughput * m.emission * weight;
         }
         if (depth == max_depth) break;
-        Bsdf bsdf = make_bsdf(m, base_color_texel(m, scene.textures, hit.uv), hit.shading_normal);
+        Bsdf bsdf = make_bsdf(m, surface_texels(m, scene.textures, hit.uv), hit.shading_normal);
         if (bsdf.empty()) break;
         const Vec3 wo = -ray.direction;
         if (next_event_on && bsdf.has_non_delta())

@@ -54,10 +54,10 @@ __global__ void shade_one_bounce(DeviceScene scene, uint64_t seed, int width, Co
     }
 
     const Material& material = scene.materials[0];
-    Color texel =
-        base_color_texel(material, scene.textures, hit.uv) * Color(scene.mip.sample(hit.uv, 1.5f));
+    SurfaceTexels texels = surface_texels(material, scene.textures, hit.uv);
+    texels.base *= Color(scene.mip.sample(hit.uv, 1.5f));
     Vec3 n = glm::normalize(hit.geometric_normal);
-    Bsdf bsdf = make_bsdf(material, texel, n);
+    Bsdf bsdf = make_bsdf(material, texels, n);
     Vec3 p = ray.origin + hit.t * ray.direction;
 
     Color radiance(0.0f);
