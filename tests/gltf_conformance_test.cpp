@@ -150,39 +150,35 @@ size_t count_containing(const std::vector<std::string>& warnings, const std::str
 
 TEST(GltfConformance, UnrenderedContentIsSkippedWithOneWarningEach) {
     GLINT_REQUIRE_SHARED();
-    EXPECT_EQ(count_containing(warnings_of("BoxAnimated/glTF/BoxAnimated.gltf"), "animations"), 1u);
-    EXPECT_EQ(count_containing(warnings_of("RiggedSimple/glTF/RiggedSimple.gltf"), "skins"), 1u);
-    EXPECT_EQ(count_containing(warnings_of("SimpleMorph/glTF/SimpleMorph.gltf"), "morph targets"),
-              1u);
-    EXPECT_EQ(count_containing(warnings_of("MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf"),
-                               "points and lines"),
-              1u);
-    // Material features glint does not render yet: warned once each, by name and first place.
-    const auto alpha = warnings_of("AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf");
-    EXPECT_EQ(count_containing(alpha, "alphaMode BLEND (materials[1]) is not supported"), 1u);
-    EXPECT_EQ(count_containing(alpha, "alphaMode MASK (materials[2]) is not supported"), 1u);
-    EXPECT_EQ(count_containing(alpha, "normalTexture"), 1u);
-    EXPECT_EQ(count_containing(alpha, "occlusionTexture"), 1u);
-    EXPECT_EQ(count_containing(warnings_of("Box With Spaces/glTF/Box With Spaces.gltf"),
-                               "metallicRoughnessTexture"),
-              0u);  // read
-    EXPECT_EQ(count_containing(warnings_of("VertexColorTest/glTF/VertexColorTest.gltf"), "COLOR_0"),
-              1u);
-    EXPECT_EQ(count_containing(warnings_of("TextureSettingsTest/glTF/TextureSettingsTest.gltf"),
-                               "sampler wrap or filter mode"),
-              1u);
-    EXPECT_EQ(count_containing(warnings_of("LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"),
-                               "emissiveTexture"),
-              1u);
-    // Understood extensions are not warned about.
-    EXPECT_EQ(count_containing(warnings_of("UnlitTest/glTF/UnlitTest.gltf"), "KHR_materials_unlit"),
-              0u);
-    EXPECT_EQ(count_containing(warnings_of("TextureTransformTest/glTF/TextureTransformTest.gltf"),
-                               "KHR_texture_transform"),
-              0u);
-    EXPECT_EQ(count_containing(warnings_of("LightsPunctualLamp/glTF/LightsPunctualLamp.gltf"),
-                               "KHR_lights_punctual"),
-              0u);
+    struct Expected {
+        const char* file;  // under gltf/khronos-sample-models
+        const char* warning;
+        size_t count;
+    };
+    const Expected cases[] = {
+        {"BoxAnimated/glTF/BoxAnimated.gltf", "animations", 1},
+        {"RiggedSimple/glTF/RiggedSimple.gltf", "skins", 1},
+        {"SimpleMorph/glTF/SimpleMorph.gltf", "morph targets", 1},
+        {"MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf", "points and lines", 1},
+        // Material features glint does not render yet: warned once each, by name and first place.
+        {"AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf",
+         "alphaMode BLEND (materials[1]) is not supported", 1},
+        {"AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf",
+         "alphaMode MASK (materials[2]) is not supported", 1},
+        {"AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", "normalTexture", 1},
+        {"AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", "occlusionTexture", 1},
+        {"VertexColorTest/glTF/VertexColorTest.gltf", "COLOR_0", 1},
+        {"TextureSettingsTest/glTF/TextureSettingsTest.gltf", "sampler wrap or filter mode", 1},
+        {"LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", "emissiveTexture", 1},
+        // What glint reads is not warned about: textures and understood extensions.
+        {"Box With Spaces/glTF/Box With Spaces.gltf", "metallicRoughnessTexture", 0},
+        {"UnlitTest/glTF/UnlitTest.gltf", "KHR_materials_unlit", 0},
+        {"TextureTransformTest/glTF/TextureTransformTest.gltf", "KHR_texture_transform", 0},
+        {"LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", "KHR_lights_punctual", 0},
+    };
+    for (const Expected& e : cases)
+        EXPECT_EQ(count_containing(warnings_of(e.file), e.warning), e.count)
+            << e.file << ": " << e.warning;
 }
 
 TEST(GltfConformance, SampleMaterialsAndTexturesAreRead) {
