@@ -21,7 +21,7 @@ glint_layer(film USES core
     SOURCES film/checkpoint.cpp film/pixel_filter.cpp film/tone_map.cpp)
 
 glint_layer(io USES core scene film
-    SOURCES io/file_reader.cpp io/glb_container.cpp io/gltf_accessor.cpp io/gltf_camera_light.cpp
+    SOURCES io/environment_map.cpp io/file_reader.cpp io/glb_container.cpp io/gltf_accessor.cpp io/gltf_camera_light.cpp
             io/gltf_json_check.cpp io/gltf_loader.cpp io/gltf_texture_transform.cpp io/gltf_unsupported.cpp io/gltf_validate.cpp io/image_io.cpp io/json_fog.cpp
             io/json_scene_loader.cpp io/json_value.cpp io/json_visibility.cpp
             io/obj_line_index.cpp io/obj_loader.cpp io/scene_loader.cpp
@@ -31,7 +31,8 @@ glint_layer(io USES core scene film
                       PkgConfig::STB)
 
 glint_layer(shading USES core scene
-    SOURCES shading/area_lights.cpp shading/light_sampler.cpp
+    SOURCES shading/area_lights.cpp shading/environment_light.cpp shading/image_based_lighting.cpp
+            shading/light_sampler.cpp
             shading/mip_texture.cpp)
 
 glint_layer(accel USES core scene

@@ -28,6 +28,8 @@ struct RenderArgs {
     bool dither = false;
     std::optional<std::string> eye, look_at, up;
     std::optional<float> fov;
+    std::optional<std::string> environment_map, background;
+    float environment_intensity = 1.0f, environment_rotation = 0.0f;
     bool quiet = false;
     std::optional<double> checkpoint_every, preview_every;
     bool resume = false;

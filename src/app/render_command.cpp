@@ -33,6 +33,27 @@ Vec3 parse_vec3(const std::string& text, const std::string& option) {
     return v;
 }
 
+LightingOverrides lighting_overrides(const RenderArgs& args) {
+    LightingOverrides lighting;
+    if (!(args.environment_intensity >= 0.0f && std::isfinite(args.environment_intensity)))
+        throw InputError("", "--env-intensity", "must be a finite number, not negative");
+    if (!std::isfinite(args.environment_rotation))
+        throw InputError("", "--env-rotation", "must be finite (degrees)");
+    if ((args.environment_intensity != 1.0f || args.environment_rotation != 0.0f) &&
+        !args.environment_map)
+        throw InputError("", "--env-intensity", "--env-intensity and --env-rotation need --env");
+    lighting.environment_map = args.environment_map;
+    lighting.environment_intensity = args.environment_intensity;
+    lighting.environment_rotation_degrees = args.environment_rotation;
+    if (args.background) {
+        Vec3 c = parse_vec3(*args.background, "--background");
+        if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f)
+            throw InputError("", "--background", "radiance must not be negative");
+        lighting.background = c;
+    }
+    return lighting;
+}
+
 // Command-line camera flags replace only what they name; the rest comes from the scene's camera
 // (or the framing camera of a scene that has none).
 void apply_camera_overrides(const RenderArgs& args, Scene& scene) {
@@ -146,6 +167,15 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--look-at", a.look_at, "Point the camera looks at, x,y,z");
     cmd.add_option("--up", a.up, "Camera up direction x,y,z");
     cmd.add_option("--fov", a.fov, "Vertical field of view in degrees");
+    cmd.add_option("--env", a.environment_map,
+                   "Environment map lighting the scene: equirectangular .hdr, .exr or .pfm");
+    cmd.add_option("--env-intensity", a.environment_intensity, "Scale of the environment map")
+        ->capture_default_str();
+    cmd.add_option("--env-rotation", a.environment_rotation,
+                   "Turn of the environment map about +y, degrees (+x towards -z)")
+        ->capture_default_str();
+    cmd.add_option("--background", a.background,
+                   "Constant radiance R,G,B of rays that leave the scene (without --env)");
     cmd.add_option(
         "--checkpoint-every", a.checkpoint_every,
         "Progressive methods: save the accumulated state to OUTPUT.checkpoint every SECONDS");
@@ -164,8 +194,9 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
 int run_render(const RenderArgs& args) {
     Diagnostics diagnostics;
     RenderSection section;
-    Scene scene = args.scene.empty() ? default_scene(diagnostics, &section)
-                                     : load_scene(args.scene, diagnostics, &section);
+    const LightingOverrides lighting = lighting_overrides(args);
+    Scene scene = args.scene.empty() ? default_scene(diagnostics, &section, lighting)
+                                     : load_scene(args.scene, diagnostics, &section, lighting);
     RenderSettings settings = read_render_settings(section);
     apply_table_flags(args, settings);
     report_unused_render_keys(section, settings, diagnostics);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 
+#include "io/environment_map.h"
 #include "io/file_reader.h"
 #include "io/gltf_loader.h"
 #include "io/image_io.h"
@@ -25,8 +26,9 @@ class JsonSceneReader {
 
     void read(const JsonValue& root) {
         root.only_keys({"render", "camera", "ambient", "fog", "materials", "lights", "objects",
-                        "zones", "portals", "anti_portals", "camera_path"});
+                        "zones", "portals", "anti_portals", "camera_path", "environment"});
         if (auto v = root.find("render")) read_render(*v);
+        if (auto v = root.find("environment")) read_environment(*v);
         if (auto v = root.find("materials")) read_materials(*v);
         scene_.ambient_light = root.get_color("ambient", scene_.ambient_light);
         if (auto v = root.find("fog")) scene_.fog = read_fog(*v);
@@ -54,6 +56,18 @@ class JsonSceneReader {
         if (!v.is_object()) v.fail("expected an object");
         scene_.background = v.get_color("background", scene_.background);
         if (render_) *render_ = RenderSection{v.raw(), v.file()};
+    }
+
+    void read_environment(const JsonValue& v) {
+        v.only_keys({"map", "intensity", "rotation"});
+        const float intensity = v.get_float("intensity", 1.0f);
+        if (!(intensity >= 0.0f && std::isfinite(intensity)))
+            v.at("intensity").fail("must be a finite number, not negative");
+        const float rotation = v.get_float("rotation", 0.0f);
+        if (!std::isfinite(rotation)) v.at("rotation").fail("must be finite (degrees)");
+        const std::string map = v.get_string("map", "");
+        if (map.empty()) v.fail("'map' (an .hdr, .exr or .pfm file) is required");
+        set_environment_map(scene_, resolve(map), intensity, rotation, diagnostics_);
     }
 
     void read_camera(const JsonValue& v) {

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "io/default_scene.h"
+#include "io/environment_map.h"
 #include "io/gltf_loader.h"
 #include "io/json_scene_loader.h"
 #include "io/obj_loader.h"
@@ -62,13 +63,21 @@ Vec3 viewing_direction(const Scene& scene) {
 void light_the_unlit(Scene& scene, const std::string& path, Diagnostics& diagnostics) {
     const SceneCounts counts = scene.counts();
     if (counts.lights > 0 || counts.emissive_materials > 0 ||
-        max_component(scene.ambient_light) > 0.0f || max_component(scene.background) > 0.0f)
+        max_component(scene.ambient_light) > 0.0f || max_component(scene.background) > 0.0f ||
+        scene.environment.has_map())
         return;
     scene.background = scene.ambient_light = Color(1.0f);
     diagnostics.warn(path +
                      ": no light, emissive surface, ambient or background: lit by a uniform "
-                     "white sky (background and ambient 1; the light and radiosity integrators "
-                     "cannot use it and stay black)");
+                     "white sky (background and ambient 1; radiosity cannot use it and stays "
+                     "black)");
+}
+
+void apply_lighting(Scene& scene, const LightingOverrides& lighting, Diagnostics& diagnostics) {
+    if (lighting.background) scene.background = *lighting.background;
+    if (lighting.environment_map)
+        set_environment_map(scene, *lighting.environment_map, lighting.environment_intensity,
+                            lighting.environment_rotation_degrees, diagnostics);
 }
 
 }  // namespace
@@ -87,7 +96,8 @@ Camera framing_camera(const Scene& scene) {
     return camera;
 }
 
-Scene load_scene(const std::string& path, Diagnostics& diagnostics, RenderSection* render) {
+Scene load_scene(const std::string& path, Diagnostics& diagnostics, RenderSection* render,
+                 const LightingOverrides& lighting) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return std::tolower(c); });
@@ -106,14 +116,17 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics, RenderSectio
         scene.camera = framing_camera(scene);
         scene.has_camera = true;
     }
+    apply_lighting(scene, lighting, diagnostics);
     light_the_unlit(scene, path, diagnostics);
     return scene;
 }
 
-Scene default_scene(Diagnostics& diagnostics, RenderSection* render) {
+Scene default_scene(Diagnostics& diagnostics, RenderSection* render,
+                    const LightingOverrides& lighting) {
     Scene scene;
     load_json_scene_from_string(kDefaultSceneJson, "<built-in default scene>", ".", scene,
                                 diagnostics, render);
+    apply_lighting(scene, lighting, diagnostics);
     return scene;
 }
 

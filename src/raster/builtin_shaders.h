@@ -3,6 +3,7 @@
 #include "raster/shader.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
+#include "shading/image_based_lighting.h"
 #include "shading/mip_texture.h"
 
 namespace glint {
@@ -21,6 +22,7 @@ struct ShaderUniforms {
     // The specular term's view vector when the viewer is infinitely far (RenderSettings::
     // local_viewer false): the camera's unit backward axis; zero for a local viewer.
     Vec3 infinite_viewer;
+    const ImageBasedLighting* environment = nullptr;  // the scene's map; null without one
 
     Vec3 world_position(const VertexInput& in) const { return in.position; }
     Vec3 world_normal(const VertexInput& in) const { return in.normal; }
@@ -48,6 +50,39 @@ struct ShaderUniforms {
     }
 };
 
+// Light from the environment map by image-based lighting: irradiance for the diffuse part and
+// the split sum for the glossy one, unshadowed (as the ambient term is). Classic materials: the
+// diffuse reflectance, and a glossy lobe of constant colour `specular` and GGX roughness
+// (2 / (shininess + 2))^¼ (the α that `path` gives them, α = roughness²). Metallic-roughness
+// materials: Schlick's F0 = mix(0.04, base, metallic), the diffuse base (1 − metallic) dimmed
+// by what the dielectric coat reflects.
+inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color texel) {
+    const Material& m = *u.material;
+    const ImageBasedLighting& ibl = *u.environment;
+    const Vec3 v = glm::normalize(u.eye - p);
+    const float n_dot_v = std::max(1e-4f, glm::dot(n, v));
+    const Vec3 r = 2.0f * glm::dot(n, v) * n - v;
+    const Color e = ibl.irradiance(n) / kPi;
+    if (m.metallic_roughness) {
+        const Color base = glm::clamp(m.base_color * texel, 0.0f, 1.0f);
+        const float metal = std::clamp(m.metallic, 0.0f, 1.0f);
+        const float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
+        const Vec2 ab = ibl.specular_albedo(n_dot_v, roughness);
+        const Color f0 = glm::mix(Color(0.04f), base, metal);
+        const float coat = 0.04f * ab.x + ab.y;
+        return ibl.prefiltered_radiance(r, roughness) * (f0 * ab.x + ab.y) +
+               base * ((1.0f - metal) * (1.0f - coat)) * e;
+    }
+    Color out = glm::clamp(m.diffuse * texel, 0.0f, 1.0f) * e;
+    if (m.shininess > 0.0f && max_component(m.specular) > 0.0f) {
+        const float roughness = std::pow(2.0f / (m.shininess + 2.0f), 0.25f);
+        const Vec2 ab = ibl.specular_albedo(n_dot_v, roughness);
+        out += glm::clamp(m.specular, 0.0f, 1.0f) * ibl.prefiltered_radiance(r, roughness) *
+               (ab.x + ab.y);
+    }
+    return out;
+}
+
 // The fixed-function lighting equation at one point with unit normal n, without shadows
 // (rasterizers have none): emission + global ambient·ambient + Σ attenuation·(light ambient·
 // ambient + N·L·diffuse + specular). The caller picks the side: two-sided materials light back
@@ -61,6 +96,7 @@ inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color tex
     Color out = m.emission + s.ambient * u.scene->ambient_light;
     for (const Light& light : u.scene->lights)
         out += classic_light_term(s, n, to_eye, sample_light(light, p));
+    if (u.environment) out += environment_lighting(u, p, n, texel);
     return out;
 }
 

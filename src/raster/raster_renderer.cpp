@@ -19,10 +19,12 @@ void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const TriangleBa
         rasterizer.draw(S{u}, mesh, cull);
 }
 
-// Background pixels (nothing drawn) get the fog of an infinitely distant point
-// when the scene asks for fog on the background.
-void fog_background(FrameBuffer& target, const SceneFog& fog) {
-    const Mat4 world_from_clip = glm::inverse(fog.view.clip_from_world);
+// Background pixels (nothing drawn) show the environment map along their centre's direction,
+// when there is one, and get the fog of an infinitely distant point when the scene asks for fog
+// on the background.
+void paint_background(FrameBuffer& target, const Mat4& clip_from_world, Vec3 eye,
+                      const EnvironmentLight& environment, const SceneFog* fog) {
+    const Mat4 world_from_clip = glm::inverse(clip_from_world);
     for (int y = 0; y < target.height(); ++y)
         for (int x = 0; x < target.width(); ++x) {
             if (target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x)] > 0.0f) continue;
@@ -30,9 +32,10 @@ void fog_background(FrameBuffer& target, const SceneFog& fog) {
             Vec2 ndc(2.0f * (float(x) + 0.5f) / float(target.width()) - 1.0f,
                      1.0f - 2.0f * (float(y) + 0.5f) / float(target.height()));
             Vec4 near_point = world_from_clip * Vec4(ndc, -1.0f, 1.0f);
-            Vec3 direction = glm::normalize(Vec3(near_point) / near_point.w - fog.view.eye);
-            target.color.at(x, y) =
-                fog.on_background(target.color.at(x, y), fog.view.eye, direction);
+            Vec3 direction = glm::normalize(Vec3(near_point) / near_point.w - eye);
+            Color& c = target.color.at(x, y);
+            if (environment.view().has_map()) c = environment.radiance(direction);
+            if (fog) c = fog->on_background(c, eye, direction);
         }
 }
 
@@ -41,10 +44,13 @@ void fog_background(FrameBuffer& target, const SceneFog& fog) {
 RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& settings)
     : scene_(scene),
       settings_(settings),
+      environment_(scene),
       target_(settings.width, settings.height, Color(0.0f)),
       rasterizer_(target_) {
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
+    if (environment_.view().has_map())
+        image_based_lighting_ = std::make_unique<ImageBasedLighting>(environment_.view());
     instances_.reserve(scene.instances.size());
     std::vector<TriangleBatch*> still;  // the instances that do not move, placed together
     for (const Instance& inst : scene.instances) {
@@ -118,7 +124,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
             draw_batch(batch, camera, shading, fog);
         }
     }
-    if (fog) fog_background(target_, scene_fog);
+    if (fog || (lit && environment_.view().has_map()))
+        paint_background(target_, scene_fog.view.clip_from_world, camera.eye(), environment_, fog);
     return target_.color;
 }
 
@@ -132,7 +139,8 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
         &material,
         &scene_,
         &mips_,
-        settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2]))};
+        settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2])),
+        image_based_lighting_.get()};
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;

@@ -10,7 +10,9 @@
 #include "raster/rasterizer.h"
 #include "scene/scene.h"
 #include "scene/tessellation.h"
+#include "shading/environment_light.h"
 #include "shading/fog_context.h"
+#include "shading/image_based_lighting.h"
 #include "shading/mip_texture.h"
 
 namespace glint {
@@ -50,6 +52,8 @@ class RasterRenderer {
     const Scene& scene_;
     RasterSettings settings_;
     std::vector<MipTexture> mips_;
+    EnvironmentLight environment_;
+    std::unique_ptr<ImageBasedLighting> image_based_lighting_;  // with an environment map
     std::vector<PreparedInstance> instances_;
     FrameBuffer target_;
     Rasterizer rasterizer_;

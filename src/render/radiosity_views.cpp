@@ -1,5 +1,7 @@
 #include "render/radiosity_views.h"
 
+#include "shading/environment_light.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -88,11 +90,13 @@ Image raycast_radiosity(const Scene& scene, const TraceSettings& settings, const
                         const RadiositySolution& solution, const Accelerator& patches) {
     CameraRays camera(scene.camera, settings.width, settings.height);
     Film film(settings.width, settings.height, settings.filter);
+    const EnvironmentLight environment(scene);
     auto pass = [&](uint32_t index) -> const Image& {
         render_pixel_pass(camera, settings, index, film,
                           [&](const Ray& ray, SampleStream&, uint64_t) {
                               Hit hit;
-                              if (!patches.intersect(ray, hit)) return scene.background;
+                              if (!patches.intersect(ray, hit))
+                                  return environment.radiance(ray.direction);
                               return radiosity_at(mesh, solution, hit);
                           });
         return film.samples();

@@ -7,6 +7,7 @@
 #include "core/bounds.h"
 #include "core/transform.h"
 #include "scene/camera.h"
+#include "scene/environment.h"
 #include "scene/fog_settings.h"
 #include "scene/light.h"
 #include "scene/material.h"
@@ -66,6 +67,7 @@ struct Scene {
     // Linear RGB radiance of rays that leave the scene: a light for the physically based
     // integrators, the clear colour for the others.
     Color background{0.0f};
+    Environment environment;  // a map replaces the constant background for rays that leave
     FogSettings fog;
     VisibilityLevel level;  // zones, portals and anti-portals, for culling large levels
 

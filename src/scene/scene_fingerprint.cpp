@@ -51,6 +51,9 @@ uint64_t scene_fingerprint(const Scene& scene) {
     h.value(scene.camera.vertical_fov_degrees);
     h.value(scene.camera.aspect);
     h.value(scene.background);
+    h.value(scene.environment.map);
+    h.value(scene.environment.intensity);
+    h.value(scene.environment.rotation_degrees);
     return h.hash();
 }
 

@@ -12,7 +12,8 @@ float spot_solid_angle(const Light& light) {
 
 }  // namespace
 
-LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangle>& emitters) {
+LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangle>& emitters,
+                           const EnvironmentLight& environment) {
     LightSamplerView& v = view_;
     Bounds3 bounds = scene.finite_bounds();
     if (!bounds.empty()) {
@@ -46,7 +47,7 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
                 break;
         }
     }
-    add(LightKind::kBackground, 0, 4.0 * kPi * area * luminance(scene.background));
+    add(LightKind::kBackground, 0, area * environment.luminance_integral());
     for (double p : power) v.total_power += p;
     double running = 0.0;
     for (double p : power) {
@@ -61,7 +62,7 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
     v.count = int(cdf_.size());
     v.emitters = emitters.data();
     v.lights = scene.lights.data();
-    v.background = scene.background;
+    v.environment = environment.view();
 }
 
 }  // namespace glint

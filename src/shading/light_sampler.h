@@ -6,17 +6,19 @@
 #include "core/bounds.h"
 #include "scene/scene.h"
 #include "shading/area_lights.h"
+#include "shading/environment_light.h"
 #include "shading/light_sampler_view.h"
 
 namespace glint {
 
 // Every light of the physically based integrators, chosen in proportion to its power: emissive
 // triangles (sampled uniformly by area), point, spot and directional lights (DESIGN.md: a light
-// of intensity I has radiant intensity π·I), and the background's constant radiance. Builds the
-// tables once; the queries are LightSamplerView's.
+// of intensity I has radiant intensity π·I), and the environment (by its power through a sphere
+// round the scene). Builds the tables once; the queries are LightSamplerView's.
 class LightSampler {
   public:
-    LightSampler(const Scene& scene, const std::vector<EmissiveTriangle>& emitters);
+    LightSampler(const Scene& scene, const std::vector<EmissiveTriangle>& emitters,
+                 const EnvironmentLight& environment);
     LightSampler(const LightSampler&) = delete;
     LightSampler& operator=(const LightSampler&) = delete;
 
@@ -28,7 +30,7 @@ class LightSampler {
     float area_pdf(Color radiance, bool two_sided, float distance, float cos_light) const {
         return view_.area_pdf(radiance, two_sided, distance, cos_light);
     }
-    float background_pdf() const { return view_.background_pdf(); }
+    float environment_pdf(Vec3 wi) const { return view_.environment_pdf(wi); }
     bool sample_emission(float u_select, Vec2 u_position, Vec2 u_direction,
                          LightEmission& out) const {
         return view_.sample_emission(u_select, u_position, u_direction, out);

@@ -7,6 +7,7 @@
 #include "core/math.h"
 #include "scene/light.h"
 #include "shading/area_lights.h"
+#include "shading/environment_view.h"
 #include "shading/light_sample.h"
 #include "shading/sampling.h"
 
@@ -62,7 +63,7 @@ struct LightSamplerView {
     int count = 0;
     const EmissiveTriangle* emitters = nullptr;
     const Light* lights = nullptr;
-    Color background{0.0f};
+    EnvironmentView environment;
     double total_power = 0.0;
     Vec3 center{0.0f};
     float radius = 1.0f;  // of a sphere around every finite object
@@ -119,10 +120,9 @@ struct LightSamplerView {
                 return true;
             }
             case LightKind::kBackground:
-                out.wi = sample_uniform_sphere(u);
+                if (!environment.sample(u, out.wi, out.radiance, out.pdf)) return false;
                 out.distance = kInfinity;
-                out.radiance = background;
-                out.pdf = selection * kUniformSpherePdf;
+                out.pdf *= selection;
                 return true;
         }
         return false;
@@ -137,9 +137,10 @@ struct LightSamplerView {
         return float(area_density * double(distance) * double(distance) / double(cos_light));
     }
 
-    GLINT_HD float background_pdf() const {
+    // The solid-angle density with which sample_arrival picks the environment along unit `wi`.
+    GLINT_HD float environment_pdf(Vec3 wi) const {
         if (empty() || entries[count - 1].kind != LightKind::kBackground) return 0.0f;
-        return probability[count - 1] * kUniformSpherePdf;
+        return probability[count - 1] * environment.pdf(wi);
     }
 
     GLINT_HD bool sample_emission(float u_select, Vec2 u_position, Vec2 u_direction,
@@ -189,11 +190,15 @@ struct LightSamplerView {
                 return falloff > 0.0f;
             }
             case LightKind::kBackground: {
-                Vec3 w = sample_uniform_sphere(u_direction);
+                Vec3 towards;
+                Color radiance;
+                float pdf;
+                if (!environment.sample(u_direction, towards, radiance, pdf)) return false;
+                const Vec3 w = -towards;
                 out.origin = light_disk_point(center - radius * w, w, radius, u_position);
                 out.direction = w;
-                out.weight = background * (kPi * radius * radius / (kUniformSpherePdf * selection));
-                return true;
+                out.weight = radiance * (kPi * radius * radius / (pdf * selection));
+                return max_component(radiance) > 0.0f;
             }
         }
         return false;

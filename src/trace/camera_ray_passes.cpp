@@ -23,7 +23,9 @@ const Image& CameraRayPasses::operator()(uint32_t pass) {
 LightTracingPasses::LightTracingPasses(const RenderContext& context)
     : ctx_(context),
       tracer_(context),
-      film_(context.settings.width, context.settings.height, context.settings.filter) {}
+      film_(context.settings.width, context.settings.height, context.settings.filter),
+      camera_(context.scene.camera, context.settings.width, context.settings.height),
+      environment_film_(context.settings.width, context.settings.height, context.settings.filter) {}
 
 const Image& LightTracingPasses::operator()(uint32_t pass) {
     const uint64_t paths = uint64_t(film_.width()) * uint64_t(film_.height());
@@ -33,7 +35,20 @@ const Image& LightTracingPasses::operator()(uint32_t pass) {
         tracer_.trace(uint64_t(pass) * paths + first, last - first, ctx_.settings.seed, film_,
                       lane);
     });
-    return film_.sum_splats();
+    film_.sum_splats();
+    Image& image = film_.samples();
+    if (ctx_.environment.luminance_integral() > 0.0) {
+        render_pixel_pass(camera_, ctx_.settings, pass, environment_film_,
+                          [&](const Ray& ray, SampleStream&, uint64_t) {
+                              Hit hit;
+                              return ctx_.accelerator.intersect(ray, hit)
+                                         ? Color(0.0f)
+                                         : ctx_.environment.radiance(ray.direction);
+                          });
+        const Image& seen = environment_film_.samples();
+        for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] += seen.pixels[i];
+    }
+    return image;
 }
 
 }  // namespace glint

@@ -25,7 +25,9 @@ class CameraRayPasses {
 };
 
 // The passes of light tracing: one light path per pixel per pass, split into the film's lanes,
-// each vertex connected to the camera and splatted. A PassFunction.
+// each vertex connected to the camera and splatted. A PassFunction. The environment seen
+// directly, which no light path can reach (it is infinitely far, the camera a pinhole), is
+// added from one camera ray per pixel per pass.
 class LightTracingPasses {
   public:
     explicit LightTracingPasses(const RenderContext& context);
@@ -35,6 +37,8 @@ class LightTracingPasses {
     const RenderContext& ctx_;
     LightTracer tracer_;
     Film film_;
+    CameraRays camera_;
+    Film environment_film_;
 };
 
 }  // namespace glint

@@ -34,6 +34,27 @@ Color area_light_term(const RenderContext& ctx, const EmissiveTriangle& light, V
     return diffuse * sum * (light.area / (kPi * float(strata * strata)));
 }
 
+// Radiance reflected by a Lambertian reflectance `diffuse` at p from the environment map,
+// (diffuse/π)·∫ L·cosθ dω, estimated with `samples` directions drawn by the map's importance,
+// each with a shadow ray.
+Color environment_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_normal,
+                       Color diffuse, int samples, Rng& rng) {
+    const EnvironmentView& env = ctx.environment.view();
+    Color sum(0.0f);
+    for (int i = 0; i < samples; ++i) {
+        Vec3 wi;
+        Color radiance;
+        float pdf;
+        if (!env.sample(Vec2(rng.next_float(), rng.next_float()), wi, radiance, pdf)) continue;
+        float cos_surface = glm::dot(n, wi);
+        if (cos_surface <= 0.0f || glm::dot(geometric_normal, wi) <= 0.0f) continue;
+        Ray shadow{offset_ray_origin(p, geometric_normal, wi), wi, 0.0f, kInfinity};
+        if (ctx.accelerator.occluded(shadow)) continue;
+        sum += radiance * (cos_surface / pdf);
+    }
+    return diffuse * sum / (kPi * float(samples));
+}
+
 }  // namespace
 
 Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_eye,
@@ -69,6 +90,9 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
         int strata = std::max(1, int(std::lround(std::sqrt(float(ctx.settings.light_samples)))));
         for (const EmissiveTriangle& light : ctx.emitters)
             out += area_light_term(ctx, light, hit.position, n, ng, surface.diffuse, strata, rng);
+        if (ctx.environment.view().has_map())
+            out += environment_term(ctx, hit.position, n, ng, surface.diffuse,
+                                    std::max(1, ctx.settings.light_samples), rng);
     }
     return out;
 }

@@ -61,10 +61,11 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
     for (int depth = 0;; ++depth) {
         Hit hit;
         if (!ctx.accelerator.intersect(ray, hit)) {
-            float weight = delta_bounce || !next_event_on
-                               ? 1.0f
-                               : power_heuristic(bsdf_pdf, ctx.lights.background_pdf());
-            radiance += throughput * scene.background * weight;
+            float weight =
+                delta_bounce || !next_event_on
+                    ? 1.0f
+                    : power_heuristic(bsdf_pdf, ctx.lights.environment_pdf(ray.direction));
+            radiance += throughput * ctx.environment.radiance(ray.direction) * weight;
             break;
         }
         const Material& m = scene.materials[size_t(hit.material)];

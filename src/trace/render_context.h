@@ -5,6 +5,7 @@
 #include "accel/accelerator.h"
 #include "scene/scene.h"
 #include "shading/area_lights.h"
+#include "shading/environment_light.h"
 #include "shading/fog_context.h"
 #include "shading/light_sampler.h"
 #include "trace/trace_settings.h"
@@ -18,7 +19,8 @@ struct RenderContext {
     const Accelerator& accelerator;
     std::vector<EmissiveTriangle> emitters;
     SceneFog fog;
-    LightSampler lights;  // for the physically based integrators
+    EnvironmentLight environment;  // what rays that leave the scene see
+    LightSampler lights;           // for the physically based integrators
 
     RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
@@ -26,7 +28,8 @@ struct RenderContext {
           accelerator(a),
           emitters(collect_emissive_triangles(s)),
           fog(s, float(t.width) / float(t.height)),
-          lights(s, emitters) {}
+          environment(s),
+          lights(s, emitters, environment) {}
 };
 
 }  // namespace glint

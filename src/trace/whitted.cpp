@@ -24,7 +24,7 @@ Color fogged(const RenderContext& ctx, Color c, const Ray& ray, const Hit* hit, 
 Color trace_raycast(const RenderContext& ctx, const Ray& ray, Rng& rng) {
     Hit hit;
     if (!ctx.accelerator.intersect(ray, hit))
-        return fogged(ctx, ctx.scene.background, ray, nullptr, true);
+        return fogged(ctx, ctx.environment.radiance(ray.direction), ray, nullptr, true);
     return fogged(ctx, classic_direct_lighting(ctx, hit, -glm::normalize(ray.direction), 1.0f, rng),
                   ray, &hit, true);
 }
@@ -32,7 +32,7 @@ Color trace_raycast(const RenderContext& ctx, const Ray& ray, Rng& rng) {
 Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rng) {
     Hit hit;
     if (!ctx.accelerator.intersect(ray, hit))
-        return fogged(ctx, ctx.scene.background, ray, nullptr, depth == 0);
+        return fogged(ctx, ctx.environment.radiance(ray.direction), ray, nullptr, depth == 0);
     const Material& m = ctx.scene.materials[size_t(hit.material)];
     Vec3 incident = glm::normalize(ray.direction);
     float mirror = m.reflectivity, glass = m.transmission;
