@@ -195,7 +195,7 @@ TEST(GltfConformance, SampleMaterialsAndTexturesAreRead) {
               ImportOptions{}, scene, diagnostics);
     ASSERT_EQ(scene.textures.size(), 1u);
     EXPECT_GT(scene.textures[0].width, 0);
-    EXPECT_GE(scene.materials[1].base_color_texture, 0);
+    EXPECT_GE(scene.materials[1].base_color_map.texture, 0);
     EXPECT_EQ(scene.meshes[0].uvs.size(), scene.meshes[0].positions.size());
 }
 

@@ -58,8 +58,9 @@ Hit make_world_hit(const Scene& scene, uint32_t instance, const Ray& world_ray,
                    world_ray.t_max};
     hit.position = inst.world_from_object.point(object_space_position(scene, inst, object_ray, sh));
     hit.primitive = sh.primitive;
-    hit.uv = sh.uv;
+    hit.surface.uv[0] = sh.uv;
     Vec3 object_shading_normal = sh.geometric_normal;
+    Vec4 object_tangent(0.0f);
 
     if (inst.kind == ShapeKind::kMesh) {
         const TriangleMesh& mesh = scene.meshes[inst.shape];
@@ -70,13 +71,28 @@ Hit make_world_hit(const Scene& scene, uint32_t instance, const Ray& world_ray,
                 b0 * mesh.normals[idx[0]] + b1 * mesh.normals[idx[1]] + b2 * mesh.normals[idx[2]];
             if (glm::dot(n, n) > 0.0f) object_shading_normal = n;
         }
-        if (!mesh.uvs.empty())
-            hit.uv = b0 * mesh.uvs[idx[0]] + b1 * mesh.uvs[idx[1]] + b2 * mesh.uvs[idx[2]];
+        auto interpolate = [&](const auto& values) {
+            return b0 * values[idx[0]] + b1 * values[idx[1]] + b2 * values[idx[2]];
+        };
+        if (!mesh.uvs.empty()) hit.surface.uv[0] = interpolate(mesh.uvs);
+        if (!mesh.uvs1.empty()) hit.surface.uv[1] = interpolate(mesh.uvs1);
+        if (!mesh.colors.empty()) hit.surface.color = interpolate(mesh.colors);
+        if (!mesh.tangents.empty()) {
+            object_tangent = interpolate(mesh.tangents);
+            object_tangent.w = mesh.tangents[idx[0]].w < 0.0f ? -1.0f : 1.0f;
+        }
     }
 
     hit.geometric_normal = glm::normalize(inst.world_from_object.normal(sh.geometric_normal));
     hit.shading_normal = glm::normalize(inst.world_from_object.normal(object_shading_normal));
     hit.front_face = glm::dot(world_ray.direction, hit.geometric_normal) < 0.0f;
+    if (object_tangent != Vec4(0.0f)) {
+        // A mirroring transform flips the frame's handedness along with the normal's side.
+        Vec3 t = inst.world_from_object.vector(Vec3(object_tangent));
+        float handedness =
+            object_tangent.w * (inst.world_from_object.flips_handedness() ? -1.0f : 1.0f);
+        if (glm::dot(t, t) > 0.0f) hit.tangent = Vec4(glm::normalize(t), handedness);
+    }
     return hit;
 }
 

@@ -432,13 +432,13 @@ class GltfImporter {
             m.ior = ior >= 1.0 && std::isfinite(ior) ? float(ior) : 1.5f;
         }
         if (pbr.baseColorTexture.index >= 0)
-            m.base_color_texture =
-                texture_of(pbr.baseColorTexture, place, true, m.base_color_uv_transform);
+            m.base_color_map.texture =
+                texture_of(pbr.baseColorTexture, place, true, m.base_color_map.uv_transform);
         // Read from the base colour's texture set, the one the meshes carry.
         const auto& mr = pbr.metallicRoughnessTexture;
         if (mr.index >= 0 && texcoord_of(mr) == texcoord_of(pbr.baseColorTexture))
-            m.metallic_roughness_texture =
-                texture_of(mr, place, false, m.metallic_roughness_uv_transform);
+            m.metallic_roughness_map.texture =
+                texture_of(mr, place, false, m.metallic_roughness_map.uv_transform);
         else if (mr.index >= 0)
             warn_once(place +
                       ": metallicRoughnessTexture reads another texture set than the "

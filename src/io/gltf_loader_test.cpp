@@ -200,7 +200,7 @@ TEST(GltfLoader, TextureTransformRotatesTheWayTheSampleExpects) {
               ImportOptions{}, scene, diagnostics);
     auto transform = [&](const std::string& name) {
         for (const Material& m : scene.materials)
-            if (m.name == name) return m.base_color_uv_transform;
+            if (m.name == name) return m.base_color_map.uv_transform;
         ADD_FAILURE() << "no material " << name;
         return Mat3(1.0f);
     };

@@ -120,7 +120,7 @@ class JsonSceneReader {
         m.metallic_roughness = v.has("metallic") || v.has("roughness");
         m.one_sided = v.get_bool("one_sided", false);
         m.unlit = v.get_bool("unlit", false);
-        if (auto t = v.find("base_color_texture")) m.base_color_texture = read_texture_ref(*t);
+        if (auto t = v.find("base_color_texture")) m.base_color_map.texture = read_texture_ref(*t);
         return m;
     }
 

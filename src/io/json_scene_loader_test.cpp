@@ -130,7 +130,7 @@ TEST(JsonScene, MissingTextureWarnsAndKeepsTheBaseColour) {
                                 "test.json", ".", scene, diagnostics);
     ASSERT_EQ(diagnostics.warnings.size(), 1u);
     EXPECT_NE(diagnostics.warnings[0].find("/materials/m/base_color_texture"), std::string::npos);
-    EXPECT_EQ(scene.materials.back().base_color_texture, -1);
+    EXPECT_EQ(scene.materials.back().base_color_map.texture, -1);
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
         std::string path = (fs::path(base_dir) / m.diffuse_texname).string();
         try {
             scene.textures.push_back(read_texture(path, true));
-            out.base_color_texture = int32_t(scene.textures.size() - 1);
+            out.base_color_map.texture = int32_t(scene.textures.size() - 1);
         } catch (const InputError& e) {
             diagnostics.warn(source + ": material '" + m.name +
                              "': texture not loaded, using the base colour (" + e.what() + ")");

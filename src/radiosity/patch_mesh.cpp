@@ -26,7 +26,7 @@ Color diffuse_reflectance(const Material& m, Color texel) {
 
 struct WorldVertex {
     Vec3 position;
-    Vec2 uv;
+    SurfaceCoordinates surface;
 };
 
 // Far beyond the 8,564 patches of the Cornell box's default (2.4 s); 32,008 took 51 s.
@@ -56,8 +56,14 @@ class PatchBuilder {
         const Material& m = scene_.materials[size_t(material_index)];
         auto at = [&](int i, int j) {  // grid point i steps along e0, j along e1
             float a = float(i) / float(n), b = float(j) / float(n);
-            return WorldVertex{v[0].position + a * e0 + b * e1,
-                               (1.0f - a - b) * v[0].uv + a * v[1].uv + b * v[2].uv};
+            auto mix = [&](auto x0, auto x1, auto x2) {
+                return (1.0f - a - b) * x0 + a * x1 + b * x2;
+            };
+            SurfaceCoordinates s;
+            for (int set = 0; set < 2; ++set)
+                s.uv[set] = mix(v[0].surface.uv[set], v[1].surface.uv[set], v[2].surface.uv[set]);
+            s.color = mix(v[0].surface.color, v[1].surface.color, v[2].surface.color);
+            return WorldVertex{v[0].position + a * e0 + b * e1, s};
         };
         out_.sources.push_back(
             {{v[0].position, v[1].position, v[2].position}, n, uint32_t(out_.cells.size())});
@@ -80,7 +86,10 @@ class PatchBuilder {
         if (!(twice_area > 0.0f)) return -1;
         const uint32_t triangle = uint32_t(out_.front.size());
         out_.triangles.insert(out_.triangles.end(), {a.position, b.position, c.position});
-        Vec2 uv = (a.uv + b.uv + c.uv) / 3.0f;
+        SurfaceCoordinates at;
+        for (int set = 0; set < 2; ++set)
+            at.uv[set] = (a.surface.uv[set] + b.surface.uv[set] + c.surface.uv[set]) / 3.0f;
+        at.color = (a.surface.color + b.surface.color + c.surface.color) / 3.0f;
         Patch p;
         p.corners[0] = a.position;
         p.corners[1] = b.position;
@@ -88,7 +97,7 @@ class PatchBuilder {
         p.centroid = (a.position + b.position + c.position) / 3.0f;
         p.normal = cross / twice_area;
         p.area = 0.5f * twice_area;
-        p.reflectance = diffuse_reflectance(m, base_color_texel(m, scene_.textures, uv));
+        p.reflectance = diffuse_reflectance(m, base_color_texel(m, scene_.textures, at));
         p.emission = m.emission;
         p.material = material_index;
         p.triangle = triangle;
@@ -138,7 +147,7 @@ PatchMesh build_patch_mesh(const Scene& scene, float patch_size) {
                 WorldVertex v[3];
                 for (int k = 0; k < 3; ++k) {
                     const SurfaceVertex& in = batch.vertices[batch.indices[i + size_t(k)]];
-                    v[k] = {in.position, in.uv};
+                    v[k] = {in.position, {{in.uv, in.uv1}, Vec4(in.color, in.alpha)}};
                 }
                 builder.add_triangle(v, batch.material);
             }

@@ -29,24 +29,58 @@ struct ShaderUniforms {
     Vec4 clip_position(const VertexInput& in) const {
         return clip_from_eye_offset * Vec4(in.position - eye, 1.0f);
     }
-    // The vertex function of the shaders whose only varyings are the texture coordinates.
-    ClipVertex uv_vertex(const VertexInput& in) const {
-        return {clip_position(in), {{in.uv.x, in.uv.y}}};
+    // Every texel of the material at a fragment whose surface varyings start at `first`
+    // (write_surface_varyings), each texture filtered trilinearly for the derivatives of its
+    // own coordinate set (zero derivatives: the full-resolution level, bilinear).
+    SurfaceTexels texels(const Fragment& f, int first) const {
+        const SurfaceCoordinates at = read_surface_varyings(f.varyings.v + first);
+        return read_surface_texels(*material, at.color, [&](const TextureRef& ref, Vec4 fallback) {
+            if (ref.texture < 0) return fallback;
+            const int set = ref.uv_set == 1 ? 1 : 0;
+            const Mat3& m = ref.uv_transform;
+            const Vec3 st = m * Vec3(at.uv[set], 1.0f);
+            if (!is_finite(st)) return fallback;
+            const float* dx = f.ddx.v + first + 2 * set;
+            const float* dy = f.ddy.v + first + 2 * set;
+            const Vec2 st_dx(m * Vec3(dx[0], dx[1], 0.0f)), st_dy(m * Vec3(dy[0], dy[1], 0.0f));
+            const MipTexture& t = (*mips)[size_t(ref.texture)];
+            const Texture& base = t.levels()[0];
+            const float lod =
+                base.sampler.mipmaps ? mip_lod(st_dx, st_dy, base.width, base.height) : 0.0f;
+            return t.sample(Vec2(st), lod);
+        });
     }
-    // The base-colour texel at uv, trilinearly filtered for the uv derivatives per pixel (zero
-    // derivatives: the full-resolution level, bilinear).
-    Color texel(Vec2 uv, Vec2 duv_dx = Vec2(0.0f), Vec2 duv_dy = Vec2(0.0f)) const {
-        if (material->base_color_texture < 0) return Color(1.0f);
-        const Mat3& m = material->base_color_uv_transform;
-        Vec2 st(m * Vec3(uv, 1.0f)), st_dx(m * Vec3(duv_dx, 0.0f)), st_dy(m * Vec3(duv_dy, 0.0f));
-        const MipTexture& t = (*mips)[size_t(material->base_color_texture)];
-        return Color(
-            t.sample(st, mip_lod(st_dx, st_dy, t.levels()[0].width, t.levels()[0].height)));
+    bool textured() const {
+        const Material& m = *material;
+        return m.base_color_map.present() || m.metallic_roughness_map.present() ||
+               m.emission_map.present() || m.normal_map.present() || m.occlusion_map.present();
     }
-    bool textured() const { return material->base_color_texture >= 0; }
     ClassicSurface surface(Color texel_color) const {
         return {material->ambient * texel_color, material->diffuse * texel_color,
                 material->specular, material->shininess};
+    }
+    // The colour with the material's coverage (coverage() in material_texels.h).
+    Vec4 with_coverage(Color c, const SurfaceTexels& t) const {
+        return Vec4(c, glint::coverage(*material, t.alpha));
+    }
+    // Blended surfaces do not hide what is drawn after them.
+    bool writes_depth() const { return material->alpha_mode != AlphaMode::kBlend; }
+
+    // The surface varyings: both uv sets and the vertex colour with its alpha, 8 floats.
+    static constexpr int kSurfaceVaryings = 8;
+    static void write_surface_varyings(const VertexInput& in, float* v) {
+        const float values[kSurfaceVaryings] = {in.uv.x,    in.uv.y,    in.uv1.x,   in.uv1.y,
+                                                in.color.x, in.color.y, in.color.z, in.alpha};
+        for (int i = 0; i < kSurfaceVaryings; ++i) v[i] = values[i];
+    }
+    static SurfaceCoordinates read_surface_varyings(const float* v) {
+        return {{Vec2(v[0], v[1]), Vec2(v[2], v[3])}, Vec4(v[4], v[5], v[6], v[7])};
+    }
+    // The vertex function of the shaders whose only varyings are the surface's.
+    ClipVertex surface_vertex(const VertexInput& in) const {
+        ClipVertex out{clip_position(in), {}};
+        write_surface_varyings(in, out.varyings.v);
+        return out;
     }
 };
 
@@ -56,7 +90,8 @@ struct ShaderUniforms {
 // (2 / (shininess + 2))^¼ (the α that `path` gives them, α = roughness²). Metallic-roughness
 // materials: Schlick's F0 = mix(0.04, base, metallic), the diffuse base (1 − metallic) dimmed
 // by what the dielectric coat reflects.
-inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color texel) {
+inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n,
+                                  const SurfaceTexels& texels) {
     const Material& m = *u.material;
     const ImageBasedLighting& ibl = *u.environment;
     const Vec3 v = glm::normalize(u.eye - p);
@@ -64,16 +99,16 @@ inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color
     const Vec3 r = 2.0f * glm::dot(n, v) * n - v;
     const Color e = ibl.irradiance(n) / kPi;
     if (m.metallic_roughness) {
-        const Color base = glm::clamp(m.base_color * texel, 0.0f, 1.0f);
-        const float metal = std::clamp(m.metallic, 0.0f, 1.0f);
-        const float roughness = std::clamp(m.roughness, 0.0f, 1.0f);
+        const Color base = glm::clamp(m.base_color * texels.base, 0.0f, 1.0f);
+        const float metal = std::clamp(m.metallic * texels.metallic, 0.0f, 1.0f);
+        const float roughness = std::clamp(m.roughness * texels.roughness, 0.0f, 1.0f);
         const Vec2 ab = ibl.specular_albedo(n_dot_v, roughness);
         const Color f0 = glm::mix(Color(0.04f), base, metal);
         const float coat = 0.04f * ab.x + ab.y;
         return ibl.prefiltered_radiance(r, roughness) * (f0 * ab.x + ab.y) +
                base * ((1.0f - metal) * (1.0f - coat)) * e;
     }
-    Color out = glm::clamp(m.diffuse * texel, 0.0f, 1.0f) * e;
+    Color out = glm::clamp(m.diffuse * texels.base, 0.0f, 1.0f) * e;
     if (m.shininess > 0.0f && max_component(m.specular) > 0.0f) {
         const float roughness = std::pow(2.0f / (m.shininess + 2.0f), 0.25f);
         const Vec2 ab = ibl.specular_albedo(n_dot_v, roughness);
@@ -84,48 +119,59 @@ inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color
 }
 
 // The fixed-function lighting equation at one point with unit normal n, without shadows
-// (rasterizers have none): emission + global ambient·ambient + Σ attenuation·(light ambient·
-// ambient + N·L·diffuse + specular). The caller picks the side: two-sided materials light back
-// faces with the reversed normal, as OpenGL's two-sided lighting model does.
-inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, Color texel) {
-    const Material& m = *u.material;
-    if (m.unlit) return m.base_color * texel + m.emission;
-    ClassicSurface s = u.surface(texel);
+// (rasterizers have none) and without emission: global ambient·ambient + Σ attenuation·(light
+// ambient·ambient + N·L·diffuse + specular), plus the environment map's light; the ambient and
+// environment terms scaled by the occlusion texture. The caller picks the side: two-sided
+// materials light back faces with the reversed normal, as OpenGL's two-sided lighting model
+// does.
+inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, Vec3 n, const SurfaceTexels& t) {
+    ClassicSurface s = u.surface(t.base);
     const Vec3 to_eye =
         u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
-    Color out = m.emission + s.ambient * u.scene->ambient_light;
-    for (const Light& light : u.scene->lights)
-        out += classic_light_term(s, n, to_eye, sample_light(light, p));
-    if (u.environment) out += environment_lighting(u, p, n, texel);
+    Color out = t.occlusion * s.ambient * u.scene->ambient_light;
+    for (const Light& light : u.scene->lights) {
+        LightSample sample = sample_light(light, p);
+        sample.ambient *= t.occlusion;
+        out += classic_light_term(s, n, to_eye, sample);
+    }
+    if (u.environment) out += t.occlusion * environment_lighting(u, p, n, t);
     return out;
 }
 
-// The base-colour texel of a fragment whose varyings `first` and `first + 1` are the uv.
-inline Color fragment_texel(const ShaderUniforms& u, const Fragment& f, int first) {
-    auto uv = [first](const Varyings& v) { return Vec2(v.v[first], v.v[first + 1]); };
-    return u.texel(uv(f.varyings), uv(f.ddx), uv(f.ddy));
+// Emission (textured) plus the reflection; unlit materials show base colour and emission.
+inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, const SurfaceTexels& t) {
+    const Material& m = *u.material;
+    const Color emission = m.emission * t.emission;
+    if (m.unlit) return m.base_color * t.base + emission;
+    return emission + classic_reflection(u, p, n, t);
 }
 
-// Emission and base colour (texture included), no lighting.
+// Emission and base colour (textures and vertex colour included), no lighting.
 struct UnlitShader {
-    static constexpr int kVaryings = 2;
+    static constexpr int kVaryings = ShaderUniforms::kSurfaceVaryings;
     ShaderUniforms u;
-    ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
+    ClipVertex vertex(const VertexInput& in) const { return u.surface_vertex(in); }
     bool uses_derivatives() const { return u.textured(); }
-    Color pixel(const Fragment& f) const {
-        return u.material->base_color * fragment_texel(u, f, 0) + u.material->emission;
+    bool writes_depth() const { return u.writes_depth(); }
+    Vec4 pixel(const Fragment& f) const {
+        const SurfaceTexels t = u.texels(f, 0);
+        return u.with_coverage(u.material->base_color * t.base + u.material->emission * t.emission,
+                               t);
     }
 };
 
 // Emission plus the global ambient term only.
 struct AmbientShader {
-    static constexpr int kVaryings = 2;
+    static constexpr int kVaryings = ShaderUniforms::kSurfaceVaryings;
     ShaderUniforms u;
-    ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
+    ClipVertex vertex(const VertexInput& in) const { return u.surface_vertex(in); }
     bool uses_derivatives() const { return u.textured(); }
-    Color pixel(const Fragment& f) const {
-        return u.material->emission +
-               u.surface(fragment_texel(u, f, 0)).ambient * u.scene->ambient_light;
+    bool writes_depth() const { return u.writes_depth(); }
+    Vec4 pixel(const Fragment& f) const {
+        const SurfaceTexels t = u.texels(f, 0);
+        return u.with_coverage(u.material->emission * t.emission +
+                                   t.occlusion * u.surface(t.base).ambient * u.scene->ambient_light,
+                               t);
     }
 };
 
@@ -135,41 +181,59 @@ struct AmbientShader {
 // so a texture on a few large triangles is not lost). Like GL's two-sided lighting, a two-sided
 // material gets a second colour per vertex for the reversed normal, which back faces show.
 struct GouraudShader {
-    static constexpr int kVaryings = 8;
+    static constexpr int kVaryings = 6 + ShaderUniforms::kSurfaceVaryings;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const {
         Vec3 p = u.world_position(in), n = u.world_normal(in);
+        // As in GL, emission is part of the clamped vertex colour (and modulated by the
+        // texture with the rest); an emission texture instead adds its emission per pixel.
+        const bool emission_per_pixel = u.material->emission_map.present();
         auto lit = [&](Vec3 normal) {
-            return glm::clamp(classic_lighting(u, p, normal, Color(1.0f)), 0.0f, 1.0f);
+            Color c = classic_reflection(u, p, normal, SurfaceTexels{});
+            if (!emission_per_pixel) c += u.material->emission;
+            return glm::clamp(c, 0.0f, 1.0f);
         };
         Color front = lit(n), back = u.material->one_sided ? Color(0.0f) : lit(-n);
-        return {u.clip_position(in),
-                {{front.x, front.y, front.z, back.x, back.y, back.z, in.uv.x, in.uv.y}}};
+        ClipVertex out{u.clip_position(in), {{front.x, front.y, front.z, back.x, back.y, back.z}}};
+        u.write_surface_varyings(in, out.varyings.v + 6);
+        return out;
     }
     bool uses_derivatives() const { return u.textured(); }
-    Color pixel(const Fragment& f) const {
+    bool writes_depth() const { return u.writes_depth(); }
+    Vec4 pixel(const Fragment& f) const {
         const float* c = f.varyings.v + (f.front_facing ? 0 : 3);
-        return Color(c[0], c[1], c[2]) * fragment_texel(u, f, 6);  // × 1 without a texture
+        const SurfaceTexels t = u.texels(f, 6);
+        Color lit = Color(c[0], c[1], c[2]) * t.base;
+        if (u.material->emission_map.present()) lit += u.material->emission * t.emission;
+        return u.with_coverage(lit, t);
     }
 };
 
-// The same equation per pixel, from interpolated world position, normal and uv; the texture is
-// filtered trilinearly with the uv derivatives.
+// The same equation per pixel, from interpolated world position, normal, tangent and surface
+// varyings; every texture filtered trilinearly with its coordinates' derivatives, the normal
+// map applied in the interpolated tangent frame.
 struct PhongShader {
-    static constexpr int kVaryings = 8;
+    static constexpr int kVaryings = 10 + ShaderUniforms::kSurfaceVaryings;
     ShaderUniforms u;
     ClipVertex vertex(const VertexInput& in) const {
         Vec3 p = u.world_position(in), n = u.world_normal(in);
-        return {u.clip_position(in), {{p.x, p.y, p.z, n.x, n.y, n.z, in.uv.x, in.uv.y}}};
+        const Vec4& t = in.tangent;
+        ClipVertex out{u.clip_position(in), {{p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, t.z, t.w}}};
+        u.write_surface_varyings(in, out.varyings.v + 10);
+        return out;
     }
     bool uses_derivatives() const { return u.textured(); }
-    Color pixel(const Fragment& f) const {
+    bool writes_depth() const { return u.writes_depth(); }
+    Vec4 pixel(const Fragment& f) const {
         const Varyings& v = f.varyings;
         Vec3 n(v.v[3], v.v[4], v.v[5]);
         float len = glm::length(n);
         if (len > 0.0f) n /= len;
-        return classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), f.front_facing ? n : -n,
-                                fragment_texel(u, f, 6));
+        const SurfaceTexels t = u.texels(f, 10);
+        const Vec4 tangent(v.v[6], v.v[7], v.v[8], v.v[9] < 0.0f ? -1.0f : 1.0f);
+        if (Vec3(tangent) != Vec3(0.0f)) n = perturbed_normal(n, tangent, t.normal);
+        return u.with_coverage(
+            classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), f.front_facing ? n : -n, t), t);
     }
 };
 
@@ -203,7 +267,9 @@ struct DepthShader {
 struct UvShader {
     static constexpr int kVaryings = 2;
     ShaderUniforms u;
-    ClipVertex vertex(const VertexInput& in) const { return u.uv_vertex(in); }
+    ClipVertex vertex(const VertexInput& in) const {
+        return {u.clip_position(in), {{in.uv.x, in.uv.y}}};
+    }
     Color pixel(const Fragment& f) const { return Color(f.varyings.v[0], f.varyings.v[1], 0.0f); }
 };
 

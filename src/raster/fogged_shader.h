@@ -31,7 +31,14 @@ struct FoggedShader {
     }
 
     bool uses_derivatives() const { return glint::uses_derivatives(inner); }
-    Color pixel(const Fragment& f) const { return fog_pixel(inner.pixel(f), f.varyings); }
+    bool writes_depth() const { return glint::writes_depth(inner); }
+    auto pixel(const Fragment& f) const {
+        auto c = inner.pixel(f);
+        if constexpr (std::same_as<decltype(c), Vec4>)
+            return Vec4(fog_pixel(Color(c), f.varyings), c.w);
+        else
+            return fog_pixel(c, f.varyings);
+    }
 
   private:
     Color fog_pixel(Color c, const Varyings& v) const {

@@ -39,6 +39,12 @@ void paint_background(FrameBuffer& target, const Mat4& clip_from_world, Vec3 eye
         }
 }
 
+Vec3 batch_center(const TriangleBatch& batch) {
+    Bounds3 b;
+    for (const SurfaceVertex& v : batch.vertices) b.grow(v.position);
+    return b.empty() ? Vec3(0.0f) : b.center();
+}
+
 }  // namespace
 
 RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& settings)
@@ -107,6 +113,10 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     const float aspect = float(settings.width) / float(settings.height);
     SceneFog scene_fog(scene_, camera, aspect);
     const SceneFog* fog = lit && scene_fog.enabled() ? &scene_fog : nullptr;
+    // Blended batches wait until everything opaque is drawn, then go back to front by their
+    // centres' distance (the order within a batch is its own).
+    std::vector<std::pair<float, const TriangleBatch*>> blended;
+    const Vec3 eye = camera.eye();
     for (size_t i = 0; i < instances_.size(); ++i) {
         PreparedInstance& prepared = instances_[i];
         if (draw && !(*draw)[i]) continue;
@@ -114,7 +124,13 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
             // An instance moved since it was placed is placed again.
             if (prepared.instance->world_from_object.matrix != prepared.placed_with)
                 place(prepared);
-            for (TriangleBatch& batch : prepared.batches) draw_batch(batch, camera, shading, fog);
+            for (TriangleBatch& batch : prepared.batches) {
+                if (scene_.materials[size_t(batch.material)].alpha_mode == AlphaMode::kBlend) {
+                    blended.emplace_back(glm::length(batch_center(batch) - eye), &batch);
+                    continue;
+                }
+                draw_batch(batch, camera, shading, fog);
+            }
             continue;
         }
         for (TriangleBatch& batch :
@@ -124,6 +140,9 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
             draw_batch(batch, camera, shading, fog);
         }
     }
+    std::stable_sort(blended.begin(), blended.end(),
+                     [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& [distance, batch] : blended) draw_batch(*batch, camera, shading, fog);
     if (fog || (lit && environment_.view().has_map()))
         paint_background(target_, scene_fog.view.clip_from_world, camera.eye(), environment_, fog);
     return target_.color;

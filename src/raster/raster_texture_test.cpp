@@ -24,7 +24,7 @@ test::SceneJob checker_box(const char* shading) {
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) checker.texels.push_back(Vec4(Vec3(float((x + y) % 2)), 1));
     job.textures.push_back(checker);
-    for (Material& m : job.materials) m.base_color_texture = 0;
+    for (Material& m : job.materials) m.base_color_map.texture = 0;
     return job;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/parallel.h"
@@ -193,6 +194,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
     const float inv_area = 1.0f / float(t.area);
     const int width = target_->width();
     const bool derivatives = uses_derivatives(shader);
+    const bool depth_writes = writes_depth(shader);
     // The change of 1/w per pixel to the right and below (it is affine in screen space).
     const float dinv_w_dx = (float(step_x[0]) * (t.inv_w[0] - t.inv_w[2]) +
                              float(step_x[1]) * (t.inv_w[1] - t.inv_w[2])) *
@@ -227,7 +229,7 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                     };
                     Varyings varyings;
                     interpolate(b0, b1, varyings);
-                    Color color;
+                    decltype(shader.pixel(std::declval<const Fragment&>())) color;
                     if (!derivatives) {
                         static constexpr Varyings kNone{};
                         color = shader.pixel(Fragment{varyings, kNone, kNone, t.front_facing});
@@ -244,8 +246,17 @@ void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float*
                         }
                         color = shader.pixel(Fragment{varyings, ddx, ddy, t.front_facing});
                     }
-                    nearest = inv_w;
-                    target_->color.at(x, y) = color;
+                    Color& pixel = target_->color.at(x, y);
+                    if constexpr (std::same_as<decltype(color), Vec4>) {
+                        if (color.w > 0.0f) {
+                            if (depth_writes) nearest = inv_w;
+                            pixel = color.w >= 1.0f ? Color(color)
+                                                    : glm::mix(pixel, Color(color), color.w);
+                        }
+                    } else {
+                        nearest = inv_w;
+                        pixel = color;
+                    }
                 }
             }
             for (int e = 0; e < 3; ++e) w[e] += step_x[e];

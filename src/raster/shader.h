@@ -9,7 +9,7 @@ namespace glint {
 
 // What flows from the vertex stage to the pixel stage: up to kMaxVaryings floats, interpolated
 // perspective-correctly across each triangle (an HLSL/GLSL shader's varyings / TEXCOORDn).
-inline constexpr int kMaxVaryings = 16;
+inline constexpr int kMaxVaryings = 24;
 struct Varyings {
     float v[kMaxVaryings];
 };
@@ -35,15 +35,27 @@ struct Fragment {
 
 // A programmable shader, the role an HLSL/GLSL effect plays: any type with a vertex function
 // (object-space vertex → clip position and varyings), a pixel function (fragment → linear
-// colour) and the number of varyings it uses. Uniforms (matrices, material, lights) are the
-// shader object's own members. The pipeline is a template over the shader type, so a shader's
-// functions are called directly, without virtual dispatch.
+// colour, or colour and coverage: alpha 0 discards the fragment, alpha 1 writes it, and in
+// between it is blended over what is there) and the number of varyings it uses. Uniforms (matrices,
+// material, lights) are the shader object's own members. The pipeline is a template over the shader
+// type, so a shader's functions are called directly, without virtual dispatch.
 template <typename S>
 concept Shader = requires(const S& shader, const VertexInput& in, const Fragment& fragment) {
     { S::kVaryings } -> std::convertible_to<int>;
     { shader.vertex(in) } -> std::same_as<ClipVertex>;
-    { shader.pixel(fragment) } -> std::same_as<Color>;
+    requires std::same_as<decltype(shader.pixel(fragment)), Color> ||
+        std::same_as<decltype(shader.pixel(fragment)), Vec4>;
 };
+
+// Whether the shader's fragments write depth (`bool writes_depth() const`; by default they do):
+// blended surfaces do not, so that what is drawn after them still shows through.
+template <Shader S>
+bool writes_depth(const S& shader) {
+    if constexpr (requires { shader.writes_depth(); })
+        return shader.writes_depth();
+    else
+        return true;
+}
 
 // Derivatives cost two more interpolations per pixel, so the rasterizer computes them only for
 // shaders that say, with `bool uses_derivatives() const`, that this draw needs them (texture

@@ -7,6 +7,28 @@
 
 namespace glint {
 
+// One texture a material reads: which (an index into Scene::textures, −1 for none), through
+// which set of texture coordinates (0: TriangleMesh::uvs, 1: uvs1) and with which transform of
+// them (KHR_texture_transform, applied to (u, v, 1)).
+struct TextureRef {
+    int32_t texture = -1;
+    int32_t uv_set = 0;
+    Mat3 uv_transform{1.0f};
+
+    bool present() const { return texture >= 0; }
+};
+
+// What a material's textures are read with at one surface point: both sets of texture
+// coordinates and the interpolated vertex colour (white where the mesh has none).
+struct SurfaceCoordinates {
+    Vec2 uv[2]{Vec2(0.0f), Vec2(0.0f)};
+    Vec4 color{1.0f};
+};
+
+// glTF's alphaMode: opaque ignores alpha; mask shows the surface where alpha ≥ alpha_cutoff and
+// nothing elsewhere; blend lets 1 − alpha of what is behind through.
+enum class AlphaMode : uint8_t { kOpaque, kMask, kBlend };
+
 // One material carries both the classic fixed-function terms (OpenGL 2.1 / Direct3D 9: ambient,
 // diffuse, specular, emission, shininess) used by the rasterizer and the Whitted tracer, and the
 // physically based terms (metallic, roughness, transmission, IOR) used by the path tracers.
@@ -14,16 +36,19 @@ namespace glint {
 struct Material {
     std::string name;
 
-    Color base_color{0.8f};              // linear RGB albedo
-    int32_t base_color_texture = -1;     // index into Scene::textures; multiplies base_color
-    Mat3 base_color_uv_transform{1.0f};  // applied to (u, v, 1); KHR_texture_transform
+    Color base_color{0.8f};     // linear RGB albedo
+    TextureRef base_color_map;  // multiplies base_color (and its alpha, alpha)
+    float alpha = 1.0f;         // coverage, read by alpha_mode
+    AlphaMode alpha_mode = AlphaMode::kOpaque;
+    float alpha_cutoff = 0.5f;
 
     Color ambient{0.8f};  // classic ambient reflectance
     Color diffuse{0.8f};  // classic diffuse reflectance
     Color specular{0.0f};
     float shininess = 0.0f;  // Blinn-Phong exponent
 
-    Color emission{0.0f};  // emitted radiance, W·sr⁻¹·m⁻²
+    Color emission{0.0f};     // emitted radiance, W·sr⁻¹·m⁻²
+    TextureRef emission_map;  // multiplies emission
     bool two_sided_emission = false;
 
     float reflectivity = 0.0f;  // weight of the perfect mirror term
@@ -33,8 +58,15 @@ struct Material {
     float metallic = 0.0f;
     float roughness = 1.0f;
     // glTF's metallicRoughnessTexture (linear): roughness × G, metallic × B.
-    int32_t metallic_roughness_texture = -1;
-    Mat3 metallic_roughness_uv_transform{1.0f};
+    TextureRef metallic_roughness_map;
+    // glTF's normalTexture: a tangent-space normal (OpenGL convention, +y up the texture's v
+    // decreasing), its x and y scaled by normal_scale.
+    TextureRef normal_map;
+    float normal_scale = 1.0f;
+    // glTF's occlusionTexture (R): how much of the ambient and environment light reaches the
+    // point, 1 + occlusion_strength·(R − 1); read by the rasterizer, whose light is unshadowed.
+    TextureRef occlusion_map;
+    float occlusion_strength = 1.0f;
     // How the physically based integrators read the material (docs/scene-format.md): the
     // classic terms above (diffuse, specular and shininess, reflectivity, transmission), or
     // glTF's metallic-roughness model (base colour, metallic, roughness, transmission, ior).

@@ -9,13 +9,17 @@
 
 namespace glint {
 
-// An indexed triangle mesh in object space. normals and uvs are either empty or one per
-// position; face_materials is either empty (the instance's material) or one per triangle.
+// An indexed triangle mesh in object space. normals, uvs, uvs1, colors and tangents are either
+// empty or one per position; face_materials is either empty (the instance's material) or one per
+// triangle.
 struct TriangleMesh {
     std::string name;
     std::vector<Vec3> positions;
     std::vector<Vec3> normals;
-    std::vector<Vec2> uvs;
+    std::vector<Vec2> uvs;          // texture coordinate set 0
+    std::vector<Vec2> uvs1;         // set 1
+    std::vector<Vec4> colors;       // linear RGBA, multiplying the base colour (glTF's COLOR_0)
+    std::vector<Vec4> tangents;     // xyz along +u, w = ±1: bitangent = w·(normal × tangent)
     std::vector<uint32_t> indices;  // three per triangle, counter-clockwise = front
     std::vector<int32_t> face_materials;
 

@@ -82,8 +82,9 @@ struct Scene {
     // The material a primitive (triangle, or 0 for an analytic shape) of an instance shows: the
     // mesh face's own unless the instance overrides it or the face has none.
     int32_t material_of(const Instance& instance, uint32_t primitive) const;
-    // Calls f(instance, material, a, b, c) for every world-space triangle of the meshes and of the
-    // triangulated polygons, in instance order; spheres, planes and boxes are left out.
+    // Calls f(instance, material, triangle, a, b, c) for every world-space triangle of the meshes
+    // (`triangle` the mesh's triangle index) and of the triangulated polygons (`triangle` its
+    // index in the triangulation), in instance order; spheres, planes and boxes are left out.
     template <typename F>
     void for_each_world_triangle(F&& f) const;
     // World bounds of every finite object; infinite planes are left out.
@@ -99,7 +100,7 @@ void Scene::for_each_world_triangle(F&& f) const {
             const TriangleMesh& mesh = meshes[inst.shape];
             for (uint32_t tri = 0; tri < mesh.triangle_count(); ++tri) {
                 const uint32_t* idx = &mesh.indices[3 * size_t(tri)];
-                f(inst, material_of(inst, tri), t.point(mesh.positions[idx[0]]),
+                f(inst, material_of(inst, tri), tri, t.point(mesh.positions[idx[0]]),
                   t.point(mesh.positions[idx[1]]), t.point(mesh.positions[idx[2]]));
             }
         } else if (inst.kind == ShapeKind::kPolygon) {
@@ -108,8 +109,8 @@ void Scene::for_each_world_triangle(F&& f) const {
                                 polygon_vertices.begin() + p.first_vertex + p.vertex_count);
             std::vector<uint32_t> tris = triangulate_polygon(v, p.normal);
             for (size_t k = 0; k < tris.size(); k += 3)
-                f(inst, inst.material, t.point(v[tris[k]]), t.point(v[tris[k + 1]]),
-                  t.point(v[tris[k + 2]]));
+                f(inst, inst.material, uint32_t(k / 3), t.point(v[tris[k]]),
+                  t.point(v[tris[k + 1]]), t.point(v[tris[k + 2]]));
         }
     }
 }

@@ -10,10 +10,10 @@ void add_material(Fnv1a& h, const Material& m) {
     for (const Color& c : {m.base_color, m.ambient, m.diffuse, m.specular, m.emission}) h.value(c);
     for (float f : {m.shininess, m.reflectivity, m.transmission, m.ior, m.metallic, m.roughness})
         h.value(f);
-    h.value(m.base_color_texture);
-    h.value(m.base_color_uv_transform);
-    h.value(m.metallic_roughness_texture);
-    h.value(m.metallic_roughness_uv_transform);
+    h.value(m.base_color_map.texture);
+    h.value(m.base_color_map.uv_transform);
+    h.value(m.metallic_roughness_map.texture);
+    h.value(m.metallic_roughness_map.uv_transform);
     for (bool b : {m.two_sided_emission, m.one_sided, m.unlit, m.metallic_roughness}) h.value(b);
 }
 

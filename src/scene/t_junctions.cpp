@@ -130,10 +130,7 @@ std::vector<EdgePoint> corners_inside(const std::vector<Vec3>& candidates, Vec3 
 
 SurfaceVertex along(const SurfaceVertex& a, const SurfaceVertex& b, const EdgePoint& e) {
     const float t = float(e.t);
-    Vec3 n = glm::mix(a.normal, b.normal, t);
-    const float len = glm::length(n);
-    return {e.position, len > 0.0f ? n / len : a.normal, glm::mix(a.uv, b.uv, t),
-            glm::mix(a.color, b.color, t)};
+    return blend_vertices(e.position, a, b, b, Vec3(1.0f - t, t, 0.0f));
 }
 
 }  // namespace
@@ -169,12 +166,9 @@ size_t split_t_junctions(const std::vector<TriangleBatch*>& batches) {
             const SurfaceVertex& a = batch->vertices[corner[0]];
             const SurfaceVertex& b = batch->vertices[corner[1]];
             const SurfaceVertex& c = batch->vertices[corner[2]];
-            Vec3 n = a.normal + b.normal + c.normal;
-            const float len = glm::length(n);
             const uint32_t centre = uint32_t(batch->vertices.size());
-            batch->vertices.push_back({(a.position + b.position + c.position) / 3.0f,
-                                       len > 0.0f ? n / len : a.normal, (a.uv + b.uv + c.uv) / 3.0f,
-                                       (a.color + b.color + c.color) / 3.0f});
+            batch->vertices.push_back(blend_vertices((a.position + b.position + c.position) / 3.0f,
+                                                     a, b, c, Vec3(1.0f / 3.0f)));
             for (size_t k = 0; k < outline.size(); ++k)
                 indices.insert(indices.end(),
                                {centre, outline[k], outline[(k + 1) % outline.size()]});

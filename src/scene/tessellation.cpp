@@ -46,8 +46,15 @@ std::vector<TriangleBatch> mesh_batches(const Scene& scene, const Instance& inst
             Vec3 n = mesh.normals.empty() ? face : mesh.normals[i];
             float nl = glm::length(n);
             batch.indices.push_back(uint32_t(batch.vertices.size()));
-            batch.vertices.push_back({mesh.positions[i], nl > 0.0f ? n / nl : face,
-                                      mesh.uvs.empty() ? Vec2(0.0f) : mesh.uvs[i]});
+            SurfaceVertex& v = batch.vertices.emplace_back(
+                SurfaceVertex{mesh.positions[i], nl > 0.0f ? n / nl : face,
+                              mesh.uvs.empty() ? Vec2(0.0f) : mesh.uvs[i]});
+            if (!mesh.uvs1.empty()) v.uv1 = mesh.uvs1[i];
+            if (!mesh.colors.empty()) {
+                v.color = Color(mesh.colors[i]);
+                v.alpha = mesh.colors[i].w;
+            }
+            if (!mesh.tangents.empty()) v.tangent = mesh.tangents[i];
         }
     }
     std::vector<TriangleBatch> out;
@@ -56,10 +63,7 @@ std::vector<TriangleBatch> mesh_batches(const Scene& scene, const Instance& inst
 }
 
 SurfaceVertex midpoint(const SurfaceVertex& a, const SurfaceVertex& b) {
-    Vec3 n = a.normal + b.normal;
-    float len = glm::length(n);
-    return {0.5f * (a.position + b.position), len > 0.0f ? n / len : a.normal, 0.5f * (a.uv + b.uv),
-            0.5f * (a.color + b.color)};
+    return blend_vertices(0.5f * (a.position + b.position), a, b, b, Vec3(0.5f, 0.5f, 0.0f));
 }
 
 }  // namespace
@@ -85,6 +89,22 @@ void subdivide(TriangleBatch& batch, int levels) {
     }
 }
 
+SurfaceVertex blend_vertices(Vec3 position, const SurfaceVertex& a, const SurfaceVertex& b,
+                             const SurfaceVertex& c, Vec3 w) {
+    auto mix = [&](auto x, auto y, auto z) { return w.x * x + w.y * y + w.z * z; };
+    SurfaceVertex v;
+    v.position = position;
+    Vec3 n = mix(a.normal, b.normal, c.normal);
+    float len = glm::length(n);
+    v.normal = len > 0.0f ? n / len : a.normal;
+    v.uv = mix(a.uv, b.uv, c.uv);
+    v.color = mix(a.color, b.color, c.color);
+    v.alpha = mix(a.alpha, b.alpha, c.alpha);
+    v.uv1 = mix(a.uv1, b.uv1, c.uv1);
+    v.tangent = Vec4(Vec3(mix(a.tangent, b.tangent, c.tangent)), a.tangent.w);
+    return v;
+}
+
 void place_in_world(TriangleBatch& batch, const Transform& world_from_object) {
     const glm::dmat4 m(world_from_object.matrix);
     const Mat3 normal_matrix(glm::transpose(world_from_object.inverse));
@@ -93,6 +113,13 @@ void place_in_world(TriangleBatch& batch, const Transform& world_from_object) {
         Vec3 n = normal_matrix * v.normal;
         float len = glm::length(n);
         if (len > 0.0f) v.normal = n / len;
+        if (v.tangent != Vec4(0.0f)) {
+            // A mirror flips the frame's handedness along with the winding.
+            Vec3 t = world_from_object.vector(Vec3(v.tangent));
+            float tl = glm::length(t);
+            float w = world_from_object.flips_handedness() ? -v.tangent.w : v.tangent.w;
+            v.tangent = tl > 0.0f ? Vec4(t / tl, w) : Vec4(0.0f);
+        }
     }
     if (world_from_object.flips_handedness())
         for (size_t i = 0; i + 2 < batch.indices.size(); i += 3)

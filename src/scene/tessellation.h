@@ -11,8 +11,16 @@ struct SurfaceVertex {
     Vec3 position;  // object space (world space once placed)
     Vec3 normal;    // unit (the face normal where the mesh has none)
     Vec2 uv;
-    Color color{1.0f};  // a colour per vertex (GL's gl_Color), or three values a shader wants
+    Color color{1.0f};   // a colour per vertex (GL's gl_Color), or three values a shader wants
+    float alpha = 1.0f;  // the vertex colour's alpha
+    Vec2 uv1{0.0f};      // the second set of texture coordinates
+    Vec4 tangent{0.0f};  // xyz along +u, w = handedness; zero where the mesh has none
 };
+
+// A vertex at `position` whose other attributes are w.x·a + w.y·b + w.z·c (the normal
+// renormalised, a's where the sum vanishes; the tangent's handedness a's).
+SurfaceVertex blend_vertices(Vec3 position, const SurfaceVertex& a, const SurfaceVertex& b,
+                             const SurfaceVertex& c, Vec3 w);
 
 // One material's triangles of an instance (a rasterizer's draw call, a radiosity mesh's source):
 // vertices (object space as tessellated, world space once placed) and indices.

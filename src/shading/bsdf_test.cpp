@@ -264,17 +264,18 @@ TEST(MaterialBsdf, TheMetallicRoughnessTextureScalesTheFactors) {
     textured.base_color = Color(0.6f, 0.5f, 0.4f);
     textured.metallic = 1.0f;
     textured.roughness = 0.8f;
-    textured.metallic_roughness_texture = 0;
+    textured.metallic_roughness_map.texture = 0;
     Texture texture;
     texture.width = texture.height = 1;
     texture.texels = {Vec4(0.3f, 0.5f, 0.0f, 1.0f)};  // R unused (occlusion), G, B
     const std::vector<Texture> textures = {texture};
-    const SurfaceTexels texels = surface_texels(textured, textures, Vec2(0.5f));
+    const SurfaceTexels texels = surface_texels(
+        textured, textures, SurfaceCoordinates{{Vec2(0.5f), Vec2(0.0f)}, Vec4(1.0f)});
     EXPECT_FLOAT_EQ(texels.roughness, 0.5f);
     EXPECT_FLOAT_EQ(texels.metallic, 0.0f);
 
     Material plain = textured;
-    plain.metallic_roughness_texture = -1;
+    plain.metallic_roughness_map.texture = -1;
     plain.metallic = 0.0f;
     plain.roughness = 0.4f;
     const Vec3 n(0, 0, 1);

@@ -61,6 +61,8 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
     v.probability = probability_.data();
     v.count = int(cdf_.size());
     v.emitters = emitters.data();
+    for (const Texture& t : scene.textures) textures_.push_back(t.view());
+    v.textures = textures_.data();
     v.lights = scene.lights.data();
     v.environment = environment.view();
 }

@@ -40,6 +40,7 @@ class LightSampler {
     std::vector<LightEntry> entries_;
     std::vector<float> cdf_;
     std::vector<float> probability_;
+    std::vector<TextureView> textures_;
     LightSamplerView view_;
 };
 

@@ -62,6 +62,7 @@ struct LightSamplerView {
     const float* probability = nullptr;
     int count = 0;
     const EmissiveTriangle* emitters = nullptr;
+    const TextureView* textures = nullptr;  // the scene's, for textured emitters
     const Light* lights = nullptr;
     EnvironmentView environment;
     double total_power = 0.0;
@@ -104,7 +105,7 @@ struct LightSamplerView {
                 if (t.two_sided) cos_light = std::fabs(cos_light);
                 if (!(cos_light > 0.0f)) return false;
                 out.point = q;
-                out.radiance = t.radiance;
+                out.radiance = emitted_radiance(t, textures, u.x, u.y);
                 out.pdf = selection / t.area * distance2 / cos_light;
                 out.area = true;
                 return std::isfinite(out.pdf);
@@ -166,8 +167,9 @@ struct LightSamplerView {
                 }
                 out.direction =
                     Frame::from_z(out.normal).to_world(sample_cosine_hemisphere(u_direction));
-                out.weight = t.radiance * (kPi * t.area * sides / selection);
-                out.area_radiance = t.radiance;
+                const Color radiance = emitted_radiance(t, textures, u_position.x, u_position.y);
+                out.weight = radiance * (kPi * t.area * sides / selection);
+                out.area_radiance = radiance;
                 out.area_pdf = selection / t.area;
                 return true;
             }

@@ -69,9 +69,9 @@ TEST(RasterTextures, MipmapsTurnAFineCheckerboardGreyInTheDistance) {
         "objects": [{"type": "polygon", "material": "checker",
                      "vertices": [[-100, 0, 0], [100, 0, 0], [100, 0, -200], [-100, 0, -200]]}]})");
     scene.textures.push_back(checker(256));
-    scene.materials.back().base_color_texture = 0;
+    scene.materials.back().base_color_map.texture = 0;
     // uv = (x, −z) in object units; scale so the 256 checks repeat every 2 units.
-    scene.materials.back().base_color_uv_transform = Mat3(0.5f, 0, 0, 0, 0.5f, 0, 0, 0, 1);
+    scene.materials.back().base_color_map.uv_transform = Mat3(0.5f, 0, 0, 0, 0.5f, 0, 0, 0, 1);
     Image image = render(scene, 1, nullptr);
     // The far rows, just below the horizon.
     double sum = 0.0, sum2 = 0.0;

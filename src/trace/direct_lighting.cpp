@@ -29,7 +29,8 @@ Color area_light_term(const RenderContext& ctx, const EmissiveTriangle& light, V
             if (cos_surface <= 0.0f || cos_light <= 0.0f) continue;
             if (ctx.accelerator.occluded(shadow_ray_between(p, geometric_normal, q, light.normal)))
                 continue;
-            sum += light.radiance * (cos_surface * cos_light / r2);
+            sum +=
+                emitted_radiance(light, ctx.scene.textures, u, v) * (cos_surface * cos_light / r2);
         }
     return diffuse * sum * (light.area / (kPi * float(strata * strata)));
 }
@@ -61,12 +62,15 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
                               float diffuse_weight, Rng& rng) {
     const Scene& scene = ctx.scene;
     const Material& m = scene.materials[size_t(hit.material)];
-    Color texel = base_color_texel(m, scene.textures, hit.uv);
-    Color emission = (hit.front_face || m.two_sided_emission) ? m.emission : Color(0.0f);
+    const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
+    const Color texel = texels.base;
+    Color emission =
+        (hit.front_face || m.two_sided_emission) ? m.emission * texels.emission : Color(0.0f);
     if (m.unlit) return m.base_color * texel + emission;
 
     // Light the side the viewer is on; a two-sided surface seen from behind shows its back.
-    Vec3 n = glm::dot(hit.shading_normal, to_eye) < 0.0f ? -hit.shading_normal : hit.shading_normal;
+    const Vec3 mapped = perturbed_normal(hit.shading_normal, hit.tangent, texels.normal);
+    Vec3 n = glm::dot(mapped, to_eye) < 0.0f ? -mapped : mapped;
     Vec3 ng = glm::dot(hit.geometric_normal, to_eye) < 0.0f ? -hit.geometric_normal
                                                             : hit.geometric_normal;
     ClassicSurface surface{m.ambient * texel * diffuse_weight, m.diffuse * texel * diffuse_weight,

@@ -76,7 +76,9 @@ void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) co
             throughput *= d * d * light_attenuation(e.punctual->attenuation, d);
         }
         const Material& m = scene.materials[size_t(hit.material)];
-        Bsdf bsdf = make_bsdf(m, surface_texels(m, scene.textures, hit.uv), hit.shading_normal);
+        const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
+        Bsdf bsdf =
+            make_bsdf(m, texels, perturbed_normal(hit.shading_normal, hit.tangent, texels.normal));
         if (bsdf.empty()) return;
         const Vec3 to_light = -ray.direction;
         if (bsdf.has_non_delta())

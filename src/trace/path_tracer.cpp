@@ -69,14 +69,20 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
             break;
         }
         const Material& m = scene.materials[size_t(hit.material)];
+        const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
+        if (m.unlit) {  // KHR_materials_unlit: the base colour, as if emitted, and nothing else
+            radiance += throughput * m.base_color * texels.base;
+            break;
+        }
         if ((hit.front_face || m.two_sided_emission) && max_component(m.emission) > 0.0f) {
             float weight = delta_bounce || !next_event_on
                                ? 1.0f
                                : power_heuristic(bsdf_pdf, emitter_pdf(ctx, hit, m, ray.origin));
-            radiance += throughput * m.emission * weight;
+            radiance += throughput * m.emission * texels.emission * weight;
         }
         if (depth == max_depth) break;
-        Bsdf bsdf = make_bsdf(m, surface_texels(m, scene.textures, hit.uv), hit.shading_normal);
+        Bsdf bsdf =
+            make_bsdf(m, texels, perturbed_normal(hit.shading_normal, hit.tangent, texels.normal));
         if (bsdf.empty()) break;
         const Vec3 wo = -ray.direction;
         if (next_event_on && bsdf.has_non_delta())
