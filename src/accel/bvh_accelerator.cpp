@@ -26,10 +26,10 @@ BvhAccelerator::BvhAccelerator(const Scene& scene) : scene_(scene), meshes_(scen
     std::vector<Bounds3> instance_bounds;
     for (uint32_t i = 0; i < scene.instances.size(); ++i) {
         const Instance& inst = scene.instances[i];
-        bool culls = scene.materials[size_t(inst.material)].one_sided;
+        bool culls = material_filters_hits(scene.materials[size_t(inst.material)]);
         if (inst.kind == ShapeKind::kMesh && !inst.override_face_materials)
             for (int32_t m : scene.meshes[inst.shape].face_materials)
-                culls |= m >= 0 && scene.materials[size_t(m)].one_sided;
+                culls |= m >= 0 && material_filters_hits(scene.materials[size_t(m)]);
         instance_culls_back_faces_.push_back(culls);
         instance_is_identity_.push_back(inst.world_from_object.matrix == Mat4(1.0f));
         if (inst.kind == ShapeKind::kPlane) {
@@ -65,7 +65,7 @@ bool BvhAccelerator::trace_instance(uint32_t index, const Ray& world_ray, ShapeH
                          if (!intersect_triangle(watertight, tri.p0, tri.p1, tri.p2, candidate))
                              continue;
                          candidate.primitive = mesh.bvh.order[i];
-                         if (culls && !visible_side(scene_, inst, ray, candidate)) continue;
+                         if (culls && !accepts_hit(scene_, inst, ray, candidate)) continue;
                          hit = candidate;
                          t_max = candidate.t;
                          found = true;

@@ -33,7 +33,7 @@ class BvhAccelerator : public Accelerator {
 
     const Scene& scene_;
     std::vector<MeshBvh> meshes_;
-    std::vector<bool> instance_culls_back_faces_;  // any material of the instance is one-sided
+    std::vector<bool> instance_culls_back_faces_;  // some hits on the instance may not count
     std::vector<bool> instance_is_identity_;       // world_from_object is the identity
     Bvh top_;
     std::vector<uint32_t> finite_instances_;    // top_.order refers to these

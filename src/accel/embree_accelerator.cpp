@@ -20,9 +20,10 @@ Ray ray_from_embree(RTCRayN* rays, unsigned n, unsigned i) {
         RTCRayN_tnear(rays, n, i), RTCRayN_tfar(rays, n, i)};
 }
 
-// Rejects back faces of one-sided materials. Embree passes the ray in the instance's object
-// space, so the facing test is the one glint's own traversal makes.
-void one_sided_filter(const RTCFilterFunctionNArguments* args) {
+// Rejects the hits accepts_hit does not count (back faces of one-sided materials, alpha). Embree
+// passes the ray in the instance's object space, so the test is the one glint's own traversal
+// makes.
+void hit_filter(const RTCFilterFunctionNArguments* args) {
     const auto* data = static_cast<const EmbreeAccelerator::FilterData*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
@@ -31,10 +32,11 @@ void one_sided_filter(const RTCFilterFunctionNArguments* args) {
         const TriangleMesh& mesh = data->scene->meshes[inst.shape];
         ShapeHit hit;
         hit.primitive = RTCHitN_primID(args->hit, args->N, i);
+        hit.uv = Vec2(RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i));
         const uint32_t* idx = &mesh.indices[3 * size_t(hit.primitive)];
         hit.geometric_normal = glm::cross(mesh.positions[idx[1]] - mesh.positions[idx[0]],
                                           mesh.positions[idx[2]] - mesh.positions[idx[0]]);
-        if (!visible_side(*data->scene, inst, ray_from_embree(args->ray, args->N, i), hit))
+        if (!accepts_hit(*data->scene, inst, ray_from_embree(args->ray, args->N, i), hit))
             args->valid[i] = 0;
     }
 }
@@ -94,8 +96,8 @@ RTCRay to_embree(const Ray& ray) {
 
 EmbreeAccelerator::EmbreeAccelerator(const Scene& scene)
     : scene_(scene), filter_data_{&scene, &instance_of_geometry_} {
-    bool any_one_sided = false;
-    for (const Material& m : scene.materials) any_one_sided |= m.one_sided;
+    bool any_filtered = false;
+    for (const Material& m : scene.materials) any_filtered |= material_filters_hits(m);
     device_ = rtcNewDevice(nullptr);
     if (!device_) throw std::runtime_error("Embree: cannot create a device");
     top_ = rtcNewScene(device_);
@@ -114,10 +116,10 @@ EmbreeAccelerator::EmbreeAccelerator(const Scene& scene)
                 rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                         3 * sizeof(uint32_t), mesh.triangle_count()));
             std::memcpy(indices, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
-            if (any_one_sided) {
+            if (any_filtered) {
                 rtcSetGeometryUserData(geometry, &filter_data_);
-                rtcSetGeometryIntersectFilterFunction(geometry, one_sided_filter);
-                rtcSetGeometryOccludedFilterFunction(geometry, one_sided_filter);
+                rtcSetGeometryIntersectFilterFunction(geometry, hit_filter);
+                rtcSetGeometryOccludedFilterFunction(geometry, hit_filter);
             }
             rtcCommitGeometry(geometry);
             rtcAttachGeometryByID(mesh_scene, geometry, 0);

@@ -17,10 +17,9 @@
 #include "io/gltf_accessor.h"
 #include "io/gltf_camera_light.h"
 #include "io/gltf_json_check.h"
-#include "io/gltf_texture_transform.h"
-#include "io/gltf_unsupported.h"
+#include "io/gltf_material.h"
 #include "io/gltf_validate.h"
-#include "io/image_io.h"
+#include "scene/mesh_tangents.h"
 
 namespace glint {
 
@@ -91,12 +90,6 @@ std::string one_line(const std::string& text) {
     return out.empty() ? "cannot parse glTF" : out;
 }
 
-double number_or(const tinygltf::Value& object, const char* key, double fallback) {
-    if (!object.IsObject() || !object.Has(key)) return fallback;
-    const tinygltf::Value& v = object.Get(key);
-    return v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : fallback;
-}
-
 class GltfImporter {
   public:
     GltfImporter(const tinygltf::Model& model, const std::string& source,
@@ -111,9 +104,10 @@ class GltfImporter {
     void run() {
         check_extensions();
         warn_unsupported_content();
-        for (const std::string& feature : unsupported_gltf_features(m_)) warn_once(feature);
+        GltfMaterialConverter materials(m_, source_, scene_,
+                                        [this](const std::string& w) { warn_once(w); });
         for (size_t i = 0; i < m_.materials.size(); ++i)
-            material_of_.push_back(convert_material(i));
+            material_of_.push_back(materials.convert(i));
         // Every mesh is converted, placed or not, so that a bad one is reported either way.
         for (size_t i = 0; i < m_.meshes.size(); ++i) meshes_[int(i)] = convert_mesh(int(i));
         for (size_t i = 0; i < m_.cameras.size(); ++i)
@@ -320,36 +314,67 @@ class GltfImporter {
             for (size_t i = 0; i < count; ++i)
                 tri.normals.emplace_back(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
         }
-        std::string uv_name = "TEXCOORD_" + std::to_string(texcoord_set(prim));
-        if (prim.material >= 0 &&
-            m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture.index >= 0 &&
-            !prim.attributes.count(uv_name))
-            fail(place, "its material's base colour texture reads " + uv_name +
-                            ", which the primitive lacks");
-        if (prim.attributes.count(uv_name)) {
-            const auto& a = attribute(prim, uv_name.c_str(), index);
-            check_attribute_format(a, place + ".attributes." + uv_name, TINYGLTF_TYPE_VEC2, true,
-                                   true);
-            std::vector<float> uv =
-                accessors_.read_floats(index, source_, "accessors[" + std::to_string(index) + "]");
-            for (size_t i = 0; i < count; ++i) tri.uvs.emplace_back(uv[2 * i], uv[2 * i + 1]);
+        check_material_texcoords(prim, place);
+        auto read_attribute = [&](const char* name, int type, bool normalized_ok) {
+            const auto& a = attribute(prim, name, index);
+            check_attribute_format(a, place + ".attributes." + name, type, normalized_ok, true);
+            return accessors_.read_floats(index, source_,
+                                          "accessors[" + std::to_string(index) + "]");
+        };
+        for (int set = 0; set < 2; ++set) {
+            const std::string name = "TEXCOORD_" + std::to_string(set);
+            if (!prim.attributes.count(name)) continue;
+            std::vector<float> uv = read_attribute(name.c_str(), TINYGLTF_TYPE_VEC2, true);
+            std::vector<Vec2>& out = set == 0 ? tri.uvs : tri.uvs1;
+            for (size_t i = 0; i < count; ++i) out.emplace_back(uv[2 * i], uv[2 * i + 1]);
+        }
+        if (prim.attributes.count("COLOR_0")) {
+            const int type = m_.accessors[size_t(prim.attributes.at("COLOR_0"))].type;
+            const int n = type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+            std::vector<float> c =
+                read_attribute("COLOR_0", n == 3 ? TINYGLTF_TYPE_VEC3 : TINYGLTF_TYPE_VEC4, true);
+            for (size_t i = 0; i < count; ++i)
+                tri.colors.emplace_back(c[n * i], c[n * i + 1], c[n * i + 2],
+                                        n == 4 ? c[n * i + 3] : 1.0f);
+        }
+        if (prim.attributes.count("TANGENT")) {
+            std::vector<float> t = read_attribute("TANGENT", TINYGLTF_TYPE_VEC4, false);
+            for (size_t i = 0; i < count; ++i)
+                tri.tangents.emplace_back(t[4 * i], t[4 * i + 1], t[4 * i + 2],
+                                          t[4 * i + 3] < 0.0f ? -1.0f : 1.0f);
         }
         std::vector<uint32_t> indices = read_indices(prim, place, count);
         assemble_triangles(prim.mode, indices, tri.indices);
+        // A normal map needs a tangent frame; a file that gives none gets one from its uvs.
+        if (prim.material >= 0 && tri.tangents.empty() &&
+            m_.materials[size_t(prim.material)].normalTexture.index >= 0)
+            compute_tangents(tri, m_.materials[size_t(prim.material)].normalTexture.texCoord);
         return !tri.indices.empty();
     }
 
-    // The texture coordinate set the base-colour texture reads (texCoord, or the transform's).
-    int texcoord_set(const tinygltf::Primitive& prim) const {
-        if (prim.material < 0) return 0;
-        return texcoord_of(
-            m_.materials[size_t(prim.material)].pbrMetallicRoughness.baseColorTexture);
-    }
-    static int texcoord_of(const tinygltf::TextureInfo& info) {
-        auto ext = info.extensions.find("KHR_texture_transform");
-        if (ext != info.extensions.end() && ext->second.Has("texCoord"))
-            return int(number_or(ext->second, "texCoord", info.texCoord));
-        return info.texCoord;
+    // Every texture of the primitive's material reads a set of texture coordinates the
+    // primitive has (sets beyond 1 are ignored with a warning by the material converter).
+    void check_material_texcoords(const tinygltf::Primitive& prim, const std::string& place) const {
+        if (prim.material < 0) return;
+        const tinygltf::Material& g = m_.materials[size_t(prim.material)];
+        const std::pair<const char*, int> textures[] = {
+            {"base colour", g.pbrMetallicRoughness.baseColorTexture.index >= 0
+                                ? gltf_texcoord_of(g.pbrMetallicRoughness.baseColorTexture)
+                                : -1},
+            {"metallic-roughness",
+             g.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0
+                 ? gltf_texcoord_of(g.pbrMetallicRoughness.metallicRoughnessTexture)
+                 : -1},
+            {"emissive", g.emissiveTexture.index >= 0 ? gltf_texcoord_of(g.emissiveTexture) : -1},
+            {"normal", g.normalTexture.index >= 0 ? g.normalTexture.texCoord : -1},
+            {"occlusion", g.occlusionTexture.index >= 0 ? g.occlusionTexture.texCoord : -1}};
+        for (const auto& [name, set] : textures) {
+            if (set < 0 || set > 1) continue;
+            const std::string uv_name = "TEXCOORD_" + std::to_string(set);
+            if (!prim.attributes.count(uv_name))
+                fail(place, std::string("its material's ") + name + " texture reads " + uv_name +
+                                ", which the primitive lacks");
+        }
     }
 
     std::vector<uint32_t> read_indices(const tinygltf::Primitive& prim, const std::string& place,
@@ -399,90 +424,6 @@ class GltfImporter {
         }
     }
 
-    int32_t convert_material(size_t index) {
-        const tinygltf::Material& g = m_.materials[index];
-        const auto& pbr = g.pbrMetallicRoughness;
-        Material m;
-        m.name = g.name;
-        m.set_base_color(
-            Color(pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]));
-        m.metallic_roughness = true;
-        m.metallic = float(pbr.metallicFactor);
-        m.roughness = float(pbr.roughnessFactor);
-        m.one_sided = !g.doubleSided;
-        if (g.emissiveFactor.size() == 3)
-            m.emission = Color(g.emissiveFactor[0], g.emissiveFactor[1], g.emissiveFactor[2]);
-        std::string place = "materials[" + std::to_string(index) + "]";
-        auto ext = [&](const char* name) -> const tinygltf::Value* {
-            auto it = g.extensions.find(name);
-            return it == g.extensions.end() ? nullptr : &it->second;
-        };
-        if (ext("KHR_materials_unlit")) m.unlit = true;
-        if (const auto* e = ext("KHR_materials_emissive_strength")) {
-            double strength = number_or(*e, "emissiveStrength", 1.0);
-            if (!(strength >= 0.0 && std::isfinite(strength)))
-                fail(place + ".extensions.KHR_materials_emissive_strength",
-                     "emissiveStrength must be a non-negative number");
-            m.emission *= float(strength);
-        }
-        if (const auto* e = ext("KHR_materials_transmission"))
-            m.transmission = float(glm::clamp(number_or(*e, "transmissionFactor", 0.0), 0.0, 1.0));
-        if (const auto* e = ext("KHR_materials_ior")) {
-            double ior = number_or(*e, "ior", 1.5);
-            m.ior = ior >= 1.0 && std::isfinite(ior) ? float(ior) : 1.5f;
-        }
-        if (pbr.baseColorTexture.index >= 0)
-            m.base_color_map.texture =
-                texture_of(pbr.baseColorTexture, place, true, m.base_color_map.uv_transform);
-        // Read from the base colour's texture set, the one the meshes carry.
-        const auto& mr = pbr.metallicRoughnessTexture;
-        if (mr.index >= 0 && texcoord_of(mr) == texcoord_of(pbr.baseColorTexture))
-            m.metallic_roughness_map.texture =
-                texture_of(mr, place, false, m.metallic_roughness_map.uv_transform);
-        else if (mr.index >= 0)
-            warn_once(place +
-                      ": metallicRoughnessTexture reads another texture set than the "
-                      "base colour; metallicFactor and roughnessFactor apply everywhere");
-        return scene_.add_material(m);
-    }
-
-    // The scene texture of a material's texture (decoded from sRGB for colours), and its
-    // KHR_texture_transform; -1 when it has no image.
-    int32_t texture_of(const tinygltf::TextureInfo& info, const std::string& material_place,
-                       bool srgb, Mat3& uv_transform) {
-        auto t = info.extensions.find("KHR_texture_transform");
-        if (t != info.extensions.end()) uv_transform = gltf_texture_transform(t->second);
-        int image = m_.textures[size_t(info.index)].source;
-        if (image < 0) {
-            warn_once(material_place + ": texture has no image; using the factors alone");
-            return -1;
-        }
-        auto cached = textures_.find({image, srgb});
-        if (cached != textures_.end()) return cached->second;
-        const tinygltf::Image& img = m_.images[size_t(image)];
-        std::string place = "images[" + std::to_string(image) + "]";
-        const uint8_t* data = img.image.data();
-        size_t size = img.image.size();
-        if (img.bufferView >= 0) {
-            const auto& view = m_.bufferViews[size_t(img.bufferView)];
-            data = m_.buffers[size_t(view.buffer)].data.data() + view.byteOffset;
-            size = view.byteLength;
-        }
-        int32_t result = -1;
-        if (size == 0) {
-            warn_once(place + ": image '" + img.uri + "' could not be read; using the base colour");
-        } else {
-            try {
-                scene_.textures.push_back(decode_texture(data, size, source_ + ":" + place, srgb));
-                result = int32_t(scene_.textures.size() - 1);
-            } catch (const InputError& e) {
-                fail(place, std::string("cannot decode image: ") + e.what());
-            }
-        }
-        textures_[{image, srgb}] = result;
-        return result;
-    }
-
     void add_camera(int index, const glm::dmat4& world) {
         const tinygltf::Camera& c = m_.cameras[size_t(index)];
         std::string place = "cameras[" + std::to_string(index) + "]";
@@ -530,7 +471,6 @@ class GltfImporter {
     std::vector<int32_t> material_of_;
     int32_t default_material_ = -1;
     std::map<int, std::vector<std::pair<uint32_t, int32_t>>> meshes_;
-    std::map<std::pair<int, bool>, int32_t> textures_;  // by image and colour space
     std::vector<Light> lights_;
     std::set<std::string> warned_;
 };

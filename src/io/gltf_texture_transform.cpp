@@ -2,15 +2,11 @@
 
 #include <cmath>
 
+#include "io/gltf_values.h"
+
 namespace glint {
 
 namespace {
-
-double number_or(const tinygltf::Value& e, const char* key, double fallback) {
-    if (!e.Has(key)) return fallback;
-    const tinygltf::Value& v = e.Get(key);
-    return v.IsNumber() || v.IsInt() ? v.GetNumberAsDouble() : fallback;
-}
 
 Vec2 pair_or(const tinygltf::Value& e, const char* key, double fallback) {
     glm::dvec2 v(fallback);
@@ -26,7 +22,7 @@ Vec2 pair_or(const tinygltf::Value& e, const char* key, double fallback) {
 Mat3 gltf_texture_transform(const tinygltf::Value& extension) {
     if (!extension.IsObject()) return Mat3(1.0f);
     const Vec2 offset = pair_or(extension, "offset", 0.0), scale = pair_or(extension, "scale", 1.0);
-    const float r = float(number_or(extension, "rotation", 0.0));
+    const float r = float(gltf_number_or(extension, "rotation", 0.0));
     const Mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
     const Mat3 rotation(std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r), 0, 0, 0, 1);
     const Mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);

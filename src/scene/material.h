@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/math.h"
+#include "scene/texture.h"
 
 namespace glint {
 
@@ -78,5 +79,32 @@ struct Material {
     // Sets base, ambient and diffuse together, as a file that gives only a colour means.
     void set_base_color(Color c) { base_color = ambient = diffuse = c; }
 };
+
+// One texture of a material at a surface point, or `fallback` without one (or where its
+// transformed coordinates are not finite). `Textures` indexes to textures: the scene's vector, or
+// an array of TextureView on a GPU.
+template <typename Textures>
+GLINT_HD Vec4 material_texel(const TextureRef& ref, const Textures& textures,
+                             const SurfaceCoordinates& at, Vec4 fallback) {
+    if (ref.texture < 0) return fallback;
+    Vec3 t = ref.uv_transform * Vec3(at.uv[ref.uv_set == 1 ? 1 : 0], 1.0f);
+    if (!is_finite(t)) return fallback;
+    return sample_texture(textures[size_t(ref.texture)], Vec2(t));
+}
+
+// The coverage a material's alpha mode makes of alpha = material alpha × texel alpha: 1 for
+// opaque, 0 or 1 by the cutoff for mask, alpha itself (clamped to [0, 1]) for blend.
+GLINT_HD inline float coverage(const Material& m, float texel_alpha) {
+    const float a = m.alpha * texel_alpha;
+    switch (m.alpha_mode) {
+        case AlphaMode::kOpaque:
+            return 1.0f;
+        case AlphaMode::kMask:
+            return a >= m.alpha_cutoff ? 1.0f : 0.0f;
+        case AlphaMode::kBlend:
+            return a < 0.0f ? 0.0f : (a > 1.0f ? 1.0f : a);
+    }
+    return 1.0f;
+}
 
 }  // namespace glint

@@ -17,18 +17,6 @@ struct SurfaceTexels {
     Vec3 normal{0.0f, 0.0f, 1.0f};  // tangent space, x and y scaled by the normal scale
 };
 
-// One texture of a material at a surface point, or `fallback` without one (or where its
-// transformed coordinates are not finite). `Textures` indexes to textures: the scene's vector, or
-// an array of TextureView on a GPU.
-template <typename Textures>
-GLINT_HD Vec4 material_texel(const TextureRef& ref, const Textures& textures,
-                             const SurfaceCoordinates& at, Vec4 fallback) {
-    if (ref.texture < 0) return fallback;
-    Vec3 t = ref.uv_transform * Vec3(at.uv[ref.uv_set == 1 ? 1 : 0], 1.0f);
-    if (!is_finite(t)) return fallback;
-    return sample_texture(textures[size_t(ref.texture)], Vec2(t));
-}
-
 // The base-colour multiplier alone (texture × vertex colour), for the classic shading.
 template <typename Textures>
 GLINT_HD Color base_color_texel(const Material& m, const Textures& textures,
@@ -68,21 +56,6 @@ GLINT_HD SurfaceTexels surface_texels(const Material& m, const Textures& texture
     return read_surface_texels(m, at.color, [&](const TextureRef& ref, Vec4 fallback) {
         return material_texel(ref, textures, at, fallback);
     });
-}
-
-// The coverage a material's alpha mode makes of alpha = material alpha × texel alpha: 1 for
-// opaque, 0 or 1 by the cutoff for mask, alpha itself (clamped to [0, 1]) for blend.
-GLINT_HD inline float coverage(const Material& m, float texel_alpha) {
-    const float a = m.alpha * texel_alpha;
-    switch (m.alpha_mode) {
-        case AlphaMode::kOpaque:
-            return 1.0f;
-        case AlphaMode::kMask:
-            return a >= m.alpha_cutoff ? 1.0f : 0.0f;
-        case AlphaMode::kBlend:
-            return a < 0.0f ? 0.0f : (a > 1.0f ? 1.0f : a);
-    }
-    return 1.0f;
 }
 
 // The shading normal a tangent-space normal `mapped` gives about unit normal n, with the

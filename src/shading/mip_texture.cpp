@@ -33,8 +33,10 @@ Texture downsample(const Texture& big) {
 
 MipTexture::MipTexture(const Texture& base) {
     levels_.push_back(base);
-    while (levels_.back().width > 1 || levels_.back().height > 1)
+    while (levels_.back().width > 1 || levels_.back().height > 1) {
         levels_.push_back(downsample(levels_.back()));
+        levels_.back().sampler = base.sampler;  // every level wraps and filters alike
+    }
     for (const Texture& level : levels_) views_.push_back(level.view());
 }
 
