@@ -5,6 +5,7 @@ add_executable(glint_tests
     fuzz_regression_test.cpp
     hardening_test.cpp
     gltf_conformance_test.cpp
+    gltf_markers_test.cpp
     obj_conformance_test.cpp
 )
 target_compile_definitions(glint_tests PRIVATE

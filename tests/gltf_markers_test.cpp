@@ -1,0 +1,220 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "io/environment_map.h"
+#include "io/gltf_loader.h"
+#include "io/scene_loader.h"
+#include "support/test_support.h"
+
+// The Khronos test models that show a pass or a fail in the picture itself: the marks their
+// READMEs describe (green check marks, red or coloured X's, an arrow's marker, uniform unlit
+// colours, level horizons) are counted in glint's renders, by the rasterizer and a ray tracer.
+
+namespace glint {
+namespace {
+
+using test::SceneJob;
+
+SceneJob sample(const std::string& relative, const std::string& integrator, int width, int height,
+                int spp = 1) {
+    Diagnostics diagnostics;
+    SceneJob job(load_scene((test::assets_dir() / "gltf/khronos-sample-models" / relative).string(),
+                            diagnostics));
+    job.settings.method = parse_method(integrator, "", "");
+    job.settings.width = width;
+    job.settings.height = height;
+    job.settings.samples_per_pixel = spp;
+    return job;
+}
+
+// sRGB-encoded 0–255 values of a linear pixel, for thresholds one can read off a picture.
+Vec3 srgb255(Color linear) {
+    auto encode = [](float v) {
+        v = std::clamp(v, 0.0f, 1.0f);
+        return 255.0f * (v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f);
+    };
+    return Vec3(encode(linear.x), encode(linear.y), encode(linear.z));
+}
+
+size_t count_pixels(const Image& image, const std::function<bool(Vec3)>& is, int x0 = 0,
+                    int x1 = -1) {
+    if (x1 < 0) x1 = image.width;
+    size_t n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = x0; x < x1; ++x) n += is(srgb255(image.at(x, y)));
+    return n;
+}
+
+bool red_mark(Vec3 c) { return c.x > 150 && c.y < 90 && c.z < 90; }
+bool green_mark(Vec3 c) { return c.y > 120 && c.x < 90 && c.z < 90; }
+
+const char* const kIntegrators[] = {"raster", "raycast"};
+
+TEST(GltfMarkers, TextureSettingsTestShowsOnlyGreenChecks) {
+    GLINT_REQUIRE_SHARED();
+    for (const char* integrator : kIntegrators) {
+        SCOPED_TRACE(integrator);
+        Image image = test::render(
+            sample("TextureSettingsTest/glTF/TextureSettingsTest.gltf", integrator, 400, 300), 0,
+            nullptr);
+        // Sixteen green marks (two solid boxes for clamp) and no red X: wrap modes followed,
+        // single-sided faces culled.
+        EXPECT_EQ(count_pixels(image, red_mark), 0u);
+        EXPECT_GT(count_pixels(image, green_mark), 1000u);
+    }
+}
+
+TEST(GltfMarkers, VertexColorTestZeroesTheOtherChannels) {
+    GLINT_REQUIRE_SHARED();
+    for (const char* integrator : kIntegrators) {
+        SCOPED_TRACE(integrator);
+        Image image = test::render(
+            sample("VertexColorTest/glTF/VertexColorTest.gltf", integrator, 400, 300), 0, nullptr);
+        // Ignored vertex colours leave cyan, magenta and yellow X's over the checks.
+        auto two_channels = [](Vec3 c) {
+            int high = (c.x > 120) + (c.y > 120) + (c.z > 120),
+                low = (c.x < 60) + (c.y < 60) + (c.z < 60);
+            return high == 2 && low == 1;
+        };
+        EXPECT_LT(count_pixels(image, two_channels), 10u);
+        EXPECT_GT(count_pixels(image, [](Vec3 c) { return c.x > 150 && c.y < 60 && c.z < 60; }),
+                  200u);  // the red check, shown twice
+    }
+}
+
+TEST(GltfMarkers, AlphaBlendModeTestShowsNoRedX) {
+    GLINT_REQUIRE_SHARED();
+    for (auto [integrator, spp] : {std::pair{"raster", 1}, std::pair{"path", 16}}) {
+        SCOPED_TRACE(integrator);
+        SceneJob job =
+            sample("AlphaBlendModeTest/glTF/AlphaBlendModeTest.gltf", integrator, 450, 150, spp);
+        job.camera = Camera::look_at(Vec3(0, 1.2f, 5.5f), Vec3(0, 1.0f, 0), Vec3(0, 1, 0), 30.0f);
+        Image image = test::render(job, 0, nullptr);
+        // A red X next to OPAQUE (alpha used where it must not be) or BLEND (not blended), and
+        // the cut-off bars at the wrong heights, show red; the passes show green checks.
+        EXPECT_LT(count_pixels(image, red_mark), 5u);
+        EXPECT_GT(count_pixels(image, green_mark), 30u);
+    }
+}
+
+TEST(GltfMarkers, UnlitTestIsTwoFlatColoursInEveryIntegrator) {
+    GLINT_REQUIRE_SHARED();
+    for (auto [integrator, spp] :
+         {std::pair{"raster", 1}, std::pair{"raycast", 1}, std::pair{"path", 4}}) {
+        SCOPED_TRACE(integrator);
+        Image image = test::render(
+            sample("UnlitTest/glTF/UnlitTest.gltf", integrator, 160, 120, spp), 0, nullptr);
+        // #FF7F00 and #007FFF exactly wherever a pixel is covered by one object only.
+        auto near = [](Vec3 c, Vec3 expected) { return glm::length(c - expected) < 3.0f; };
+        size_t orange = count_pixels(image, [&](Vec3 c) { return near(c, Vec3(255, 127, 0)); });
+        size_t blue = count_pixels(image, [&](Vec3 c) { return near(c, Vec3(0, 127, 255)); });
+        size_t shaded = count_pixels(image, [&](Vec3 c) {
+            bool orange_ish = c.x > 100 && c.z<40, blue_ish = c.z> 100 && c.x < 40;
+            return (orange_ish && !near(c, Vec3(255, 127, 0))) ||
+                   (blue_ish && !near(c, Vec3(0, 127, 255)));
+        });
+        EXPECT_GT(orange, 1000u);
+        EXPECT_GT(blue, 1000u);
+        EXPECT_LT(shaded, (orange + blue) / 20);  // edge pixels only
+    }
+}
+
+TEST(GltfMarkers, MultiUvTestReadsTheEmissiveTextureThroughTheSecondSet) {
+    GLINT_REQUIRE_SHARED();
+    for (const char* integrator : kIntegrators) {
+        SCOPED_TRACE(integrator);
+        // The file's only light is its own emission (the base colour stays black): through set 1
+        // the emissive texture shows the glTF logo, through set 0 white "Multiple UVs not
+        // supported" text.
+        Image image = test::render(
+            sample("MultiUVTest/glTF/MultiUVTest.gltf", integrator, 320, 240), 0, nullptr);
+        size_t white =
+            count_pixels(image, [](Vec3 c) { return c.x > 250 && c.y > 250 && c.z > 250; });
+        size_t logo_green =
+            count_pixels(image, [](Vec3 c) { return c.y > 150 && c.y > c.x + 30 && c.z < 110; });
+        EXPECT_LT(white, 20u);
+        EXPECT_GT(logo_green, 100u);
+    }
+}
+
+TEST(GltfMarkers, TextureTransformTestArrowsPointAtTheGreenMarkers) {
+    GLINT_REQUIRE_SHARED();
+    Image image = test::render(
+        sample("TextureTransformTest/glTF/TextureTransformTest.gltf", "raster", 400, 300), 0,
+        nullptr);
+    // Offsets: a yellow quad in the top row means one was not applied.
+    size_t yellow_top = 0;
+    for (int y = 0; y < image.height / 2; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            Vec3 c = srgb255(image.at(x, y));
+            yellow_top += c.x > 200 && c.y > 200 && c.z < 100;
+        }
+    EXPECT_EQ(yellow_top, 0u);
+    // Rotation, the bottom-left quad: the arrow's nearest marker is the green one, not the red
+    // (rotated the wrong way) or the yellow (not rotated).
+    auto nearest_black = [&](const std::function<bool(Vec3)>& marker) {
+        Vec2 sum(0.0f);
+        int n = 0;
+        for (int y = image.height / 2; y < image.height; ++y)
+            for (int x = 0; x < image.width * 2 / 5; ++x)
+                if (marker(srgb255(image.at(x, y)))) {
+                    sum += Vec2(x, y);
+                    ++n;
+                }
+        if (n == 0) return -1.0f;
+        Vec2 centre = sum / float(n);
+        float best = 1e9f;
+        for (int y = image.height / 2; y < image.height; ++y)
+            for (int x = 0; x < image.width * 2 / 5; ++x) {
+                Vec3 c = srgb255(image.at(x, y));
+                if (c.x < 40 && c.y < 40 && c.z < 40)
+                    best = std::min(best, glm::length(Vec2(x, y) - centre));
+            }
+        return best;
+    };
+    const float green = nearest_black(green_mark), red = nearest_black(red_mark);
+    const float yellow = nearest_black([](Vec3 c) { return c.x > 150 && c.y > 150 && c.z < 100; });
+    ASSERT_GT(green, 0.0f);
+    EXPECT_LT(green, red);
+    EXPECT_LT(green, yellow);
+}
+
+TEST(GltfMarkers, NormalTangentTestMappedCellsReflectLikeTheirGeometry) {
+    GLINT_REQUIRE_SHARED();
+    // Under a sky with a horizon, each normal-mapped cell (right of a pair) reflects as the real
+    // geometry beside it (left). With the green channel flipped (the usual mistake) they differ.
+    auto difference = [](bool flip_green) {
+        SceneJob job = sample("NormalTangentTest/glTF/NormalTangentTest.gltf", "raster", 400, 400);
+        Diagnostics diagnostics;
+        set_environment_map(job, std::string(GLINT_SOURCE_DIR) + "/scenes/sky.hdr", 1.0f, 0.0f,
+                            diagnostics);
+        job.ambient_light = Color(0.0f);
+        if (flip_green) {
+            Texture& normals = job.textures[size_t(job.materials.back().normal_map.texture)];
+            for (Vec4& t : normals.texels) t.y = 1.0f - t.y;
+        }
+        Image image = test::render(job, 0, nullptr);
+        // The pairs' centres in this framing (left cell; the right one is 38 pixels on).
+        const int columns[] = {86, 181, 276}, rows[] = {90, 138, 185, 232, 280};
+        double sum = 0.0;
+        int n = 0;
+        for (int cx : columns)
+            for (int cy : rows)
+                for (int y = cy - 10; y <= cy + 10; ++y)
+                    for (int x = cx - 10; x <= cx + 10; ++x) {
+                        sum += glm::length(srgb255(image.at(x, y)) - srgb255(image.at(x + 38, y)));
+                        ++n;
+                    }
+        return sum / n;
+    };
+    const double right = difference(false), flipped = difference(true);
+    RecordProperty("difference", std::to_string(right));
+    RecordProperty("flipped", std::to_string(flipped));
+    std::printf("NormalTangentTest: difference %.4f, flipped %.4f\n", right, flipped);
+    EXPECT_LT(right, 0.5 * flipped);
+}
+
+}  // namespace
+}  // namespace glint
