@@ -11,6 +11,7 @@
 #include "io/json_value.h"
 #include "io/json_visibility.h"
 #include "io/obj_loader.h"
+#include "io/ply_loader.h"
 
 namespace glint {
 
@@ -239,7 +240,7 @@ class JsonSceneReader {
         inst.dynamic = v.get_bool("dynamic", false);
         std::optional<JsonValue> material = v.find("material");
 
-        if (type == "gltf" || type == "obj") {
+        if (type == "gltf" || type == "obj" || type == "ply") {
             v.only_keys({"type", "name", "file", "transform", "material"});
             ImportOptions options;
             options.world_from_file = inst.world_from_object;
@@ -248,6 +249,8 @@ class JsonSceneReader {
             std::string file = resolve(v.at("file").as_string());
             if (type == "gltf")
                 load_gltf(file, options, scene_, diagnostics_);
+            else if (type == "ply")
+                load_ply(file, options, scene_, diagnostics_);
             else
                 load_obj(file, options, scene_, diagnostics_);
             return;
@@ -287,7 +290,7 @@ class JsonSceneReader {
             scene_.boxes.push_back(b);
         } else {
             v.at("type").fail("unknown object type '" + type +
-                              "' (sphere, plane, polygon, box, gltf, obj)");
+                              "' (sphere, plane, polygon, box, gltf, obj, ply)");
         }
         scene_.instances.push_back(inst);
     }
