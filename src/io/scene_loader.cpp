@@ -9,6 +9,8 @@
 #include "io/gltf_loader.h"
 #include "io/json_scene_loader.h"
 #include "io/obj_loader.h"
+#include "io/pbrt_loader.h"
+#include "io/ply_loader.h"
 
 namespace glint {
 
@@ -108,9 +110,14 @@ Scene load_scene(const std::string& path, Diagnostics& diagnostics, RenderSectio
         load_gltf(path, ImportOptions{}, scene, diagnostics);
     } else if (ext == ".obj") {
         load_obj(path, ImportOptions{}, scene, diagnostics);
+    } else if (ext == ".pbrt") {
+        load_pbrt(path, scene, diagnostics, render);
+    } else if (ext == ".ply") {
+        load_ply(path, ImportOptions{}, scene, diagnostics);
     } else {
-        throw InputError(path, "",
-                         "unknown scene format '" + ext + "' (use .json, .gltf, .glb or .obj)");
+        throw InputError(
+            path, "",
+            "unknown scene format '" + ext + "' (use .json, .gltf, .glb, .obj, .ply or .pbrt)");
     }
     if (!scene.has_camera) {
         scene.camera = framing_camera(scene);
