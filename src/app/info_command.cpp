@@ -6,7 +6,8 @@
 namespace glint {
 
 void add_info_options(CLI::App& cmd, InfoArgs& a) {
-    cmd.add_option("scene", a.scene, "Scene file (.json, .gltf, .glb, .obj)")->required();
+    cmd.add_option("scene", a.scene, "Scene file (.json, .gltf, .glb, .obj, .ply, .pbrt)")
+        ->required();
 }
 
 int run_info(const InfoArgs& args) {

@@ -145,8 +145,9 @@ ProgressiveOptions progressive_options(const RenderArgs& args,
 }  // namespace
 
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
-    cmd.add_option("scene", a.scene,
-                   "Scene file (.json, .gltf, .glb, .obj, .ply, .pbrt); default: the built-in scene");
+    cmd.add_option(
+        "scene", a.scene,
+        "Scene file (.json, .gltf, .glb, .obj, .ply, .pbrt); default: the built-in scene");
     cmd.add_option("-o,--output", a.output, "Output image: .png (sRGB), .exr or .pfm (linear)")
         ->capture_default_str();
     a.table_flags.reserve(render_options().size());
