@@ -10,6 +10,7 @@
 #include "shading/fog.h"
 #include "shading/light_sampler_view.h"
 #include "shading/material_bsdf.h"
+#include "shading/material_texels.h"
 #include "shading/mip_texture.h"
 #include "trace/sample_stream.h"
 
@@ -49,14 +50,18 @@ __global__ void shade_one_bounce(DeviceScene scene, uint64_t seed, int width, Co
     ShapeHit sphere_hit;
     found |= intersect_sphere(ray, sphere, sphere_hit);
     if (!found) {
-        out[pixel] = scene.lights.background;
+        out[pixel] = scene.lights.environment.radiance(ray.direction);
         return;
     }
 
     const Material& material = scene.materials[0];
-    SurfaceTexels texels = surface_texels(material, scene.textures, hit.uv);
+    SurfaceCoordinates at;
+    at.uv[0] = hit.uv;
+    SurfaceTexels texels = surface_texels(material, scene.textures, at);
     texels.base *= Color(scene.mip.sample(hit.uv, 1.5f));
-    Vec3 n = glm::normalize(hit.geometric_normal);
+    if (coverage(material, texels.alpha) <= 0.0f) return;
+    Vec3 n =
+        perturbed_normal(glm::normalize(hit.geometric_normal), Vec4(1, 0, 0, 1), texels.normal);
     Bsdf bsdf = make_bsdf(material, texels, n);
     Vec3 p = ray.origin + hit.t * ray.direction;
 
@@ -67,7 +72,7 @@ __global__ void shade_one_bounce(DeviceScene scene, uint64_t seed, int width, Co
                     std::fabs(glm::dot(n, arrival.wi)) / arrival.pdf;
     BsdfSample next;
     if (bsdf.sample(-ray.direction, samples.next_1d(), samples.next_2d(), next))
-        radiance += next.f * scene.lights.background_pdf() / next.pdf;
+        radiance += next.f * scene.lights.environment_pdf(next.wi) / next.pdf;
     LightEmission emission;
     if (scene.lights.sample_emission(samples.next_1d(), samples.next_2d(), samples.next_2d(),
                                      emission))
