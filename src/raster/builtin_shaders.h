@@ -3,6 +3,7 @@
 #include "raster/shader.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
+#include "shading/direct_reflection.h"
 #include "shading/image_based_lighting.h"
 #include "shading/mip_texture.h"
 
@@ -120,7 +121,8 @@ inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n,
 
 // The fixed-function lighting equation at one point with unit normal n, without shadows
 // (rasterizers have none) and without emission: global ambient·ambient + Σ attenuation·(light
-// ambient·ambient + N·L·diffuse + specular), plus the environment map's light; the ambient and
+// ambient·ambient + N·L·diffuse + specular) — for metallic-roughness materials the glTF BRDF in
+// place of the last two (direct_light_term) — plus the environment map's light; the ambient and
 // environment terms scaled by the occlusion texture. The caller picks the side: two-sided
 // materials light back faces with the reversed normal, as OpenGL's two-sided lighting model
 // does.
@@ -132,7 +134,7 @@ inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, Vec3 n, const S
     for (const Light& light : u.scene->lights) {
         LightSample sample = sample_light(light, p);
         sample.ambient *= t.occlusion;
-        out += classic_light_term(s, n, to_eye, sample);
+        out += direct_light_term(*u.material, t, s, n, to_eye, sample);
     }
     if (u.environment) out += t.occlusion * environment_lighting(u, p, n, t);
     return out;

@@ -101,7 +101,8 @@ const std::vector<RenderOption>& table() {
             "Maximum depth: Whitted recursion; scattering events of path and light", kDepthOption,
             [](RenderSettings& s) -> int& { return s.max_depth; }, 0, 1024));
         o.push_back(integer(
-            "light_samples", "--light-samples", "Shadow rays per area light triangle",
+            "light_samples", "--light-samples",
+            "Shadow rays per point for the area lights together (and for the environment map)",
             kLightSampleOption, [](RenderSettings& s) -> int& { return s.light_samples; }, 1,
             4096));
         o.push_back(boolean(

@@ -60,6 +60,23 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
     v.cdf = cdf_.data();
     v.probability = probability_.data();
     v.count = int(cdf_.size());
+    double triangle_power = 0.0;
+    for (const EmissiveTriangle& t : emitters)
+        triangle_power += luminance(t.radiance) * t.area * (t.two_sided ? 2.0 : 1.0);
+    double running_triangles = 0.0;
+    for (const EmissiveTriangle& t : emitters) {
+        const double p = luminance(t.radiance) * t.area * (t.two_sided ? 2.0 : 1.0);
+        running_triangles += p;
+        triangle_cdf_.push_back(
+            float(triangle_power > 0.0 ? running_triangles / triangle_power : 1.0));
+        triangle_probability_.push_back(float(triangle_power > 0.0 ? p / triangle_power : 0.0));
+    }
+    if (!triangle_cdf_.empty() && triangle_power > 0.0) {
+        triangle_cdf_.back() = 1.0f;
+        v.triangle_cdf = triangle_cdf_.data();
+        v.triangle_probability = triangle_probability_.data();
+        v.triangle_count = int(triangle_cdf_.size());
+    }
     v.emitters = emitters.data();
     for (const Texture& t : scene.textures) textures_.push_back(t.view());
     v.textures = textures_.data();

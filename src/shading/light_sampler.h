@@ -41,6 +41,7 @@ class LightSampler {
     std::vector<float> cdf_;
     std::vector<float> probability_;
     std::vector<TextureView> textures_;
+    std::vector<float> triangle_cdf_, triangle_probability_;
     LightSamplerView view_;
 };
 

@@ -61,6 +61,11 @@ struct LightSamplerView {
     const float* cdf = nullptr;  // normalised, cdf[count - 1] == 1
     const float* probability = nullptr;
     int count = 0;
+    // The emissive triangles alone, by power, for the classic integrators (which light by the
+    // punctual lights themselves).
+    const float* triangle_cdf = nullptr;
+    const float* triangle_probability = nullptr;
+    int triangle_count = 0;
     const EmissiveTriangle* emitters = nullptr;
     const TextureView* textures = nullptr;  // the scene's, for textured emitters
     const Light* lights = nullptr;
@@ -72,18 +77,52 @@ struct LightSamplerView {
     GLINT_HD bool empty() const { return count == 0; }
 
     // The first entry whose cumulative share exceeds u (the last for u ≥ 1).
-    GLINT_HD int pick(float u, float& selection) const {
-        int lo = 0, hi = count;
+    GLINT_HD static int pick_in(const float* cdf_of, const float* probability_of, int n, float u,
+                                float& selection) {
+        int lo = 0, hi = n;
         while (lo < hi) {
             int mid = lo + (hi - lo) / 2;
-            if (u < cdf[mid])
+            if (u < cdf_of[mid])
                 hi = mid;
             else
                 lo = mid + 1;
         }
-        int i = lo < count - 1 ? lo : count - 1;
-        selection = probability[i];
+        int i = lo < n - 1 ? lo : n - 1;
+        selection = probability_of[i];
         return i;
+    }
+    GLINT_HD int pick(float u, float& selection) const {
+        return pick_in(cdf, probability, count, u, selection);
+    }
+
+    // A point of emissive triangle t, chosen with probability `selection`, seen from p.
+    GLINT_HD bool triangle_arrival(const EmissiveTriangle& t, float selection, Vec3 p, Vec2 u,
+                                   LightArrival& out) const {
+        Vec3 q = triangle_point(t, u.x, u.y);
+        Vec3 d = q - p;
+        float distance2 = glm::dot(d, d);
+        if (!(distance2 > 0.0f)) return false;
+        out.distance = std::sqrt(distance2);
+        out.wi = d / out.distance;
+        float cos_light = -glm::dot(t.normal, out.wi);
+        out.light_normal = cos_light >= 0.0f ? t.normal : -t.normal;
+        if (t.two_sided) cos_light = std::fabs(cos_light);
+        if (!(cos_light > 0.0f)) return false;
+        out.point = q;
+        out.radiance = emitted_radiance(t, textures, u.x, u.y);
+        out.pdf = selection / t.area * distance2 / cos_light;
+        out.area = true;
+        return std::isfinite(out.pdf);
+    }
+
+    // A point on an emissive triangle chosen by power among the triangles alone.
+    GLINT_HD bool sample_triangle_arrival(Vec3 p, float u_select, Vec2 u, LightArrival& out) const {
+        if (triangle_count == 0) return false;
+        float selection;
+        const int i =
+            pick_in(triangle_cdf, triangle_probability, triangle_count, u_select, selection);
+        out = LightArrival{};
+        return triangle_arrival(emitters[i], selection, p, u, out);
     }
 
     GLINT_HD bool sample_arrival(Vec3 p, float u_select, Vec2 u, LightArrival& out) const {
@@ -92,24 +131,8 @@ struct LightSamplerView {
         const LightEntry& e = entries[pick(u_select, selection)];
         out = LightArrival{};
         switch (e.kind) {
-            case LightKind::kTriangle: {
-                const EmissiveTriangle& t = emitters[e.index];
-                Vec3 q = triangle_point(t, u.x, u.y);
-                Vec3 d = q - p;
-                float distance2 = glm::dot(d, d);
-                if (!(distance2 > 0.0f)) return false;
-                out.distance = std::sqrt(distance2);
-                out.wi = d / out.distance;
-                float cos_light = -glm::dot(t.normal, out.wi);
-                out.light_normal = cos_light >= 0.0f ? t.normal : -t.normal;
-                if (t.two_sided) cos_light = std::fabs(cos_light);
-                if (!(cos_light > 0.0f)) return false;
-                out.point = q;
-                out.radiance = emitted_radiance(t, textures, u.x, u.y);
-                out.pdf = selection / t.area * distance2 / cos_light;
-                out.area = true;
-                return std::isfinite(out.pdf);
-            }
+            case LightKind::kTriangle:
+                return triangle_arrival(emitters[e.index], selection, p, u, out);
             case LightKind::kPunctual: {
                 LightSample s = sample_light(lights[e.index], p);
                 if (max_component(s.intensity) <= 0.0f) return false;

@@ -4,42 +4,41 @@
 
 #include "core/offset.h"
 #include "shading/classic_shading.h"
+#include "shading/direct_reflection.h"
 
 namespace glint {
 
 namespace {
 
-// Radiance reflected by a Lambertian reflectance `diffuse` at p from one emissive triangle:
-// (diffuse/π)·∫ Le·cosθ·cosθ'/r² dA, estimated with n×n stratified samples, each with a shadow ray.
-Color area_light_term(const RenderContext& ctx, const EmissiveTriangle& light, Vec3 p, Vec3 n,
-                      Vec3 geometric_normal, Color diffuse, int strata, Rng& rng) {
+// Radiance reflected towards the eye at p from the emissive triangles, ∫ f·Le·cosθ dω, estimated
+// with `samples` shadow rays to points chosen by the triangles' power (stratified in the
+// choice), `brdf(wi)` the reflectance per steradian.
+template <typename Brdf>
+Color area_lights_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_normal, int samples,
+                       Rng& rng, const Brdf& brdf) {
+    const LightSamplerView& lights = ctx.lights.view();
     Color sum(0.0f);
-    for (int i = 0; i < strata; ++i)
-        for (int j = 0; j < strata; ++j) {
-            float u = (float(i) + rng.next_float()) / float(strata),
-                  v = (float(j) + rng.next_float()) / float(strata);
-            Vec3 q = triangle_point(light, u, v);
-            Vec3 d = q - p;
-            float r2 = glm::dot(d, d);
-            if (!(r2 > 0.0f)) continue;
-            Vec3 w = d / std::sqrt(r2);
-            float cos_surface = glm::dot(n, w);
-            float cos_light = -glm::dot(light.normal, w);
-            if (light.two_sided) cos_light = std::fabs(cos_light);
-            if (cos_surface <= 0.0f || cos_light <= 0.0f) continue;
-            if (ctx.accelerator.occluded(shadow_ray_between(p, geometric_normal, q, light.normal)))
-                continue;
-            sum +=
-                emitted_radiance(light, ctx.scene.textures, u, v) * (cos_surface * cos_light / r2);
-        }
-    return diffuse * sum * (light.area / (kPi * float(strata * strata)));
+    for (int i = 0; i < samples; ++i) {
+        const float u_select = (float(i) + rng.next_float()) / float(samples);
+        LightArrival light;
+        if (!lights.sample_triangle_arrival(p, u_select, Vec2(rng.next_float(), rng.next_float()),
+                                            light))
+            continue;
+        const float cos_surface = glm::dot(n, light.wi);
+        if (cos_surface <= 0.0f) continue;
+        if (ctx.accelerator.occluded(
+                shadow_ray_between(p, geometric_normal, light.point, light.light_normal)))
+            continue;
+        sum += brdf(light.wi) * light.radiance * (cos_surface / light.pdf);
+    }
+    return sum / float(samples);
 }
 
-// Radiance reflected by a Lambertian reflectance `diffuse` at p from the environment map,
-// (diffuse/π)·∫ L·cosθ dω, estimated with `samples` directions drawn by the map's importance,
-// each with a shadow ray.
-Color environment_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_normal,
-                       Color diffuse, int samples, Rng& rng) {
+// Radiance reflected towards the eye at p from the environment map, ∫ f·L·cosθ dω, estimated
+// with `samples` directions drawn by the map's importance, each with a shadow ray.
+template <typename Brdf>
+Color environment_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_normal, int samples,
+                       Rng& rng, const Brdf& brdf) {
     const EnvironmentView& env = ctx.environment.view();
     Color sum(0.0f);
     for (int i = 0; i < samples; ++i) {
@@ -51,9 +50,9 @@ Color environment_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_
         if (cos_surface <= 0.0f || glm::dot(geometric_normal, wi) <= 0.0f) continue;
         Ray shadow{offset_ray_origin(p, geometric_normal, wi), wi, 0.0f, kInfinity};
         if (ctx.accelerator.occluded(shadow)) continue;
-        sum += radiance * (cos_surface / pdf);
+        sum += brdf(wi) * radiance * (cos_surface / pdf);
     }
-    return diffuse * sum / (kPi * float(samples));
+    return sum / float(samples);
 }
 
 }  // namespace
@@ -79,7 +78,7 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
     for (const Light& light : scene.lights) {
         LightSample s = sample_light(light, hit.position);
         if (max_component(s.intensity) <= 0.0f && max_component(s.ambient) <= 0.0f) continue;
-        Color term = classic_light_term(surface, n, to_eye, s);
+        Color term = direct_light_term(m, texels, surface, n, to_eye, s);
         if (glm::dot(n, s.to_light) > 0.0f) {
             Vec3 origin = offset_ray_origin(hit.position, ng, s.to_light);
             float reach = light.type == LightType::kDirectional
@@ -90,13 +89,22 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
         }
         out += term;
     }
-    if (max_component(surface.diffuse) > 0.0f) {
-        int strata = std::max(1, int(std::lround(std::sqrt(float(ctx.settings.light_samples)))));
-        for (const EmissiveTriangle& light : ctx.emitters)
-            out += area_light_term(ctx, light, hit.position, n, ng, surface.diffuse, strata, rng);
-        if (ctx.environment.view().has_map())
-            out += environment_term(ctx, hit.position, n, ng, surface.diffuse,
-                                    std::max(1, ctx.settings.light_samples), rng);
+    // Area lights and the environment map through `light_samples` shadow rays each, reflected
+    // by the classic Lambertian term or the metallic-roughness BRDF.
+    const int samples = std::max(1, ctx.settings.light_samples);
+    const bool environment = ctx.environment.view().has_map();
+    if (ctx.emitters.empty() && !environment) return out;
+    auto add = [&](const auto& brdf) {
+        if (!ctx.emitters.empty())
+            out += area_lights_term(ctx, hit.position, n, ng, samples, rng, brdf);
+        if (environment) out += environment_term(ctx, hit.position, n, ng, samples, rng, brdf);
+    };
+    if (m.metallic_roughness) {
+        const Bsdf bsdf = make_bsdf(m, texels, n);
+        add([&](Vec3 wi) { return bsdf.eval(to_eye, wi); });
+    } else if (max_component(surface.diffuse) > 0.0f) {
+        const Color lambert = surface.diffuse / kPi;
+        add([&](Vec3) { return lambert; });
     }
     return out;
 }
