@@ -16,6 +16,7 @@
 #include "io/glb_container.h"
 #include "io/gltf_accessor.h"
 #include "io/gltf_camera_light.h"
+#include "io/gltf_instancing.h"
 #include "io/gltf_json_check.h"
 #include "io/gltf_material.h"
 #include "io/gltf_validate.h"
@@ -34,7 +35,8 @@ const std::set<std::string>& supported_extensions() {
                                                 "KHR_mesh_quantization",
                                                 "KHR_materials_emissive_strength",
                                                 "KHR_materials_transmission",
-                                                "KHR_materials_ior"};
+                                                "KHR_materials_ior",
+                                                "EXT_mesh_gpu_instancing"};
     return names;
 }
 
@@ -182,10 +184,17 @@ class GltfImporter {
         const tinygltf::Node& node = m_.nodes[size_t(index)];
         std::string place = "nodes[" + std::to_string(index) + "]";
         glm::dmat4 world = parent * local_transform(node);
-        if (node.mesh >= 0) add_mesh_instances(node.mesh, world, node.name);
+        auto instancing = node.extensions.find("EXT_mesh_gpu_instancing");
+        if (node.mesh >= 0 && instancing != node.extensions.end()) {
+            // The node's mesh drawn once per instance, each placed within the node.
+            for (const glm::dmat4& local :
+                 gltf_instance_transforms(m_, accessors_, instancing->second, source_,
+                                          place + ".extensions.EXT_mesh_gpu_instancing"))
+                add_mesh_instances(node.mesh, world * local, node.name);
+        } else if (node.mesh >= 0) {
+            add_mesh_instances(node.mesh, world, node.name);
+        }
         if (node.camera >= 0) add_camera(node.camera, world);
-        if (node.extensions.count("EXT_mesh_gpu_instancing"))
-            warn_once("EXT_mesh_gpu_instancing is not supported; each mesh is drawn once");
         auto light = node.extensions.find("KHR_lights_punctual");
         if (light != node.extensions.end()) add_light(light->second, world, place);
         for (int child : node.children) visit(child, world);

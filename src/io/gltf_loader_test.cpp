@@ -4,8 +4,10 @@
 #include <nlohmann/json.hpp>
 
 #include <cstring>
+#include <tuple>
 
 #include "core/error.h"
+#include "support/cli_run.h"
 #include "support/test_support.h"
 
 namespace glint {
@@ -242,6 +244,41 @@ TEST(GltfLoader, GlbContainerErrorsNameTheByte) {
                               diagnostics);
     });
     EXPECT_NE(error.find("t.glb:GLB byte 8"), std::string::npos) << error;
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+// EXT_mesh_gpu_instancing's accessors are checked like any other: a bad one is an error naming
+// the node's extension, not a crash.
+TEST(GltfLoader, InstancingAccessorsAreChecked) {
+    GLINT_REQUIRE_SHARED();
+    const std::string dir =
+        (test::assets_dir() / "gltf/khronos-sample-models/SimpleInstancing/glTF").string();
+    const std::string text = test::read_bytes(dir + "/SimpleInstancing.gltf");
+    for (auto [from, to, words] :
+         {std::tuple{"\"TRANSLATION\": 3", "\"TRANSLATION\": 99", "refers to accessor 99"},
+          std::tuple{"\"ROTATION\": 4", "\"ROTATION\": 3", "wrong accessor type"},
+          std::tuple{"\"SCALE\": 5", "\"SCALE\": 1", "different count"}}) {
+        std::string bad = text;
+        const size_t at = bad.find(from);
+        ASSERT_NE(at, std::string::npos) << from;
+        bad.replace(at, std::strlen(from), to);
+        Scene scene;
+        Diagnostics diagnostics;
+        try {
+            load_gltf_from_memory(reinterpret_cast<const uint8_t*>(bad.data()), bad.size(),
+                                  "i.gltf", dir, ImportOptions{}, scene, diagnostics);
+            ADD_FAILURE() << "accepted " << to;
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("EXT_mesh_gpu_instancing"), std::string::npos)
+                << e.what();
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace
