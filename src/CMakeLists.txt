@@ -32,7 +32,7 @@ glint_layer(io USES core scene film
 
 glint_layer(shading USES core scene
     SOURCES shading/area_lights.cpp shading/environment_light.cpp shading/image_based_lighting.cpp
-            shading/light_sampler.cpp
+            shading/light_sampler.cpp shading/sphere_lights.cpp
             shading/mip_texture.cpp)
 
 glint_layer(accel USES core scene

@@ -389,12 +389,11 @@ class PbrtImporter {
         } else if (type == "sphere") {
             const double radius = p.number("radius", 1.0);
             if (!(radius > 0.0)) throw InputError(source, line, "sphere radius must be positive");
-            if (!state_.area_light) {
-                add_sphere(float(radius));
-                return;
-            }
-            // glint's analytic spheres do not light the scene yet: an emitting one is meshed.
-            mesh = sphere_mesh(float(radius), 96, 48);
+            if (state_.reverse_orientation)
+                warn_once(source,
+                          "ReverseOrientation on a sphere is not supported; it emits outwards");
+            add_sphere(float(radius));
+            return;
         } else {
             warn_once(source, "Shape \"" + type + "\" is not supported; skipped");
             return;
@@ -403,27 +402,6 @@ class PbrtImporter {
             for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
                 std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
         add_mesh(std::move(mesh));
-    }
-
-    static TriangleMesh sphere_mesh(float radius, int columns, int rows) {
-        TriangleMesh mesh;
-        for (int j = 0; j <= rows; ++j)
-            for (int i = 0; i <= columns; ++i) {
-                float theta = kPi * float(j) / float(rows),
-                      phi = 2.0f * kPi * float(i) / float(columns);
-                Vec3 n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                       std::cos(theta));
-                mesh.positions.push_back(radius * n);
-                mesh.normals.push_back(n);
-            }
-        for (int j = 0; j < rows; ++j)
-            for (int i = 0; i < columns; ++i) {
-                uint32_t a = uint32_t(j * (columns + 1) + i), b = a + 1,
-                         c = a + uint32_t(columns + 1), e = c + 1;
-                if (j > 0) mesh.indices.insert(mesh.indices.end(), {a, c, b});
-                if (j + 1 < rows) mesh.indices.insert(mesh.indices.end(), {b, c, e});
-            }
-        return mesh;
     }
 
     int32_t shape_material() {

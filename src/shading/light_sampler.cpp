@@ -13,6 +13,7 @@ float spot_solid_angle(const Light& light) {
 }  // namespace
 
 LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangle>& emitters,
+                           const std::vector<EmissiveSphere>& spheres,
                            const EnvironmentLight& environment) {
     LightSamplerView& v = view_;
     Bounds3 bounds = scene.finite_bounds();
@@ -30,6 +31,11 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
         const EmissiveTriangle& t = emitters[i];
         add(LightKind::kTriangle, i,
             luminance(t.radiance) * t.area * kPi * (t.two_sided ? 2.0 : 1.0));
+    }
+    for (uint32_t i = 0; i < spheres.size(); ++i) {
+        const EmissiveSphere& e = spheres[i];
+        add(LightKind::kSphere, i,
+            luminance(e.radiance) * e.area * kPi * (e.two_sided ? 2.0 : 1.0));
     }
     const double area = kPi * double(v.radius) * double(v.radius);
     for (uint32_t i = 0; i < scene.lights.size(); ++i) {
@@ -60,23 +66,37 @@ LightSampler::LightSampler(const Scene& scene, const std::vector<EmissiveTriangl
     v.cdf = cdf_.data();
     v.probability = probability_.data();
     v.count = int(cdf_.size());
-    double triangle_power = 0.0;
-    for (const EmissiveTriangle& t : emitters)
-        triangle_power += luminance(t.radiance) * t.area * (t.two_sided ? 2.0 : 1.0);
-    double running_triangles = 0.0;
-    for (const EmissiveTriangle& t : emitters) {
-        const double p = luminance(t.radiance) * t.area * (t.two_sided ? 2.0 : 1.0);
-        running_triangles += p;
-        triangle_cdf_.push_back(
-            float(triangle_power > 0.0 ? running_triangles / triangle_power : 1.0));
-        triangle_probability_.push_back(float(triangle_power > 0.0 ? p / triangle_power : 0.0));
+    // The area lights' own table, and each sphere's chance in the main one.
+    std::vector<double> area_power;
+    for (size_t i = 0; i < entries_.size(); ++i)
+        if (entries_[i].kind == LightKind::kTriangle || entries_[i].kind == LightKind::kSphere) {
+            area_entries_.push_back(entries_[i]);
+            area_power.push_back(power[i]);
+        }
+    double area_total = 0.0;
+    for (double p : area_power) area_total += p;
+    double area_running = 0.0;
+    for (double p : area_power) {
+        area_running += p;
+        area_cdf_.push_back(float(area_running / area_total));
+        area_probability_.push_back(float(p / area_total));
     }
-    if (!triangle_cdf_.empty() && triangle_power > 0.0) {
-        triangle_cdf_.back() = 1.0f;
-        v.triangle_cdf = triangle_cdf_.data();
-        v.triangle_probability = triangle_probability_.data();
-        v.triangle_count = int(triangle_cdf_.size());
-    }
+    if (!area_cdf_.empty()) area_cdf_.back() = 1.0f;
+    v.area_entries = area_entries_.data();
+    v.area_cdf = area_cdf_.data();
+    v.area_probability = area_probability_.data();
+    v.area_count = int(area_cdf_.size());
+    sphere_selection_.assign(spheres.size(), 0.0f);
+    for (size_t i = 0; i < entries_.size(); ++i)
+        if (entries_[i].kind == LightKind::kSphere)
+            sphere_selection_[entries_[i].index] = probability_[i];
+    sphere_of_instance_.assign(scene.instances.size(), -1);
+    for (uint32_t i = 0; i < spheres.size(); ++i)
+        sphere_of_instance_[spheres[i].instance] = int32_t(i);
+    v.spheres = spheres.data();
+    v.sphere_selection = sphere_selection_.data();
+    v.sphere_of_instance = sphere_of_instance_.data();
+    v.instance_count = uint32_t(scene.instances.size());
     v.emitters = emitters.data();
     for (const Texture& t : scene.textures) textures_.push_back(t.view());
     v.textures = textures_.data();

@@ -8,17 +8,18 @@
 #include "shading/area_lights.h"
 #include "shading/environment_light.h"
 #include "shading/light_sampler_view.h"
+#include "shading/sphere_lights.h"
 
 namespace glint {
 
 // Every light of the physically based integrators, chosen in proportion to its power: emissive
-// triangles (sampled uniformly by area), point, spot and directional lights (DESIGN.md: a light
-// of intensity I has radiant intensity π·I), and the environment (by its power through a sphere
-// round the scene). Builds the tables once; the queries are LightSamplerView's.
+// triangles and spheres (sampled uniformly by area), point, spot and directional lights (DESIGN.md:
+// a light of intensity I has radiant intensity π·I), and the environment (by its power through a
+// sphere round the scene). Builds the tables once; the queries are LightSamplerView's.
 class LightSampler {
   public:
     LightSampler(const Scene& scene, const std::vector<EmissiveTriangle>& emitters,
-                 const EnvironmentLight& environment);
+                 const std::vector<EmissiveSphere>& spheres, const EnvironmentLight& environment);
     LightSampler(const LightSampler&) = delete;
     LightSampler& operator=(const LightSampler&) = delete;
 
@@ -41,7 +42,10 @@ class LightSampler {
     std::vector<float> cdf_;
     std::vector<float> probability_;
     std::vector<TextureView> textures_;
-    std::vector<float> triangle_cdf_, triangle_probability_;
+    std::vector<LightEntry> area_entries_;
+    std::vector<float> area_cdf_, area_probability_;
+    std::vector<float> sphere_selection_;
+    std::vector<int32_t> sphere_of_instance_;
     LightSamplerView view_;
 };
 

@@ -10,6 +10,7 @@
 #include "shading/environment_view.h"
 #include "shading/light_sample.h"
 #include "shading/sampling.h"
+#include "shading/sphere_lights.h"
 
 namespace glint {
 
@@ -40,11 +41,11 @@ struct LightEmission {
     float area_pdf = 0.0f;
 };
 
-enum class LightKind : uint8_t { kTriangle, kPunctual, kBackground };
+enum class LightKind : uint8_t { kTriangle, kSphere, kPunctual, kBackground };
 
 struct LightEntry {
     LightKind kind;
-    uint32_t index;  // into the emissive triangles or the scene's lights
+    uint32_t index;  // into the emissive triangles, the emissive spheres or the scene's lights
 };
 
 // A point on the disk of radius r about `center` perpendicular to unit `axis`.
@@ -61,11 +62,17 @@ struct LightSamplerView {
     const float* cdf = nullptr;  // normalised, cdf[count - 1] == 1
     const float* probability = nullptr;
     int count = 0;
-    // The emissive triangles alone, by power, for the classic integrators (which light by the
-    // punctual lights themselves).
-    const float* triangle_cdf = nullptr;
-    const float* triangle_probability = nullptr;
-    int triangle_count = 0;
+    // The area lights alone (triangles and spheres), by power, for the classic integrators
+    // (which light by the punctual lights themselves).
+    const LightEntry* area_entries = nullptr;
+    const float* area_cdf = nullptr;
+    const float* area_probability = nullptr;
+    int area_count = 0;
+    // Emissive spheres, their chance in the main table, and which sphere an instance is (−1).
+    const EmissiveSphere* spheres = nullptr;
+    const float* sphere_selection = nullptr;
+    const int32_t* sphere_of_instance = nullptr;
+    uint32_t instance_count = 0;
     const EmissiveTriangle* emitters = nullptr;
     const TextureView* textures = nullptr;  // the scene's, for textured emitters
     const Light* lights = nullptr;
@@ -115,14 +122,48 @@ struct LightSamplerView {
         return std::isfinite(out.pdf);
     }
 
-    // A point on an emissive triangle chosen by power among the triangles alone.
-    GLINT_HD bool sample_triangle_arrival(Vec3 p, float u_select, Vec2 u, LightArrival& out) const {
-        if (triangle_count == 0) return false;
+    // A point of emissive sphere s, chosen with probability `selection`, seen from p.
+    GLINT_HD bool sphere_arrival(const EmissiveSphere& sphere, float selection, Vec3 p, Vec2 u,
+                                 LightArrival& out) const {
+        Vec3 normal;
+        float area_density;
+        const Vec3 q = sphere.sample(u, normal, area_density);
+        Vec3 d = q - p;
+        float distance2 = glm::dot(d, d);
+        if (!(distance2 > 0.0f) || !(area_density > 0.0f)) return false;
+        out.distance = std::sqrt(distance2);
+        out.wi = d / out.distance;
+        float cos_light = -glm::dot(normal, out.wi);
+        out.light_normal = cos_light >= 0.0f ? normal : -normal;
+        if (sphere.two_sided) cos_light = std::fabs(cos_light);
+        if (!(cos_light > 0.0f)) return false;
+        out.point = q;
+        out.radiance = sphere.radiance;
+        out.pdf = selection * area_density * distance2 / cos_light;
+        out.area = true;
+        return std::isfinite(out.pdf);
+    }
+
+    // A point on an area light (triangle or sphere) chosen by power among the area lights.
+    GLINT_HD bool sample_area_arrival(Vec3 p, float u_select, Vec2 u, LightArrival& out) const {
+        if (area_count == 0) return false;
         float selection;
-        const int i =
-            pick_in(triangle_cdf, triangle_probability, triangle_count, u_select, selection);
+        const LightEntry& e =
+            area_entries[pick_in(area_cdf, area_probability, area_count, u_select, selection)];
         out = LightArrival{};
-        return triangle_arrival(emitters[i], selection, p, u, out);
+        if (e.kind == LightKind::kSphere)
+            return sphere_arrival(spheres[e.index], selection, p, u, out);
+        return triangle_arrival(emitters[e.index], selection, p, u, out);
+    }
+
+    // The solid-angle density with which sample_arrival picks point q of the emissive sphere
+    // instance `instance`, seen from p (0 when it is not one).
+    GLINT_HD float sphere_pdf(uint32_t instance, Vec3 q, Vec3 p, float cos_light) const {
+        if (instance >= instance_count || sphere_of_instance[instance] < 0 || !(cos_light > 0.0f))
+            return 0.0f;
+        const int32_t i = sphere_of_instance[instance];
+        Vec3 d = q - p;
+        return sphere_selection[i] * spheres[i].area_pdf_at(q) * glm::dot(d, d) / cos_light;
     }
 
     GLINT_HD bool sample_arrival(Vec3 p, float u_select, Vec2 u, LightArrival& out) const {
@@ -133,6 +174,8 @@ struct LightSamplerView {
         switch (e.kind) {
             case LightKind::kTriangle:
                 return triangle_arrival(emitters[e.index], selection, p, u, out);
+            case LightKind::kSphere:
+                return sphere_arrival(spheres[e.index], selection, p, u, out);
             case LightKind::kPunctual: {
                 LightSample s = sample_light(lights[e.index], p);
                 if (max_component(s.intensity) <= 0.0f) return false;
@@ -194,6 +237,28 @@ struct LightSamplerView {
                 out.weight = radiance * (kPi * t.area * sides / selection);
                 out.area_radiance = radiance;
                 out.area_pdf = selection / t.area;
+                return true;
+            }
+            case LightKind::kSphere: {
+                const EmissiveSphere& sphere = spheres[e.index];
+                float area_density;
+                out.origin = sphere.sample(u_position, out.normal, area_density);
+                if (!(area_density > 0.0f)) return false;
+                float sides = 1.0f;
+                if (sphere.two_sided) {  // either side, each half the time
+                    sides = 2.0f;
+                    if (u_direction.x < 0.5f) {
+                        out.normal = -out.normal;
+                        u_direction.x *= 2.0f;
+                    } else {
+                        u_direction.x = 2.0f * u_direction.x - 1.0f;
+                    }
+                }
+                out.direction =
+                    Frame::from_z(out.normal).to_world(sample_cosine_hemisphere(u_direction));
+                out.weight = sphere.radiance * (kPi * sides / (area_density * selection));
+                out.area_radiance = sphere.radiance;
+                out.area_pdf = selection * area_density;
                 return true;
             }
             case LightKind::kPunctual: {

@@ -10,9 +10,9 @@ namespace glint {
 
 namespace {
 
-// Radiance reflected towards the eye at p from the emissive triangles, ∫ f·Le·cosθ dω, estimated
-// with `samples` shadow rays to points chosen by the triangles' power (stratified in the
-// choice), `brdf(wi)` the reflectance per steradian.
+// Radiance reflected towards the eye at p from the area lights (emissive triangles and
+// spheres), ∫ f·Le·cosθ dω, estimated with `samples` shadow rays to points chosen by the lights'
+// power (stratified in the choice), `brdf(wi)` the reflectance per steradian.
 template <typename Brdf>
 Color area_lights_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_normal, int samples,
                        Rng& rng, const Brdf& brdf) {
@@ -21,8 +21,8 @@ Color area_lights_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_
     for (int i = 0; i < samples; ++i) {
         const float u_select = (float(i) + rng.next_float()) / float(samples);
         LightArrival light;
-        if (!lights.sample_triangle_arrival(p, u_select, Vec2(rng.next_float(), rng.next_float()),
-                                            light))
+        if (!lights.sample_area_arrival(p, u_select, Vec2(rng.next_float(), rng.next_float()),
+                                        light))
             continue;
         const float cos_surface = glm::dot(n, light.wi);
         if (cos_surface <= 0.0f) continue;
@@ -93,10 +93,10 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
     // by the classic Lambertian term or the metallic-roughness BRDF.
     const int samples = std::max(1, ctx.settings.light_samples);
     const bool environment = ctx.environment.view().has_map();
-    if (ctx.emitters.empty() && !environment) return out;
+    const bool area_lights = ctx.lights.view().area_count > 0;
+    if (!area_lights && !environment) return out;
     auto add = [&](const auto& brdf) {
-        if (!ctx.emitters.empty())
-            out += area_lights_term(ctx, hit.position, n, ng, samples, rng, brdf);
+        if (area_lights) out += area_lights_term(ctx, hit.position, n, ng, samples, rng, brdf);
         if (environment) out += environment_term(ctx, hit.position, n, ng, samples, rng, brdf);
     };
     if (m.metallic_roughness) {

@@ -234,3 +234,34 @@ TEST(PathTracing, NoNanOrInfinityReachesTheFilm) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// An emissive sphere is a light sampled by next-event estimation and weighed by MIS against the
+// BSDF's hits on it: path tracing with and without next-event estimation agree.
+TEST(PathTracing, EmissiveSpheresLightTheSceneWithAndWithoutNextEvents) {
+    auto job = [](bool next_event) {
+        test::SceneJob j = test::scene_from_json(R"({
+            "render": {"width": 32, "height": 32, "spp": 128, "max_depth": 3, "integrator": "path"},
+            "camera": {"eye": [0, 2, 6], "look_at": [0, 0.5, 0], "fov": 40},
+            "materials": {"floor": {"base_color": [0.7, 0.7, 0.7]},
+                          "lamp": {"base_color": [0, 0, 0], "emission": [30, 25, 20]}},
+            "objects": [
+                {"type": "polygon", "material": "floor",
+                 "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]},
+                {"type": "sphere", "center": [0, 1.5, 0], "radius": 0.3, "material": "lamp"}]})");
+        j.settings.next_event = next_event;
+        return j;
+    };
+    const Image with = render(job(true), 0, nullptr), without = render(job(false), 0, nullptr);
+    // The floor, below the sphere's image: rows 20 to 32.
+    for (int c = 0; c < 3; ++c) {
+        Stats a = channel_stats(with, c, 0, 20), b = channel_stats(without, c, 0, 20);
+        EXPECT_NEAR(a.mean, b.mean, 4.0 * std::hypot(a.error, b.error)) << c;
+        EXPECT_GT(a.mean, 0.05);
+    }
+}
+
+}  // namespace
+}  // namespace glint

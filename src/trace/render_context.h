@@ -8,6 +8,7 @@
 #include "shading/environment_light.h"
 #include "shading/fog_context.h"
 #include "shading/light_sampler.h"
+#include "shading/sphere_lights.h"
 #include "trace/trace_settings.h"
 
 namespace glint {
@@ -18,6 +19,7 @@ struct RenderContext {
     TraceSettings settings;
     const Accelerator& accelerator;
     std::vector<EmissiveTriangle> emitters;
+    std::vector<EmissiveSphere> sphere_emitters;
     SceneFog fog;
     EnvironmentLight environment;  // what rays that leave the scene see
     LightSampler lights;           // for the physically based integrators
@@ -27,9 +29,10 @@ struct RenderContext {
           settings(t),
           accelerator(a),
           emitters(collect_emissive_triangles(s)),
+          sphere_emitters(collect_emissive_spheres(s)),
           fog(s, float(t.width) / float(t.height)),
           environment(s),
-          lights(s, emitters, environment) {}
+          lights(s, emitters, sphere_emitters, environment) {}
 };
 
 }  // namespace glint
