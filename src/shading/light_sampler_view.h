@@ -210,6 +210,23 @@ struct LightSamplerView {
         return probability[count - 1] * environment.pdf(wi);
     }
 
+    // A cosine-distributed direction about out.normal, from either side of a two-sided emitter
+    // (each half the time, the normal flipped for the back); the number of sides.
+    GLINT_HD static float emit_from_a_side(bool two_sided, Vec2 u_direction, LightEmission& out) {
+        float sides = 1.0f;
+        if (two_sided) {
+            sides = 2.0f;
+            if (u_direction.x < 0.5f) {
+                out.normal = -out.normal;
+                u_direction.x *= 2.0f;
+            } else {
+                u_direction.x = 2.0f * u_direction.x - 1.0f;
+            }
+        }
+        out.direction = Frame::from_z(out.normal).to_world(sample_cosine_hemisphere(u_direction));
+        return sides;
+    }
+
     GLINT_HD bool sample_emission(float u_select, Vec2 u_position, Vec2 u_direction,
                                   LightEmission& out) const {
         if (empty()) return false;
@@ -221,18 +238,7 @@ struct LightSamplerView {
                 const EmissiveTriangle& t = emitters[e.index];
                 out.origin = triangle_point(t, u_position.x, u_position.y);
                 out.normal = t.normal;
-                float sides = 1.0f;
-                if (t.two_sided) {  // either side, each half the time
-                    sides = 2.0f;
-                    if (u_direction.x < 0.5f) {
-                        out.normal = -t.normal;
-                        u_direction.x *= 2.0f;
-                    } else {
-                        u_direction.x = 2.0f * u_direction.x - 1.0f;
-                    }
-                }
-                out.direction =
-                    Frame::from_z(out.normal).to_world(sample_cosine_hemisphere(u_direction));
+                const float sides = emit_from_a_side(t.two_sided, u_direction, out);
                 const Color radiance = emitted_radiance(t, textures, u_position.x, u_position.y);
                 out.weight = radiance * (kPi * t.area * sides / selection);
                 out.area_radiance = radiance;
@@ -244,18 +250,7 @@ struct LightSamplerView {
                 float area_density;
                 out.origin = sphere.sample(u_position, out.normal, area_density);
                 if (!(area_density > 0.0f)) return false;
-                float sides = 1.0f;
-                if (sphere.two_sided) {  // either side, each half the time
-                    sides = 2.0f;
-                    if (u_direction.x < 0.5f) {
-                        out.normal = -out.normal;
-                        u_direction.x *= 2.0f;
-                    } else {
-                        u_direction.x = 2.0f * u_direction.x - 1.0f;
-                    }
-                }
-                out.direction =
-                    Frame::from_z(out.normal).to_world(sample_cosine_hemisphere(u_direction));
+                const float sides = emit_from_a_side(sphere.two_sided, u_direction, out);
                 out.weight = sphere.radiance * (kPi * sides / (area_density * selection));
                 out.area_radiance = sphere.radiance;
                 out.area_pdf = selection * area_density;
