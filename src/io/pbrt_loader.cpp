@@ -392,7 +392,7 @@ class PbrtImporter {
             if (state_.reverse_orientation)
                 warn_once(source,
                           "ReverseOrientation on a sphere is not supported; it emits outwards");
-            add_sphere(float(radius));
+            add_sphere(float(radius), source, line);
             return;
         } else {
             warn_once(source, "Shape \"" + type + "\" is not supported; skipped");
@@ -401,7 +401,7 @@ class PbrtImporter {
         if (state_.reverse_orientation)
             for (size_t i = 0; i + 2 < mesh.indices.size(); i += 3)
                 std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
-        add_mesh(std::move(mesh));
+        add_mesh(std::move(mesh), source, line);
     }
 
     int32_t shape_material() {
@@ -412,30 +412,31 @@ class PbrtImporter {
         return scene_.add_material(m);
     }
 
-    Transform placed() const {
+    // The current transform, for a shape at `line`; a singular one places nothing.
+    Transform placed(const std::string& source, const std::string& line) const {
         const Mat4 m(state_.ctm);
-        if (!(std::fabs(glm::determinant(Mat3(m))) > 0.0f))
-            throw InputError("", "", "singular shape transform");
+        if (!(std::fabs(glm::determinant(Mat3(m))) > 0.0f) || !is_finite(Vec3(m[3])))
+            throw InputError(source, line, "the shape's transform is singular or not finite");
         return Transform::from_matrix(m);
     }
 
-    void add_mesh(TriangleMesh mesh) {
+    void add_mesh(TriangleMesh mesh, const std::string& source, const std::string& line) {
         Instance inst;
         inst.name = mesh.name.empty() ? "pbrt shape" : mesh.name;
         inst.kind = ShapeKind::kMesh;
         inst.shape = uint32_t(scene_.meshes.size());
-        inst.world_from_object = placed();
+        inst.world_from_object = placed(source, line);
         inst.material = shape_material();
         scene_.meshes.push_back(std::move(mesh));
         scene_.instances.push_back(inst);
     }
 
-    void add_sphere(float radius) {
+    void add_sphere(float radius, const std::string& source, const std::string& line) {
         Instance inst;
         inst.name = "pbrt sphere";
         inst.kind = ShapeKind::kSphere;
         inst.shape = uint32_t(scene_.spheres.size());
-        inst.world_from_object = placed();
+        inst.world_from_object = placed(source, line);
         inst.material = shape_material();
         Sphere s;
         s.center = Vec3(0.0f);

@@ -123,6 +123,8 @@ TEST(Pbrt, MalformedFilesAreErrorsWithTheLineAndTheRestIsWarnedByName) {
                  "bad.pbrt:2: unclosed");
     expect_error("Film \"rgb\" \"string filename\" \"unterminated", "unterminated string");
     expect_error("AttributeEnd", "without a matching begin");
+    expect_error("WorldBegin\nScale 0 0 0\nShape \"sphere\"",
+                 "bad.pbrt:3: the shape's transform is singular");
     expect_error("NamedMaterial \"nowhere\"", "no material named");
     expect_error("Include \"bad.pbrt\"", "Include nests deeper");
 
