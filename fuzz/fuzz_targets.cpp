@@ -10,6 +10,8 @@
 #include "io/gltf_loader.h"
 #include "io/json_scene_loader.h"
 #include "io/obj_loader.h"
+#include "io/pbrt_loader.h"
+#include "io/ply_loader.h"
 #include "render/render_options.h"
 #include "render/renderer.h"
 #include "visibility/camera_path.h"
@@ -33,6 +35,24 @@ void fuzz_obj(std::string_view input) {
     Diagnostics diagnostics;
     load_obj_from_string(std::string(input), "fuzz.obj", kNoFolder, ImportOptions{}, scene,
                          diagnostics);
+}
+
+void fuzz_ply(std::string_view input) {
+    Diagnostics diagnostics;
+    const TriangleMesh mesh = read_ply_from_memory(std::string(input), "fuzz.ply", diagnostics);
+    const size_t vertices = mesh.positions.size();
+    for (uint32_t index : mesh.indices)
+        if (index >= vertices) __builtin_trap();  // the loader promised checked indices
+}
+
+// A pbrt-v4 scene with its render settings, as `glint render scene.pbrt` reads it.
+void fuzz_pbrt(std::string_view input) {
+    Scene scene;
+    Diagnostics diagnostics;
+    RenderSection section;
+    load_pbrt_from_string(std::string(input), "fuzz.pbrt", kNoFolder, scene, diagnostics, &section);
+    RenderSettings settings = read_render_settings(section);
+    report_unused_render_keys(section, settings, diagnostics);
 }
 
 // The scene format with its render settings, read by the render layer's option table.
@@ -110,6 +130,8 @@ void fuzz_checkpoint(std::string_view input) {
 constexpr FuzzTarget kTargets[] = {
     {"gltf", "the glTF loader, .gltf text and .glb binary", fuzz_gltf},
     {"obj", "the OBJ loader", fuzz_obj},
+    {"ply", "the PLY loader, ASCII and binary", fuzz_ply},
+    {"pbrt", "the pbrt-v4 importer and the render settings it sets", fuzz_pbrt},
     {"json_scene", "the JSON scene format and its render settings", fuzz_json_scene},
     {"level", "levels: zones, portals, anti-portals and camera paths, culled and drawn",
      fuzz_level},

@@ -2,7 +2,7 @@
 # Builds the libFuzzer harnesses (clang, ASan + UBSan) and runs each for SECONDS (default 600)
 # over its findings (tests/data/fuzz/<target>/, read only) and seeds from ../shared/assets, the
 # scenes and generated levels and checkpoints.
-#   scripts/fuzz.sh [SECONDS] [gltf|obj|json_scene|level|checkpoint ...]
+#   scripts/fuzz.sh [SECONDS] [gltf|obj|ply|pbrt|json_scene|level|checkpoint ...]
 #   scripts/fuzz.sh --smoke    each target for 60 s: the CI fuzz smoke (skipped without libFuzzer)
 # A finding stops the run with a non-zero status and lands in build/fuzz/artifacts/; copy it into
 # tests/data/fuzz/<target>/, where the regression test replays it for good, then fix it.
@@ -22,7 +22,7 @@ fi
 seconds=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(gltf obj json_scene level checkpoint)
+[ ${#targets[@]} -eq 0 ] && targets=(gltf obj ply pbrt json_scene level checkpoint)
 assets=../shared/assets
 
 cmake --preset fuzz >/dev/null
@@ -47,6 +47,8 @@ for target in "${targets[@]}"; do
     case "$target" in
         gltf) seed_files gltf '*.gltf' '*.glb' ;;
         obj) seed_files obj '*.obj' ;;
+        ply) seed_files ply '*.ply' ;;
+        pbrt) seed_files pbrt '*.pbrt' ;;
         json_scene) seed_files json_scene '*.json' ;;
         level)
             max_len=131072

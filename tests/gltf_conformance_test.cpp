@@ -52,7 +52,7 @@ const ExpectedCounts kSampleModels[] = {
     {"Cameras/glTF-Embedded/Cameras.gltf", 1, 2, 0, 1, 0},
     {"Cameras/glTF/Cameras.gltf", 1, 2, 0, 1, 0},
     {"CesiumMilkTruck/glTF/CesiumMilkTruck.gltf", 5, 3624, 0, 4, 1},
-    {"ClearCoatTest/glTF/ClearCoatTest.gltf", 27, 37116, 0, 19, 5},
+    {"ClearCoatTest/glTF/ClearCoatTest.gltf", 27, 37116, 0, 19, 6},
     {"Duck/glTF-Binary/Duck.glb", 1, 4212, 0, 1, 1},
     {"Duck/glTF-Embedded/Duck.gltf", 1, 4212, 0, 1, 1},
     {"Duck/glTF/Duck.gltf", 1, 4212, 0, 1, 1},
@@ -60,7 +60,7 @@ const ExpectedCounts kSampleModels[] = {
     {"Fox/glTF/Fox.gltf", 1, 576, 0, 1, 1},
     {"InterpolationTest/glTF-Binary/InterpolationTest.glb", 10, 110, 0, 10, 1},
     {"InterpolationTest/glTF/InterpolationTest.gltf", 10, 110, 0, 10, 1},
-    {"LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", 3, 6000, 5, 3, 6},
+    {"LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", 3, 6000, 5, 3, 7},
     {"MeshPrimitiveModes/glTF-Embedded/MeshPrimitiveModes.gltf", 3, 16, 0, 1, 0},
     {"MeshPrimitiveModes/glTF/MeshPrimitiveModes.gltf", 3, 16, 0, 1, 0},
     {"MetalRoughSpheresNoTextures/glTF/MetalRoughSpheresNoTextures.gltf", 123, 1040409, 0, 99, 0},
@@ -174,6 +174,9 @@ TEST(GltfConformance, UnrenderedContentIsSkippedWithOneWarningEach) {
         {"UnlitTest/glTF/UnlitTest.gltf", "KHR_materials_unlit", 0},
         {"TextureTransformTest/glTF/TextureTransformTest.gltf", "KHR_texture_transform", 0},
         {"LightsPunctualLamp/glTF/LightsPunctualLamp.gltf", "KHR_lights_punctual", 0},
+        {"ClearCoatTest/glTF/ClearCoatTest.gltf", "KHR_materials_clearcoat", 0},
+        {"AttenuationTest/glTF/AttenuationTest.gltf", "KHR_materials_volume", 0},
+        {"AttenuationTest/glTF/AttenuationTest.gltf", "KHR_materials_transmission", 0},
     };
     for (const Expected& e : cases)
         EXPECT_EQ(count_containing(warnings_of(e.file), e.warning), e.count)

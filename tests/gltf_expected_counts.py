@@ -9,8 +9,9 @@ there are no scenes) is walked; one object per triangle primitive per node; stri
 give n - 2 triangles; points and lines are skipped; materials count the file's materials
 plus one default when a triangle primitive has none; a node with EXT_mesh_gpu_instancing
 counts its mesh once per instance; textures count the distinct (image,
-sampler, colour space) triples that the materials' five textures use (base colour and emissive
-in sRGB; metallic-roughness, normal and occlusion linear), for textures reading set 0 or 1."""
+sampler, colour space) triples that the materials' textures use (the five core ones and those
+of KHR_materials_transmission, clearcoat, sheen and specular; colours in sRGB, the rest linear),
+for textures reading set 0 or 1."""
 import glob, json, os, struct, sys
 
 def load(path):
@@ -57,17 +58,27 @@ def counts(d):
         transform = info.get('extensions', {}).get('KHR_texture_transform', {})
         return transform.get('texCoord', info.get('texCoord', 0))
     images = set()
-    srgb = {'baseColorTexture': True, 'emissiveTexture': True}
+    srgb = {'baseColorTexture': True, 'emissiveTexture': True, 'sheenColorTexture': True,
+            'specularColorTexture': True}
+    layer_textures = {
+        'KHR_materials_transmission': ('transmissionTexture',),
+        'KHR_materials_clearcoat': ('clearcoatTexture', 'clearcoatRoughnessTexture',
+                                    'clearcoatNormalTexture'),
+        'KHR_materials_sheen': ('sheenColorTexture', 'sheenRoughnessTexture'),
+        'KHR_materials_specular': ('specularTexture', 'specularColorTexture')}
     for m in d.get('materials', []):
         pbr = m.get('pbrMetallicRoughness', {})
         infos = [(k, pbr.get(k)) for k in ('baseColorTexture', 'metallicRoughnessTexture')]
         infos += [(k, m.get(k)) for k in ('emissiveTexture', 'normalTexture', 'occlusionTexture')]
+        for name, keys in layer_textures.items():
+            extension = m.get('extensions', {}).get(name, {})
+            infos += [(k, extension.get(k)) for k in keys]
         for kind, t in infos:
             if t is None or 'source' not in d['textures'][t['index']]:
                 continue
-            # glint reads a transform's texCoord override for base colour, metallic-roughness and
-            # emissive; normal and occlusion by their own texCoord.
-            set_ = texcoord(t) if kind in ('baseColorTexture', 'metallicRoughnessTexture', 'emissiveTexture') else t.get('texCoord', 0)
+            # glint reads a transform's texCoord override for every texture but normal and
+            # occlusion, which it reads by their own texCoord.
+            set_ = t.get('texCoord', 0) if kind in ('normalTexture', 'occlusionTexture') else texcoord(t)
             if set_ not in (0, 1):
                 continue
             texture = d['textures'][t['index']]

@@ -216,5 +216,60 @@ TEST(GltfMarkers, NormalTangentTestMappedCellsReflectLikeTheirGeometry) {
     EXPECT_LT(right, 0.5 * flipped);
 }
 
+// AttenuationTest (KHR_materials_volume): blue glass cubes whose colour depends on how much
+// glass light crosses. Rows 2–5 reach the same thickness four ways (thicknessFactor, a
+// thickness texture, node scale, attenuation distance); the model passes if every column shows
+// one shade. The path tracer measures the distance inside, so the rows must agree, and deepen
+// from the 0.25 column to the 2.0 one as colour^thickness does.
+TEST(GltfMarkers, AttenuationTestColumnsShowOneShadeEach) {
+    GLINT_REQUIRE_SHARED();
+    SceneJob job = sample("AttenuationTest/glTF/AttenuationTest.gltf", "path", 480, 400, 24);
+    const float fov = 24.0f, distance = 40.0f;
+    const Vec3 centre(1.25f, 0.0f, 0.0f);
+    job.camera = Camera::look_at(centre + Vec3(0, 0, distance), centre, Vec3(0, 1, 0), fov);
+    const Image image = test::render(job, 0, nullptr);
+    const float half_height = distance * std::tan(glm::radians(fov / 2.0f));
+    auto pixel_of = [&](float x, float y) {
+        return Vec2(240.0f + (x - centre.x) / half_height * 200.0f,
+                    200.0f - (y - centre.y) / half_height * 200.0f);
+    };
+    // The mean over the middle of a cube's face (a third of its width).
+    auto cube_colour = [&](float x, float y, float size) {
+        const Vec2 p = pixel_of(x, y);
+        const int r = std::max(1, int(size / half_height * 200.0f / 6.0f));
+        Color sum(0.0f);
+        int n = 0;
+        for (int dy = -r; dy <= r; ++dy)
+            for (int dx = -r; dx <= r; ++dx, ++n) sum += image.at(int(p.x) + dx, int(p.y) + dy);
+        return sum / float(n);
+    };
+    const float columns[] = {-3.5f, -2.0f, 0.0f, 2.5f, 6.0f};
+    const float thickness[] = {0.25f, 0.5f, 1.0f, 1.5f, 2.0f};
+    const float rows[] = {3.0f, 0.0f, -3.0f, -6.0f};  // thickness, texture, scale, distance
+    // Compared by chromaticity (log g/r and b/r): what each cube shows behind it (grid lines or
+    // not) changes its brightness, and with it how much of the sky's white reflection is mixed in,
+    // by up to 15%; a row that ignored the path inside (node scale read as thickness 1) would be
+    // off by 0.5 or more.
+    auto chroma = [](Color c) { return Vec2(std::log(c.y / c.x), std::log(c.z / c.x)); };
+    float previous_blue_over_red = 0.0f;
+    for (int c = 0; c < 5; ++c) {
+        const Vec2 reference = chroma(cube_colour(columns[c], rows[0], thickness[c]));
+        for (int r = 1; r < 4; ++r) {
+            SCOPED_TRACE("column " + std::to_string(thickness[c]) + ", row " +
+                         std::to_string(r + 2));
+            const Vec2 seen =
+                chroma(cube_colour(columns[c], rows[r], r == 3 ? 1.0f : thickness[c]));
+            EXPECT_NEAR(seen.x, reference.x, 0.2f);
+            EXPECT_NEAR(seen.y, reference.y, 0.2f);
+        }
+        const float blue_over_red = std::exp(reference.y);
+        EXPECT_GT(blue_over_red, previous_blue_over_red * 1.1f) << thickness[c];
+        previous_blue_over_red = blue_over_red;
+    }
+    // Clear glass would be grey (b/r ≈ 1); colour^2 = (0.01, 0.25, 0.81) is diluted by the white
+    // reflections of the sky on the faces.
+    EXPECT_GT(previous_blue_over_red, 6.0f);
+}
+
 }  // namespace
 }  // namespace glint

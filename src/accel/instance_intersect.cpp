@@ -46,13 +46,14 @@ float stochastic_threshold(const Ray& ray, uint32_t primitive) {
 }  // namespace
 
 bool material_filters_hits(const Material& m) {
-    return m.one_sided || m.alpha_mode != AlphaMode::kOpaque;
+    return m.ray_culls_back_faces() || m.alpha_mode != AlphaMode::kOpaque;
 }
 
 bool accepts_hit(const Scene& scene, const Instance& inst, const Ray& object_ray,
                  const ShapeHit& hit) {
     const Material& m = scene.materials[size_t(scene.material_of(inst, hit.primitive))];
-    if (m.one_sided && !(glm::dot(object_ray.direction, hit.geometric_normal) < 0.0f)) return false;
+    if (m.ray_culls_back_faces() && !(glm::dot(object_ray.direction, hit.geometric_normal) < 0.0f))
+        return false;
     if (m.alpha_mode == AlphaMode::kOpaque) return true;
     const SurfaceCoordinates at = hit_coordinates(scene, inst, hit);
     const float alpha =

@@ -11,11 +11,11 @@ namespace glint {
 // Whether some hits on a material do not count (accepts_hit), so that an accelerator must ask.
 bool material_filters_hits(const Material& material);
 
-// Whether a hit counts: back faces of one-sided materials do not (the sign of d·n is the same in
-// object and world space, the normal moving by the inverse transpose, so the test needs no
-// transform); nor do points an alpha mask cuts away; a blended surface is hit with a chance of
-// its coverage, decided by a hash of the ray and the primitive, so that the same ray always
-// meets the same answer and many rays average to the blend.
+// Whether a hit counts: back faces of one-sided materials that do not refract do not (the sign of
+// d·n is the same in object and world space, the normal moving by the inverse transpose, so the
+// test needs no transform); nor do points an alpha mask cuts away; a blended surface is hit with a
+// chance of its coverage, decided by a hash of the ray and the primitive, so that the same ray
+// always meets the same answer and many rays average to the blend.
 bool accepts_hit(const Scene& scene, const Instance& instance, const Ray& object_ray,
                  const ShapeHit& hit);
 

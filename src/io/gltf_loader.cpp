@@ -36,6 +36,10 @@ const std::set<std::string>& supported_extensions() {
                                                 "KHR_materials_emissive_strength",
                                                 "KHR_materials_transmission",
                                                 "KHR_materials_ior",
+                                                "KHR_materials_clearcoat",
+                                                "KHR_materials_sheen",
+                                                "KHR_materials_specular",
+                                                "KHR_materials_volume",
                                                 "EXT_mesh_gpu_instancing"};
     return names;
 }

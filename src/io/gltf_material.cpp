@@ -81,42 +81,45 @@ int32_t GltfMaterialConverter::convert(size_t index) {
                              "emissiveStrength must be a non-negative number");
         m.emission *= float(strength);
     }
-    if (const auto* e = ext("KHR_materials_transmission"))
-        m.transmission = float(glm::clamp(gltf_number_or(*e, "transmissionFactor", 0.0), 0.0, 1.0));
     if (const auto* e = ext("KHR_materials_ior")) {
         double ior = gltf_number_or(*e, "ior", 1.5);
         m.ior = ior >= 1.0 && std::isfinite(ior) ? float(ior) : 1.5f;
     }
 
+    auto transform_of = [](const tinygltf::ExtensionMap& extensions) -> const tinygltf::Value* {
+        auto t = extensions.find("KHR_texture_transform");
+        return t == extensions.end() ? nullptr : &t->second;
+    };
     auto read = [&](const tinygltf::TextureInfo& info, const char* name, bool srgb) {
         if (info.index < 0) return TextureRef{};
-        return texture_of(info.index, gltf_texcoord_of(info), info.extensions, place + "." + name,
-                          srgb);
+        return texture_of(info.index, gltf_texcoord_of(info), transform_of(info.extensions),
+                          place + "." + name, srgb);
     };
     m.base_color_map = read(pbr.baseColorTexture, "baseColorTexture", true);
     m.metallic_roughness_map =
         read(pbr.metallicRoughnessTexture, "metallicRoughnessTexture", false);
     m.emission_map = read(g.emissiveTexture, "emissiveTexture", true);
     if (g.normalTexture.index >= 0) {
-        m.normal_map = texture_of(g.normalTexture.index, g.normalTexture.texCoord,
-                                  g.normalTexture.extensions, place + ".normalTexture", false);
+        m.normal_map =
+            texture_of(g.normalTexture.index, g.normalTexture.texCoord,
+                       transform_of(g.normalTexture.extensions), place + ".normalTexture", false);
         m.normal_scale = float(g.normalTexture.scale);
     }
     if (g.occlusionTexture.index >= 0) {
-        m.occlusion_map =
-            texture_of(g.occlusionTexture.index, g.occlusionTexture.texCoord,
-                       g.occlusionTexture.extensions, place + ".occlusionTexture", false);
+        m.occlusion_map = texture_of(g.occlusionTexture.index, g.occlusionTexture.texCoord,
+                                     transform_of(g.occlusionTexture.extensions),
+                                     place + ".occlusionTexture", false);
         m.occlusion_strength = float(glm::clamp(g.occlusionTexture.strength, 0.0, 1.0));
     }
+    read_layers(g, place, m);
     return scene_.add_material(m);
 }
 
 TextureRef GltfMaterialConverter::texture_of(int index, int texcoord,
-                                             const tinygltf::ExtensionMap& extensions,
+                                             const tinygltf::Value* transform,
                                              const std::string& place, bool srgb) {
     TextureRef ref;
-    auto t = extensions.find("KHR_texture_transform");
-    if (t != extensions.end()) ref.uv_transform = gltf_texture_transform(t->second);
+    if (transform) ref.uv_transform = gltf_texture_transform(*transform);
     if (texcoord < 0 || texcoord > 1) {
         warn_once_(place + " reads TEXCOORD_" + std::to_string(texcoord) +
                    ": only sets 0 and 1 are supported; the texture is ignored");

@@ -26,8 +26,16 @@ class GltfMaterialConverter {
     int32_t convert(size_t index);
 
   private:
-    // A material's texture as a TextureRef (texture −1 where it has no usable image).
-    TextureRef texture_of(int index, int texcoord, const tinygltf::ExtensionMap& extensions,
+    // The material extensions that layer over metallic-roughness (gltf_material_layers.cpp):
+    // KHR_materials_clearcoat, sheen, specular, volume and transmission's texture.
+    void read_layers(const tinygltf::Material& g, const std::string& place, Material& m);
+    // A textureInfo inside an extension's JSON (`key` of `extension`): none where absent;
+    // `scale` receives a normal texture's scale.
+    TextureRef extension_texture(const tinygltf::Value& extension, const char* key,
+                                 const std::string& place, bool srgb, float* scale = nullptr);
+    // A material's texture as a TextureRef (texture −1 where it has no usable image), with its
+    // KHR_texture_transform object (or none).
+    TextureRef texture_of(int index, int texcoord, const tinygltf::Value* transform,
                           const std::string& place, bool srgb);
     int32_t decode_image(int image, int sampler, bool srgb);
 

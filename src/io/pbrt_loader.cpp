@@ -55,8 +55,13 @@ class PbrtImporter {
         if (depth > kMaxIncludeDepth)
             throw InputError(path, "",
                              "Include nests deeper than " + std::to_string(kMaxIncludeDepth));
-        const std::vector<PbrtToken> tokens = tokenize_pbrt(read_file(path), path);
-        const std::string dir = fs::path(path).parent_path().string();
+        read_tokens(read_file(path), path, fs::path(path).parent_path().string(), depth);
+    }
+
+    // `dir` is where the text's Include and plymesh file names are relative to.
+    void read_tokens(const std::string& text, const std::string& path, const std::string& dir,
+                     int depth) {
+        const std::vector<PbrtToken> tokens = tokenize_pbrt(text, path);
         size_t pos = 0;
         while (pos < tokens.size()) {
             const PbrtToken& t = tokens[pos++];
@@ -466,6 +471,15 @@ void load_pbrt(const std::string& path, Scene& scene, Diagnostics& diagnostics,
     if (render) render->value = nlohmann::json::object();
     importer.read_file_tokens(path, 0);
     importer.finish(path);
+}
+
+void load_pbrt_from_string(const std::string& text, const std::string& source,
+                           const std::string& folder, Scene& scene, Diagnostics& diagnostics,
+                           RenderSection* render) {
+    PbrtImporter importer(scene, diagnostics, render);
+    if (render) render->value = nlohmann::json::object();
+    importer.read_tokens(text, source, folder, 0);
+    importer.finish(source);
 }
 
 }  // namespace glint

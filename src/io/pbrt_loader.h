@@ -17,5 +17,10 @@ namespace glint {
 // about once by name; malformed input is an InputError naming the file and line.
 void load_pbrt(const std::string& path, Scene& scene, Diagnostics& diagnostics,
                RenderSection* render);
+// The same for a scene held in memory, `source` naming it in messages and `folder` the place
+// its Include and plymesh file names are relative to.
+void load_pbrt_from_string(const std::string& text, const std::string& source,
+                           const std::string& folder, Scene& scene, Diagnostics& diagnostics,
+                           RenderSection* render);
 
 }  // namespace glint

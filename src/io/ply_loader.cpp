@@ -75,7 +75,8 @@ class BodyReader {
     double read(Scalar type, const std::string& place) {
         if (format_ == Format::kAscii) return read_ascii(type, place);
         const size_t n = scalar_size(type);
-        if (bytes_.size() - pos_ < n) throw InputError(source_, place, "file ends early");
+        if (pos_ > bytes_.size() || bytes_.size() - pos_ < n)
+            throw InputError(source_, place, "file ends early");
         unsigned char b[8];
         std::memcpy(b, bytes_.data() + pos_, n);
         pos_ += n;
@@ -163,7 +164,7 @@ Header parse_header(const std::string& bytes, const std::string& source) {
         if (end == std::string::npos) end = bytes.size();
         line = bytes.substr(pos, end - pos);
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        pos = end + 1;
+        pos = end < bytes.size() ? end + 1 : end;  // a last line without '\n' ends the bytes
         ++line_number;
         return true;
     };

@@ -6,6 +6,7 @@
 #include "shading/direct_reflection.h"
 #include "shading/image_based_lighting.h"
 #include "shading/mip_texture.h"
+#include "shading/sheen.h"
 
 namespace glint {
 
@@ -90,25 +91,52 @@ struct ShaderUniforms {
 // diffuse reflectance, and a glossy lobe of constant colour `specular` and GGX roughness
 // (2 / (shininess + 2))^¼ (the α that `path` gives them, α = roughness²). Metallic-roughness
 // materials: Schlick's F0 = mix(0.04, base, metallic), the diffuse base (1 − metallic) dimmed
-// by what the dielectric coat reflects.
-inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n,
+// by what the dielectric coat reflects; sheen adds its albedo E(n·v) times the irradiance and
+// dims the base by as much; a clear coat adds its own split sum about its normal and dims what
+// is beneath by its reflectance towards the eye and its mean over the hemisphere (0.092 for
+// index 1.5), as `path`'s coat dims both directions.
+inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, const SurfaceNormals& normals,
                                   const SurfaceTexels& texels) {
     const Material& m = *u.material;
     const ImageBasedLighting& ibl = *u.environment;
     const Vec3 v = glm::normalize(u.eye - p);
+    auto reflected = [&](Vec3 n) { return 2.0f * glm::dot(n, v) * n - v; };
+    const Vec3 n = normals.shading;
     const float n_dot_v = std::max(1e-4f, glm::dot(n, v));
-    const Vec3 r = 2.0f * glm::dot(n, v) * n - v;
     const Color e = ibl.irradiance(n) / kPi;
     if (m.metallic_roughness) {
         const Color base = glm::clamp(m.base_color * texels.base, 0.0f, 1.0f);
         const float metal = std::clamp(m.metallic * texels.metallic, 0.0f, 1.0f);
         const float roughness = std::clamp(m.roughness * texels.roughness, 0.0f, 1.0f);
         const Vec2 ab = ibl.specular_albedo(n_dot_v, roughness);
-        const Color f0 = glm::mix(Color(0.04f), base, metal);
-        const float coat = 0.04f * ab.x + ab.y;
-        return ibl.prefiltered_radiance(r, roughness) * (f0 * ab.x + ab.y) +
-               base * ((1.0f - metal) * (1.0f - coat)) * e;
+        const float specular = std::clamp(m.specular_layer.factor * texels.specular, 0.0f, 1.0f);
+        const Color tint = glm::clamp(m.specular_layer.color * texels.specular_color, 0.0f, 1.0f);
+        const Color f0 = glm::mix(Color(0.04f) * specular * tint, base, metal);
+        const Color f_scale = glm::mix(Color(specular) * tint, Color(1.0f), metal);
+        const float coat = specular * max_component(tint) * (0.04f * ab.x + ab.y);
+        Color out =
+            ibl.prefiltered_radiance(reflected(n), roughness) * (f0 * ab.x + f_scale * ab.y) +
+            base * ((1.0f - metal) * (1.0f - coat)) * e;
+        const Color sheen_color = glm::clamp(m.sheen.color * texels.sheen_color, 0.0f, 1.0f);
+        if (max_component(sheen_color) > 0.0f) {
+            const float sheen_roughness =
+                std::clamp(m.sheen.roughness * texels.sheen_roughness, kMinSheenRoughness, 1.0f);
+            const float albedo = std::min(1.0f, sheen_albedo(n_dot_v, sheen_roughness));
+            out = out * (1.0f - max_component(sheen_color) * albedo) + sheen_color * albedo * e;
+        }
+        const float clearcoat = std::clamp(m.clearcoat.factor * texels.clearcoat, 0.0f, 1.0f);
+        if (clearcoat > 0.0f) {
+            const Vec3 nc = normals.coat;
+            const float roughness_c =
+                std::clamp(m.clearcoat.roughness * texels.clearcoat_roughness, 0.0f, 1.0f);
+            const Vec2 abc = ibl.specular_albedo(std::max(1e-4f, glm::dot(nc, v)), roughness_c);
+            const float reflectance = clearcoat * (0.04f * abc.x + abc.y);
+            out = out * ((1.0f - reflectance) * (1.0f - clearcoat * 0.092f)) +
+                  ibl.prefiltered_radiance(reflected(nc), roughness_c) * reflectance;
+        }
+        return out;
     }
+    const Vec3 r = reflected(n);
     Color out = glm::clamp(m.diffuse * texels.base, 0.0f, 1.0f) * e;
     if (m.shininess > 0.0f && max_component(m.specular) > 0.0f) {
         const float roughness = std::pow(2.0f / (m.shininess + 2.0f), 0.25f);
@@ -126,7 +154,8 @@ inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n,
 // environment terms scaled by the occlusion texture. The caller picks the side: two-sided
 // materials light back faces with the reversed normal, as OpenGL's two-sided lighting model
 // does.
-inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, Vec3 n, const SurfaceTexels& t) {
+inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, const SurfaceNormals& normals,
+                                const SurfaceTexels& t) {
     ClassicSurface s = u.surface(t.base);
     const Vec3 to_eye =
         u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
@@ -134,18 +163,19 @@ inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, Vec3 n, const S
     for (const Light& light : u.scene->lights) {
         LightSample sample = sample_light(light, p);
         sample.ambient *= t.occlusion;
-        out += direct_light_term(*u.material, t, s, n, to_eye, sample);
+        out += direct_light_term(*u.material, t, s, normals, to_eye, sample);
     }
-    if (u.environment) out += t.occlusion * environment_lighting(u, p, n, t);
+    if (u.environment) out += t.occlusion * environment_lighting(u, p, normals, t);
     return out;
 }
 
 // Emission (textured) plus the reflection; unlit materials show base colour and emission.
-inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, Vec3 n, const SurfaceTexels& t) {
+inline Color classic_lighting(const ShaderUniforms& u, Vec3 p, const SurfaceNormals& normals,
+                              const SurfaceTexels& t) {
     const Material& m = *u.material;
     const Color emission = m.emission * t.emission;
     if (m.unlit) return m.base_color * t.base + emission;
-    return emission + classic_reflection(u, p, n, t);
+    return emission + classic_reflection(u, p, normals, t);
 }
 
 // Emission and base colour (textures and vertex colour included), no lighting.
@@ -191,7 +221,7 @@ struct GouraudShader {
         // texture with the rest); an emission texture instead adds its emission per pixel.
         const bool emission_per_pixel = u.material->emission_map.present();
         auto lit = [&](Vec3 normal) {
-            Color c = classic_reflection(u, p, normal, SurfaceTexels{});
+            Color c = classic_reflection(u, p, {normal, normal}, SurfaceTexels{});
             if (!emission_per_pixel) c += u.material->emission;
             return glm::clamp(c, 0.0f, 1.0f);
         };
@@ -233,9 +263,10 @@ struct PhongShader {
         if (len > 0.0f) n /= len;
         const SurfaceTexels t = u.texels(f, 10);
         const Vec4 tangent(v.v[6], v.v[7], v.v[8], v.v[9] < 0.0f ? -1.0f : 1.0f);
-        if (Vec3(tangent) != Vec3(0.0f)) n = perturbed_normal(n, tangent, t.normal);
-        return u.with_coverage(
-            classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]), f.front_facing ? n : -n, t), t);
+        const SurfaceNormals normals = surface_normals(n, tangent, t);
+        return u.with_coverage(classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]),
+                                                f.front_facing ? normals : normals.flipped(), t),
+                               t);
     }
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -30,6 +31,55 @@ struct SurfaceCoordinates {
 // nothing elsewhere; blend lets 1 − alpha of what is behind through.
 enum class AlphaMode : uint8_t { kOpaque, kMask, kBlend };
 
+// glTF's layers over the metallic-roughness base (KHR_materials_*), each off by default. The
+// texture channels are the extensions': which one each reads is in its comment.
+
+// KHR_materials_clearcoat: a clear dielectric layer of index 1.5 over the whole material, with
+// its own roughness and normal.
+struct ClearcoatLayer {
+    float factor = 0.0f;
+    TextureRef factor_map;  // R
+    float roughness = 0.0f;
+    TextureRef roughness_map;  // G
+    TextureRef normal_map;
+    float normal_scale = 1.0f;
+};
+
+// KHR_materials_sheen: back-scattering fibres (a Charlie microfacet lobe) over the base.
+struct SheenLayer {
+    Color color{0.0f};
+    TextureRef color_map;  // RGB
+    float roughness = 0.0f;
+    TextureRef roughness_map;  // A
+};
+
+// KHR_materials_specular: the strength (factor) and tint (colour) of the dielectric base's
+// reflection.
+struct SpecularLayer {
+    float factor = 1.0f;
+    TextureRef factor_map;  // A
+    Color color{1.0f};
+    TextureRef color_map;  // RGB
+};
+
+// KHR_materials_volume: what light loses crossing the inside of a closed mesh. Zero thickness
+// is a thin wall (no volume); the ray tracers measure the path inside, so only whether it is
+// zero matters to them.
+struct VolumeLayer {
+    float thickness = 0.0f;
+    Color attenuation_color{1.0f};
+    float attenuation_distance = kInfinity;  // after which attenuation_color is what is left
+
+    GLINT_HD bool present() const { return thickness > 0.0f && attenuation_distance < kInfinity; }
+    // Beer–Lambert: what is left of light after `distance` inside, colour^(distance / d).
+    GLINT_HD Color transmittance(float distance) const {
+        if (!present()) return Color(1.0f);
+        const float e = distance / attenuation_distance;
+        return Color(std::pow(attenuation_color.x, e), std::pow(attenuation_color.y, e),
+                     std::pow(attenuation_color.z, e));
+    }
+};
+
 // One material carries both the classic fixed-function terms (OpenGL 2.1 / Direct3D 9: ambient,
 // diffuse, specular, emission, shininess) used by the rasterizer and the Whitted tracer, and the
 // physically based terms (metallic, roughness, transmission, IOR) used by the path tracers.
@@ -52,8 +102,9 @@ struct Material {
     TextureRef emission_map;  // multiplies emission
     bool two_sided_emission = false;
 
-    float reflectivity = 0.0f;  // weight of the perfect mirror term
-    float transmission = 0.0f;  // weight of the refracted term
+    float reflectivity = 0.0f;    // weight of the perfect mirror term
+    float transmission = 0.0f;    // weight of the refracted term
+    TextureRef transmission_map;  // R: KHR_materials_transmission's texture, × transmission
     float ior = 1.5f;
 
     float metallic = 0.0f;
@@ -72,9 +123,17 @@ struct Material {
     // classic terms above (diffuse, specular and shininess, reflectivity, transmission), or
     // glTF's metallic-roughness model (base colour, metallic, roughness, transmission, ior).
     bool metallic_roughness = false;
+    ClearcoatLayer clearcoat;
+    SheenLayer sheen;
+    SpecularLayer specular_layer;
+    VolumeLayer volume;
 
     bool one_sided = false;  // back faces are invisible (culled) when set
     bool unlit = false;      // KHR_materials_unlit: shows base colour, ignores lights
+
+    // Whether rays pass through its back faces: one-sided materials' are invisible, except
+    // where the material refracts (the inside of a glass volume is what refracted rays meet).
+    GLINT_HD bool ray_culls_back_faces() const { return one_sided && !(transmission > 0.0f); }
 
     // Sets base, ambient and diffuse together, as a file that gives only a colour means.
     void set_base_color(Color c) { base_color = ambient = diffuse = c; }

@@ -4,6 +4,7 @@
 #include "shading/fresnel.h"
 #include "shading/microfacet.h"
 #include "shading/sampling.h"
+#include "shading/sheen.h"
 
 namespace glint {
 
@@ -22,6 +23,7 @@ enum class LobeType {
     kSmoothDielectric,  // Fresnel reflection and refraction, interface of index `eta` (delta)
     kGgxReflection,     // rough reflection with Fresnel `fresnel`
     kRoughDielectric,   // GGX reflection and refraction, interface of index `eta`
+    kSheen,             // Charlie fibres (Estevez & Kulla 2017), Neubelt & Pettineo's visibility
 };
 
 enum class FresnelType {
@@ -36,7 +38,8 @@ struct Lobe {
     float alpha = 0.0f;  // GGX width
     float eta = 1.5f;    // inside over outside index of refraction
     FresnelType fresnel = FresnelType::kConstant;
-    float coat_eta = 0.0f;  // Lambert under a coat: weighted by (1 − F(cos_o))(1 − F(cos_i))
+    float coat_eta = 0.0f;  // Lambert under a coat: weighted by (1 − w·F(cos_o))(1 − w·F(cos_i))
+    float coat_weight = 1.0f;  // w: the coat's strength (KHR_materials_specular)
 };
 
 struct LobeSample {
@@ -136,10 +139,13 @@ GLINT_HD inline Color lobe_eval(const Lobe& lobe, Vec3 wo, Vec3 wi, TransportMod
             if (!to_upper_side(wo, wi)) return Color(0.0f);
             Color f = lobe.color / kPi;
             if (lobe.coat_eta > 0.0f)
-                f *= (1.0f - dielectric_fresnel(wo.z, lobe.coat_eta)) *
-                     (1.0f - dielectric_fresnel(wi.z, lobe.coat_eta));
+                f *= (1.0f - lobe.coat_weight * dielectric_fresnel(wo.z, lobe.coat_eta)) *
+                     (1.0f - lobe.coat_weight * dielectric_fresnel(wi.z, lobe.coat_eta));
             return f;
         }
+        case LobeType::kSheen:
+            return to_upper_side(wo, wi) ? lobe.color * sheen_value(lobe.alpha, wo, wi)
+                                         : Color(0.0f);
         case LobeType::kGgxReflection: {
             if (!to_upper_side(wo, wi)) return Color(0.0f);
             Vec3 wm = glm::normalize(wo + wi);
@@ -161,6 +167,7 @@ GLINT_HD inline float lobe_pdf(const Lobe& lobe, Vec3 wo, Vec3 wi) {
     using namespace lobe_detail;
     switch (lobe.type) {
         case LobeType::kLambert:
+        case LobeType::kSheen:
             return to_upper_side(wo, wi) ? wi.z / kPi : 0.0f;
         case LobeType::kGgxReflection: {
             if (!to_upper_side(wo, wi)) return 0.0f;
@@ -187,7 +194,8 @@ GLINT_HD inline bool lobe_sample(const Lobe& lobe, Vec3 wo, float uc, Vec2 u, Tr
     if (wo.z == 0.0f) return false;
     const float side = wo.z > 0.0f ? 1.0f : -1.0f;
     switch (lobe.type) {
-        case LobeType::kLambert: {
+        case LobeType::kLambert:
+        case LobeType::kSheen: {  // broad enough for cosine sampling
             Vec3 wi = sample_cosine_hemisphere(u);
             wi.z *= side;
             out = {wi, lobe_eval(lobe, wo, wi, mode), abs_cos(wi) / kPi, false};

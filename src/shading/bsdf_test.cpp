@@ -215,7 +215,7 @@ TEST(Bsdf, ChiSquareCatchesAPdfThatDisagreesWithTheSampling) {
 TEST(Bsdf, MaterialsConserveEnergyAndReduceToTheirLobes) {
     Material white;
     white.set_base_color(Color(1.0f));
-    Bsdf lambert = make_bsdf(white, SurfaceTexels{}, Vec3(0, 0, 1));
+    Bsdf lambert = make_bsdf(white, SurfaceTexels{}, {Vec3(0, 0, 1), Vec3(0, 0, 1)});
     ASSERT_EQ(lambert.count, 1);
     Vec3 wo = glm::normalize(Vec3(0.3f, 0.1f, 0.9f)), wi = glm::normalize(Vec3(-0.5f, 0.2f, 0.6f));
     EXPECT_NEAR(lambert.eval(wo, wi).x, 1.0f / kPi, 1e-6f);
@@ -239,7 +239,8 @@ TEST(Bsdf, MaterialsConserveEnergyAndReduceToTheirLobes) {
     glass.reflectivity = 0.1f;
     Rng rng(3, 4);
     for (const Material* m : {&plastic, &gold, &coated, &frosted, &glass}) {
-        Bsdf bsdf = make_bsdf(*m, SurfaceTexels{}, glm::normalize(Vec3(0.2f, 0.3f, 1.0f)));
+        const Vec3 normal = glm::normalize(Vec3(0.2f, 0.3f, 1.0f));
+        Bsdf bsdf = make_bsdf(*m, SurfaceTexels{}, {normal, normal});
         for (float cos_o : {0.95f, 0.5f, 0.1f}) {
             Vec3 o = bsdf.frame.to_world(direction_at(cos_o, 2.0f));
             double sum = 0.0;
@@ -279,7 +280,8 @@ TEST(MaterialBsdf, TheMetallicRoughnessTextureScalesTheFactors) {
     plain.metallic = 0.0f;
     plain.roughness = 0.4f;
     const Vec3 n(0, 0, 1);
-    const Bsdf a = make_bsdf(textured, texels, n), b = make_bsdf(plain, SurfaceTexels{}, n);
+    const Bsdf a = make_bsdf(textured, texels, {n, n}),
+               b = make_bsdf(plain, SurfaceTexels{}, {n, n});
     Rng rng(3, 4);
     for (int i = 0; i < 64; ++i) {
         const Vec3 wo = glm::normalize(Vec3(rng.next_float() - 0.5f, rng.next_float() - 0.5f, 1));

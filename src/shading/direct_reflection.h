@@ -12,15 +12,17 @@ namespace glint {
 // or for metallic-roughness materials the glTF BRDF that `path` samples (make_bsdf), lit by the
 // light's radiant intensity π·I (DESIGN.md: a Lambertian albedo ρ then reflects ρ·I·cos θ, as the
 // classic term does), so that the integrators agree on direct light. `classic` holds the
-// material's classic reflectances with the texel applied; n is the side facing the eye.
+// material's classic reflectances with the texel applied; the normals face the eye.
 GLINT_HD inline Color direct_light_term(const Material& m, const SurfaceTexels& texels,
-                                        const ClassicSurface& classic, Vec3 n, Vec3 to_eye,
+                                        const ClassicSurface& classic,
+                                        const SurfaceNormals& normals, Vec3 to_eye,
                                         const LightSample& light) {
+    const Vec3 n = normals.shading;
     if (!m.metallic_roughness) return classic_light_term(classic, n, to_eye, light);
     Color out = classic.ambient * light.ambient;
     const float cos_light = glm::dot(n, light.to_light);
     if (cos_light <= 0.0f || glm::dot(n, to_eye) <= 0.0f) return out;
-    const Bsdf bsdf = make_bsdf(m, texels, n);
+    const Bsdf bsdf = make_bsdf(m, texels, normals);
     return out + bsdf.eval(to_eye, light.to_light) * light.intensity * (kPi * cos_light);
 }
 

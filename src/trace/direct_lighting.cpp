@@ -68,8 +68,9 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
     if (m.unlit) return m.base_color * texel + emission;
 
     // Light the side the viewer is on; a two-sided surface seen from behind shows its back.
-    const Vec3 mapped = perturbed_normal(hit.shading_normal, hit.tangent, texels.normal);
-    Vec3 n = glm::dot(mapped, to_eye) < 0.0f ? -mapped : mapped;
+    const SurfaceNormals normals =
+        surface_normals(hit.shading_normal, hit.tangent, texels).facing(to_eye);
+    const Vec3 n = normals.shading;
     Vec3 ng = glm::dot(hit.geometric_normal, to_eye) < 0.0f ? -hit.geometric_normal
                                                             : hit.geometric_normal;
     ClassicSurface surface{m.ambient * texel * diffuse_weight, m.diffuse * texel * diffuse_weight,
@@ -78,7 +79,7 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
     for (const Light& light : scene.lights) {
         LightSample s = sample_light(light, hit.position);
         if (max_component(s.intensity) <= 0.0f && max_component(s.ambient) <= 0.0f) continue;
-        Color term = direct_light_term(m, texels, surface, n, to_eye, s);
+        Color term = direct_light_term(m, texels, surface, normals, to_eye, s);
         if (glm::dot(n, s.to_light) > 0.0f) {
             Vec3 origin = offset_ray_origin(hit.position, ng, s.to_light);
             float reach = light.type == LightType::kDirectional
@@ -100,7 +101,7 @@ Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_
         if (environment) out += environment_term(ctx, hit.position, n, ng, samples, rng, brdf);
     };
     if (m.metallic_roughness) {
-        const Bsdf bsdf = make_bsdf(m, texels, n);
+        const Bsdf bsdf = make_bsdf(m, texels, normals);
         add([&](Vec3 wi) { return bsdf.eval(to_eye, wi); });
     } else if (max_component(surface.diffuse) > 0.0f) {
         const Color lambert = surface.diffuse / kPi;

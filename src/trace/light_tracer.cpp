@@ -76,9 +76,9 @@ void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) co
             throughput *= d * d * light_attenuation(e.punctual->attenuation, d);
         }
         const Material& m = scene.materials[size_t(hit.material)];
+        if (!hit.front_face) throughput *= m.volume.transmittance(hit.t);  // crossed its inside
         const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
-        Bsdf bsdf =
-            make_bsdf(m, texels, perturbed_normal(hit.shading_normal, hit.tangent, texels.normal));
+        Bsdf bsdf = make_bsdf(m, texels, surface_normals(hit.shading_normal, hit.tangent, texels));
         if (bsdf.empty()) return;
         const Vec3 to_light = -ray.direction;
         if (bsdf.has_non_delta())

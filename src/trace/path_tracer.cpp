@@ -71,6 +71,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
             break;
         }
         const Material& m = scene.materials[size_t(hit.material)];
+        if (!hit.front_face) throughput *= m.volume.transmittance(hit.t);  // crossed its inside
         const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
         if (m.unlit) {  // KHR_materials_unlit: the base colour, as if emitted, and nothing else
             radiance += throughput * m.base_color * texels.base;
@@ -83,8 +84,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
             radiance += throughput * m.emission * texels.emission * weight;
         }
         if (depth == max_depth) break;
-        Bsdf bsdf =
-            make_bsdf(m, texels, perturbed_normal(hit.shading_normal, hit.tangent, texels.normal));
+        Bsdf bsdf = make_bsdf(m, texels, surface_normals(hit.shading_normal, hit.tangent, texels));
         if (bsdf.empty()) break;
         const Vec3 wo = -ray.direction;
         if (next_event_on && bsdf.has_non_delta())

@@ -37,10 +37,16 @@ Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rn
     Vec3 incident = glm::normalize(ray.direction);
     float mirror = m.reflectivity, glass = m.transmission;
     float local_weight = std::max(0.0f, 1.0f - mirror - glass);
+    // A ray that reaches a surface from behind crossed the material's inside
+    // (KHR_materials_volume).
+    auto seen = [&](Color out) {
+        if (!hit.front_face) out *= m.volume.transmittance(hit.t * glm::length(ray.direction));
+        return fogged(ctx, out, ray, &hit, depth == 0);
+    };
     Color out = classic_direct_lighting(ctx, hit, -incident, local_weight, rng);
     bool emitter = max_component(m.emission) > 0.0f;
     if (depth >= ctx.settings.max_depth || emitter || (mirror <= 0.0f && glass <= 0.0f))
-        return fogged(ctx, out, ray, &hit, depth == 0);
+        return seen(out);
 
     // Reflect and refract about the shading normal on the side the ray arrives from.
     bool entering = glm::dot(incident, hit.shading_normal) < 0.0f;
@@ -63,7 +69,7 @@ Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rn
         reflect_weight += glass * fresnel;
     }
     if (reflect_weight > 0.0f) out += reflect_weight * trace_secondary(reflected);
-    return fogged(ctx, out, ray, &hit, depth == 0);
+    return seen(out);
 }
 
 }  // namespace glint

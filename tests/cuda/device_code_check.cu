@@ -62,7 +62,7 @@ __global__ void shade_one_bounce(DeviceScene scene, uint64_t seed, int width, Co
     if (coverage(material, texels.alpha) <= 0.0f) return;
     Vec3 n =
         perturbed_normal(glm::normalize(hit.geometric_normal), Vec4(1, 0, 0, 1), texels.normal);
-    Bsdf bsdf = make_bsdf(material, texels, n);
+    Bsdf bsdf = make_bsdf(material, texels, {n, n});
     Vec3 p = ray.origin + hit.t * ray.direction;
 
     Color radiance(0.0f);
