@@ -271,5 +271,40 @@ TEST(GltfMarkers, AttenuationTestColumnsShowOneShadeEach) {
     EXPECT_GT(previous_blue_over_red, 6.0f);
 }
 
+// ClearCoatTest (KHR_materials_clearcoat): each row shows a base material, the same with a clear
+// coat, and the coat alone over black. The coated sample must show both: the base's colour and
+// the coat's reflection, which a renderer without the extension leaves out (coated = base).
+TEST(GltfMarkers, ClearCoatTestCoatedSamplesShowTheCoatsHighlight) {
+    GLINT_REQUIRE_SHARED();
+    for (const char* integrator : {"raster", "path"}) {
+        SCOPED_TRACE(integrator);
+        SceneJob job = sample("ClearCoatTest/glTF/ClearCoatTest.gltf", integrator, 240, 120,
+                              integrator == std::string("path") ? 16 : 1);
+        Diagnostics diagnostics;
+        set_environment_map(job, std::string(GLINT_SOURCE_DIR) + "/scenes/sky.hdr", 1.0f, 0.0f,
+                            diagnostics);
+        job.ambient_light = Color(0.0f);
+        // The first row ("simple coating"), face on, its three samples side by side.
+        job.camera = Camera::look_at(Vec3(0, 5.25f, 14), Vec3(0, 5.25f, 0), Vec3(0, 1, 0), 14.0f);
+        const Image image = test::render(job, 0, nullptr);
+        // The flat plate behind each sample (2.1 apart: 73 pixels at this view), where it
+        // mirrors the horizon: the mean over a 7 × 7 patch above the capsule.
+        auto plate = [&](int column) {
+            Color sum(0.0f);
+            const int x0 = 30 + 73 * column;
+            for (int y = 32; y < 39; ++y)
+                for (int x = x0 - 3; x <= x0 + 3; ++x) sum += image.at(x, y);
+            return sum / 49.0f;
+        };
+        const Color base = plate(0), coated = plate(1), coat = plate(2);
+        // The coat adds its reflection (doubling the dark green of the red base) and takes its
+        // Fresnel share from the base's light in and out (about 10% at this angle).
+        EXPECT_GT(coated.y, base.y + 0.7f * coat.y);
+        EXPECT_LT(coated.y, base.y + 1.2f * coat.y);
+        EXPECT_GT(coated.x, 0.8f * base.x + 0.7f * coat.x);
+        EXPECT_LT(coated.x, base.x + 1.2f * coat.x);
+    }
+}
+
 }  // namespace
 }  // namespace glint
