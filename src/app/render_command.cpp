@@ -75,7 +75,6 @@ void apply_camera_overrides(const RenderArgs& args, Scene& scene) {
     Camera camera = Camera::look_at(eye, target, up, fov);
     camera.near_clip = scene.camera.near_clip;
     camera.far_clip = scene.camera.far_clip;
-    camera.aspect = scene.camera.aspect;
     scene.camera = camera;
 }
 

@@ -39,7 +39,8 @@ Camera gltf_camera(const tinygltf::PerspectiveCamera& p, const glm::dmat4& world
     camera.world_from_view =
         Mat4(glm::dmat4(glm::dvec4(x, 0), glm::dvec4(y, 0), glm::dvec4(z, 0), world[3]));
     camera.vertical_fov_degrees = float(glm::degrees(p.yfov));
-    camera.aspect = float(p.aspectRatio);
+    // aspectRatio is not kept: glint's pixels are square, so the image's width and height give
+    // the view's shape (a 1.5 camera rendered 4:3 would otherwise be stretched).
     camera.near_clip = float(p.znear);
     // An infinite projection (no zfar) still needs a far plane for the rasterizer's depth range.
     camera.far_clip = p.zfar > 0.0 ? float(p.zfar) : float(p.znear) * 1e7f;

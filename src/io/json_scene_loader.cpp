@@ -95,7 +95,10 @@ class JsonSceneReader {
         camera.near_clip = v.get_positive("near", camera.near_clip);
         camera.far_clip = v.get_positive("far", camera.far_clip);
         if (!(camera.far_clip > camera.near_clip)) v.fail("'far' must be greater than 'near'");
-        camera.aspect = v.get_positive("aspect", 0.0f);
+        if (v.has("aspect"))
+            diagnostics_.warn(v.file() + ":" + v.pointer() +
+                              "/aspect: ignored; pixels are square, so the image's width and "
+                              "height give the view's shape");
         scene_.camera = camera;
         scene_.has_camera = true;
     }

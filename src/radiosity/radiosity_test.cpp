@@ -291,7 +291,6 @@ TEST(Radiosity, TJunctionsBetweenPatchGridsLeaveNoCracks) {
         Camera::look_at(Vec3(278, 273, -800), Vec3(278, 273, 0), Vec3(0, 1, 0), 39.3077f);
     camera.near_clip = scene.camera.near_clip;
     camera.far_clip = scene.camera.far_clip;
-    camera.aspect = scene.camera.aspect;
     scene.camera = camera;
     scene.settings.width = scene.settings.height = 512;
     scene.settings.method = Method::kRadiosity;

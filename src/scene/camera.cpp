@@ -11,9 +11,10 @@ Camera Camera::look_at(Vec3 eye, Vec3 target, Vec3 up, float vertical_fov_degree
     return camera;
 }
 
+// Pixels are square: the view is as wide as the image's shape makes it at this vertical field.
 Mat4 Camera::clip_from_view(float image_aspect) const {
-    float a = aspect > 0.0f ? aspect : image_aspect;
-    return glm::perspectiveRH_NO(glm::radians(vertical_fov_degrees), a, near_clip, far_clip);
+    return glm::perspectiveRH_NO(glm::radians(vertical_fov_degrees), image_aspect, near_clip,
+                                 far_clip);
 }
 
 }  // namespace glint

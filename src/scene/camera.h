@@ -8,7 +8,6 @@ namespace glint {
 struct Camera {
     Mat4 world_from_view{1.0f};
     float vertical_fov_degrees = 45.0f;
-    float aspect = 0.0f;  // width / height; 0: take it from the image
     float near_clip = 0.01f;
     float far_clip = 10000.0f;
 

@@ -49,7 +49,6 @@ uint64_t scene_fingerprint(const Scene& scene) {
     h.values(scene.lights);
     h.value(scene.camera.world_from_view);
     h.value(scene.camera.vertical_fov_degrees);
-    h.value(scene.camera.aspect);
     h.value(scene.background);
     h.value(scene.environment.map);
     h.value(scene.environment.intensity);

@@ -42,11 +42,12 @@ TEST(CameraRays, CornellBoxCameraMatchesItsFocalLength) {
     EXPECT_LT(rays.generate(Vec2(512, 256)).direction.x, 0.0f);
 }
 
-TEST(CameraRays, ExplicitAspectOverridesTheImage) {
+// Pixels are square whatever camera a file brings: a 2:1 image at 90° vertical sees twice as far
+// sideways. (A glTF camera's aspectRatio of 1.5 used to stretch a 4:3 image.)
+TEST(CameraRays, PixelsAreSquare) {
     Camera camera = Camera::look_at(Vec3(0), Vec3(0, 0, -1), Vec3(0, 1, 0), 90.0f);
-    camera.aspect = 1.0f;
     CameraRays rays(camera, 200, 100);
-    expect_direction(rays.generate(Vec2(200, 0)).direction, Vec3(1, 1, -1));
+    expect_direction(rays.generate(Vec2(200, 0)).direction, Vec3(2, 1, -1));
 }
 
 }  // namespace
