@@ -1,5 +1,7 @@
 #include "shading/area_lights.h"
 
+#include "scene/tessellation.h"
+
 namespace glint {
 
 namespace {
@@ -31,6 +33,19 @@ std::vector<EmissiveTriangle> collect_emissive_triangles(const Scene& scene) {
             if (max_component(m.emission) > 0.0f)
                 add_triangle(scene, inst, triangle, m, a, b, c, out);
         });
+    // A box's six faces, as two triangles each facing out, are its emitting surface.
+    for (const Instance& inst : scene.instances) {
+        if (inst.kind != ShapeKind::kBox) continue;
+        const Material& m = scene.materials[size_t(inst.material)];
+        if (!(max_component(m.emission) > 0.0f)) continue;
+        for (TriangleBatch& batch : tessellate_instance(scene, inst, Vec3(0.0f), 0.0f)) {
+            place_in_world(batch, inst.world_from_object);
+            for (size_t k = 0; k + 2 < batch.indices.size(); k += 3)
+                add_triangle(scene, inst, uint32_t(k / 3), m, batch.vertices[batch.indices[k]].position,
+                             batch.vertices[batch.indices[k + 1]].position,
+                             batch.vertices[batch.indices[k + 2]].position, out);
+        }
+    }
     return out;
 }
 

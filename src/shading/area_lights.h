@@ -22,8 +22,8 @@ struct EmissiveTriangle {
     Vec2 uv[3]{Vec2(0.0f), Vec2(0.0f), Vec2(0.0f)};
 };
 
-// Every triangle of every mesh or polygon instance whose material emits (spheres are lights of
-// their own, sphere_lights.h; boxes with emission show it when seen but light nothing yet).
+// Every triangle of every mesh or polygon instance whose material emits, and the twelve of every
+// emissive box (spheres are lights of their own, sphere_lights.h).
 std::vector<EmissiveTriangle> collect_emissive_triangles(const Scene& scene);
 
 // The radiance the triangle emits at its point for (u, v) (triangle_point's parameters).

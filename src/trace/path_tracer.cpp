@@ -37,7 +37,7 @@ Color next_event(const RenderContext& ctx, const Bsdf& bsdf, const Hit& hit, Vec
 }
 
 // The light sampler's density for the emitter a BSDF-sampled ray hit (zero where the emitter is
-// not one it samples: boxes and planes).
+// not one it samples: infinite planes).
 float emitter_pdf(const RenderContext& ctx, const Hit& hit, const Material& m, Vec3 from) {
     const Instance& inst = ctx.scene.instances[hit.instance];
     float distance = glm::length(hit.position - from);
@@ -45,7 +45,7 @@ float emitter_pdf(const RenderContext& ctx, const Hit& hit, const Material& m, V
     const float cos_light = std::fabs(glm::dot(hit.geometric_normal, w));
     if (inst.kind == ShapeKind::kSphere)
         return ctx.lights.view().sphere_pdf(hit.instance, hit.position, from, cos_light);
-    if (inst.kind != ShapeKind::kMesh && inst.kind != ShapeKind::kPolygon) return 0.0f;
+    if (inst.kind == ShapeKind::kPlane) return 0.0f;  // infinite: seen, never sampled
     return ctx.lights.area_pdf(m.emission, m.two_sided_emission, distance, cos_light);
 }
 

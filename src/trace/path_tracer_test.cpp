@@ -263,5 +263,38 @@ TEST(PathTracing, EmissiveSpheresLightTheSceneWithAndWithoutNextEvents) {
     }
 }
 
+// An emissive box, turned so that no face is axis-aligned, is a light of twelve triangles: next
+// events find it with the density BSDF-sampled rays see (both estimates agree), and the light
+// tracer, which can only start paths on emitters it samples, sees the floor lit as `path` does.
+// (Boxes used to light nothing: `light` rendered this floor black.)
+TEST(PathTracing, EmissiveBoxesAreLights) {
+    auto job = [](const char* integrator, bool next_event) {
+        test::SceneJob j = test::scene_from_json(std::string(R"({
+            "render": {"width": 32, "height": 32, "spp": 128, "max_depth": 3, "integrator": ")") +
+                                                 integrator + R"("},
+            "camera": {"eye": [0, 2, 6], "look_at": [0, 0.5, 0], "fov": 40},
+            "materials": {"floor": {"base_color": [0.7, 0.7, 0.7]},
+                          "lamp": {"base_color": [0, 0, 0], "emission": [30, 25, 20]}},
+            "objects": [
+                {"type": "polygon", "material": "floor",
+                 "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]},
+                {"type": "box", "min": [-0.3, -0.2, -0.25], "max": [0.3, 0.2, 0.25],
+                 "material": "lamp", "transform": {"translate": [0, 1.5, 0],
+                 "rotate": {"axis": [1, 1, 0], "degrees": 35}}}]})");
+        j.settings.next_event = next_event;
+        return j;
+    };
+    const Image with = render(job("path", true), 0, nullptr);
+    const Image without = render(job("path", false), 0, nullptr);
+    const Image light = render(job("light", true), 0, nullptr);
+    for (int c = 0; c < 3; ++c) {
+        Stats a = channel_stats(with, c, 0, 20), b = channel_stats(without, c, 0, 20),
+              l = channel_stats(light, c, 0, 20);
+        EXPECT_NEAR(a.mean, b.mean, 4.0 * std::hypot(a.error, b.error)) << c;
+        EXPECT_NEAR(a.mean, l.mean, 0.05 * a.mean) << c;
+        EXPECT_GT(a.mean, 0.05);
+    }
+}
+
 }  // namespace
 }  // namespace glint
