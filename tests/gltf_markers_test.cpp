@@ -101,8 +101,10 @@ TEST(GltfMarkers, AlphaBlendModeTestShowsNoRedX) {
 
 TEST(GltfMarkers, UnlitTestIsTwoFlatColoursInEveryIntegrator) {
     GLINT_REQUIRE_SHARED();
-    for (auto [integrator, spp] :
-         {std::pair{"raster", 1}, std::pair{"raycast", 1}, std::pair{"path", 4}}) {
+    // `light` shows unlit surfaces through its camera pass: no light path can (they reflect
+    // nothing), so it used to leave them black.
+    for (auto [integrator, spp] : {std::pair{"raster", 1}, std::pair{"raycast", 1},
+                                   std::pair{"path", 4}, std::pair{"light", 4}}) {
         SCOPED_TRACE(integrator);
         Image image = test::render(
             sample("UnlitTest/glTF/UnlitTest.gltf", integrator, 160, 120, spp), 0, nullptr);

@@ -2,6 +2,10 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+
+#include "shading/material_texels.h"
+
 #include "trace/pixel_loop.h"
 
 namespace glint {
@@ -25,7 +29,10 @@ LightTracingPasses::LightTracingPasses(const RenderContext& context)
       tracer_(context),
       film_(context.settings.width, context.settings.height, context.settings.filter),
       camera_(context.scene.camera, context.settings.width, context.settings.height),
-      environment_film_(context.settings.width, context.settings.height, context.settings.filter) {}
+      environment_film_(context.settings.width, context.settings.height, context.settings.filter),
+      camera_pass_(context.environment.luminance_integral() > 0.0 ||
+                   std::any_of(context.scene.materials.begin(), context.scene.materials.end(),
+                               [](const Material& m) { return m.unlit; })) {}
 
 const Image& LightTracingPasses::operator()(uint32_t pass) {
     const uint64_t paths = uint64_t(film_.width()) * uint64_t(film_.height());
@@ -37,13 +44,17 @@ const Image& LightTracingPasses::operator()(uint32_t pass) {
     });
     film_.sum_splats();
     Image& image = film_.samples();
-    if (ctx_.environment.luminance_integral() > 0.0) {
+    if (camera_pass_) {
+        const Scene& scene = ctx_.scene;
         render_pixel_pass(camera_, ctx_.settings, pass, environment_film_,
                           [&](const Ray& ray, SampleStream&, uint64_t) {
                               Hit hit;
-                              return ctx_.accelerator.intersect(ray, hit)
-                                         ? Color(0.0f)
-                                         : ctx_.environment.radiance(ray.direction);
+                              if (!ctx_.accelerator.intersect(ray, hit))
+                                  return ctx_.environment.radiance(ray.direction);
+                              const Material& m = scene.materials[size_t(hit.material)];
+                              if (!m.unlit) return Color(0.0f);
+                              return m.base_color *
+                                     base_color_texel(m, scene.textures, hit.surface);
                           });
         const Image& seen = environment_film_.samples();
         for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] += seen.pixels[i];

@@ -25,9 +25,10 @@ class CameraRayPasses {
 };
 
 // The passes of light tracing: one light path per pixel per pass, split into the film's lanes,
-// each vertex connected to the camera and splatted. A PassFunction. The environment seen
-// directly, which no light path can reach (it is infinitely far, the camera a pinhole), is
-// added from one camera ray per pixel per pass.
+// each vertex connected to the camera and splatted. A PassFunction. What no light path can
+// bring to the camera — the environment seen directly (infinitely far, the camera a pinhole)
+// and unlit surfaces (KHR_materials_unlit: they show their base colour, not light) — is added
+// from one camera ray per pixel per pass.
 class LightTracingPasses {
   public:
     explicit LightTracingPasses(const RenderContext& context);
@@ -39,6 +40,7 @@ class LightTracingPasses {
     Film film_;
     CameraRays camera_;
     Film environment_film_;
+    bool camera_pass_;  // the scene has an environment or an unlit material
 };
 
 }  // namespace glint

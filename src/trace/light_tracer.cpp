@@ -77,6 +77,8 @@ void LightTracer::trace_one(uint64_t path, uint64_t seed, const Splat& splat) co
         }
         const Material& m = scene.materials[size_t(hit.material)];
         if (!hit.front_face) throughput *= m.volume.transmittance(hit.t);  // crossed its inside
+        // KHR_materials_unlit: neither lit nor reflecting (as in `path`); the camera pass shows it.
+        if (m.unlit) return;
         const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
         Bsdf bsdf = make_bsdf(m, texels, surface_normals(hit.shading_normal, hit.tangent, texels));
         if (bsdf.empty()) return;
