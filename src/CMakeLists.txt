@@ -44,7 +44,7 @@ glint_layer(trace USES core scene film shading accel
     SOURCES trace/camera_ray_passes.cpp trace/camera_rays.cpp trace/direct_lighting.cpp
             trace/integrator.cpp trace/light_tracer.cpp trace/mlt_renderer.cpp
             trace/path_tracer.cpp trace/progressive_renderer.cpp
-            trace/whitted.cpp)
+            trace/texture_footprint.cpp trace/whitted.cpp)
 
 glint_layer(raster USES core scene film shading
     SOURCES raster/raster_renderer.cpp raster/triangle_setup.cpp)

@@ -58,10 +58,10 @@ Color environment_term(const RenderContext& ctx, Vec3 p, Vec3 n, Vec3 geometric_
 }  // namespace
 
 Color classic_direct_lighting(const RenderContext& ctx, const Hit& hit, Vec3 to_eye,
-                              float diffuse_weight, Rng& rng) {
+                              float diffuse_weight, const RayCone& cone, Rng& rng) {
     const Scene& scene = ctx.scene;
     const Material& m = scene.materials[size_t(hit.material)];
-    const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
+    const SurfaceTexels texels = cone_texels(scene, ctx.mipmaps, m, hit, -to_eye, cone);
     const Color texel = texels.base;
     Color emission =
         (hit.front_face || m.two_sided_emission) ? m.emission * texels.emission : Color(0.0f);

@@ -34,7 +34,7 @@ Color integrate_raycast(const RenderContext& context, const Ray& ray, SampleStre
 Color integrate_whitted(const RenderContext& context, const Ray& ray, SampleStream&,
                         uint64_t stream) {
     Rng rng(context.settings.seed, kClassicStreams + stream);
-    return trace_whitted(context, ray, 0, rng);
+    return trace_whitted(context, ray, 0, context.camera_cone, rng);
 }
 
 Color integrate_path(const RenderContext& context, const Ray& ray, SampleStream& samples,

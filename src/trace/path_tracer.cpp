@@ -60,6 +60,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
     Color radiance(0.0f), throughput(1.0f);
     bool delta_bounce = true;  // the camera ray counts as one: nothing to weigh against
     float bsdf_pdf = 0.0f;
+    RayCone cone = ctx.camera_cone;  // through the camera and delta bounces only
     for (int depth = 0;; ++depth) {
         Hit hit;
         if (!ctx.accelerator.intersect(ray, hit)) {
@@ -72,7 +73,8 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
         }
         const Material& m = scene.materials[size_t(hit.material)];
         if (!hit.front_face) throughput *= m.volume.transmittance(hit.t);  // crossed its inside
-        const SurfaceTexels texels = surface_texels(m, scene.textures, hit.surface);
+        cone = cone.at(hit.t);
+        const SurfaceTexels texels = cone_texels(scene, ctx.mipmaps, m, hit, ray.direction, cone);
         if (m.unlit) {  // KHR_materials_unlit: the base colour, as if emitted, and nothing else
             radiance += throughput * m.base_color * texels.base;
             break;
@@ -97,6 +99,7 @@ Color trace_path(const RenderContext& ctx, const Ray& camera_ray, Samples& sampl
         if (!is_finite(throughput) || max_component(throughput) <= 0.0f) break;
         delta_bounce = s.delta;
         bsdf_pdf = s.pdf;
+        if (!s.delta) cone = RayCone{};
         ray =
             Ray{offset_ray_origin(hit.position, hit.geometric_normal, s.wi), s.wi, 0.0f, kInfinity};
         if (depth >= kRouletteStartDepth && !survives_roulette(throughput, samples.next_1d()))

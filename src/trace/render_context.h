@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include "accel/accelerator.h"
@@ -9,6 +10,7 @@
 #include "shading/fog_context.h"
 #include "shading/light_sampler.h"
 #include "shading/sphere_lights.h"
+#include "trace/texture_footprint.h"
 #include "trace/trace_settings.h"
 
 namespace glint {
@@ -23,6 +25,8 @@ struct RenderContext {
     SceneFog fog;
     EnvironmentLight environment;  // what rays that leave the scene see
     LightSampler lights;           // for the physically based integrators
+    SceneMipmaps mipmaps;          // texture filtering by ray cones
+    RayCone camera_cone;           // a camera ray's: as wide as its pixel
 
     RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
@@ -32,7 +36,10 @@ struct RenderContext {
           sphere_emitters(collect_emissive_spheres(s)),
           fog(s, float(t.width) / float(t.height)),
           environment(s),
-          lights(s, emitters, sphere_emitters, environment) {}
+          lights(s, emitters, sphere_emitters, environment),
+          mipmaps(s),
+          camera_cone{0.0f, 2.0f * std::tan(0.5f * glm::radians(s.camera.vertical_fov_degrees)) /
+                                float(t.height)} {}
 };
 
 }  // namespace glint

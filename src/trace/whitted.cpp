@@ -25,11 +25,14 @@ Color trace_raycast(const RenderContext& ctx, const Ray& ray, Rng& rng) {
     Hit hit;
     if (!ctx.accelerator.intersect(ray, hit))
         return fogged(ctx, ctx.environment.radiance(ray.direction), ray, nullptr, true);
-    return fogged(ctx, classic_direct_lighting(ctx, hit, -glm::normalize(ray.direction), 1.0f, rng),
-                  ray, &hit, true);
+    const RayCone cone = ctx.camera_cone.at(hit.t * glm::length(ray.direction));
+    return fogged(
+        ctx, classic_direct_lighting(ctx, hit, -glm::normalize(ray.direction), 1.0f, cone, rng),
+        ray, &hit, true);
 }
 
-Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rng) {
+Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, const RayCone& cone,
+                    Rng& rng) {
     Hit hit;
     if (!ctx.accelerator.intersect(ray, hit))
         return fogged(ctx, ctx.environment.radiance(ray.direction), ray, nullptr, depth == 0);
@@ -43,7 +46,8 @@ Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rn
         if (!hit.front_face) out *= m.volume.transmittance(hit.t * glm::length(ray.direction));
         return fogged(ctx, out, ray, &hit, depth == 0);
     };
-    Color out = classic_direct_lighting(ctx, hit, -incident, local_weight, rng);
+    const RayCone cone_at_hit = cone.at(hit.t * glm::length(ray.direction));
+    Color out = classic_direct_lighting(ctx, hit, -incident, local_weight, cone_at_hit, rng);
     bool emitter = max_component(m.emission) > 0.0f;
     if (depth >= ctx.settings.max_depth || emitter || (mirror <= 0.0f && glass <= 0.0f))
         return seen(out);
@@ -54,7 +58,7 @@ Color trace_whitted(const RenderContext& ctx, const Ray& ray, int depth, Rng& rn
     auto trace_secondary = [&](Vec3 direction) {
         Ray next{offset_ray_origin(hit.position, hit.geometric_normal, direction), direction, 0.0f,
                  kInfinity};
-        return trace_whitted(ctx, next, depth + 1, rng);
+        return trace_whitted(ctx, next, depth + 1, cone_at_hit, rng);
     };
     Vec3 reflected = reflect_direction(incident, n);
     float reflect_weight = mirror;

@@ -12,7 +12,9 @@ Color trace_raycast(const RenderContext& context, const Ray& ray, Rng& rng);
 // and refraction by Snell's law weighted by exact Fresnel, with total internal reflection, until
 // a ray leaves the scene (background), hits an emitter, or `depth` reaches settings.max_depth.
 // The local (ambient and diffuse) part is scaled by 1 − reflectivity − transmission, so a mirror
-// shows only what it reflects and clear glass only what it reflects and transmits.
-Color trace_whitted(const RenderContext& context, const Ray& ray, int depth, Rng& rng);
+// shows only what it reflects and clear glass only what it reflects and transmits. `cone` is the
+// ray's (texture_footprint.h): the camera's for the first, carried through mirrors and glass.
+Color trace_whitted(const RenderContext& context, const Ray& ray, int depth, const RayCone& cone,
+                    Rng& rng);
 
 }  // namespace glint
