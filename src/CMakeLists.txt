@@ -58,7 +58,7 @@ glint_layer(visibility USES core scene film
             visibility/debug_views.cpp visibility/level_generator.cpp)
 
 glint_layer(render USES core scene film io shading accel trace raster radiosity visibility
-    SOURCES render/method.cpp render/radiosity_views.cpp render/raster_view.cpp
+    SOURCES render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp
             render/ray_methods.cpp render/render_options.cpp render/renderer.cpp)
 
 glint_layer(app USES core scene film io render trace raster radiosity visibility

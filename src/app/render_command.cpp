@@ -14,6 +14,7 @@
 #include "io/image_io.h"
 #include "io/scene_loader.h"
 #include "render/method.h"
+#include "render/method_limits.h"
 #include "render/render_options.h"
 #include "render/renderer.h"
 #include "visibility/cull_report.h"
@@ -200,6 +201,7 @@ int run_render(const RenderArgs& args) {
     RenderSettings settings = read_render_settings(section);
     apply_table_flags(args, settings);
     report_unused_render_keys(section, settings, diagnostics);
+    report_method_limits(scene, settings, diagnostics);
     if (!args.quiet)
         for (const std::string& w : diagnostics.warnings) fmt::print(stderr, "warning: {}\n", w);
     settings.level_overlay = args.overlay;
