@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -26,7 +27,9 @@ struct RenderContext {
     EnvironmentLight environment;  // what rays that leave the scene see
     LightSampler lights;           // for the physically based integrators
     SceneMipmaps mipmaps;          // texture filtering by ray cones
-    RayCone camera_cone;           // a camera ray's: as wide as its pixel
+    // A camera ray's: as wide as its pixel at one sample, narrowing as 1/√spp (down to an eighth)
+    // as pbrt scales its ray differentials, since the samples themselves then cover the pixel.
+    RayCone camera_cone;
 
     RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
@@ -38,8 +41,11 @@ struct RenderContext {
           environment(s),
           lights(s, emitters, sphere_emitters, environment),
           mipmaps(s),
-          camera_cone{0.0f, 2.0f * std::tan(0.5f * glm::radians(s.camera.vertical_fov_degrees)) /
-                                float(t.height)} {}
+          camera_cone{
+              0.0f,
+              2.0f * std::tan(0.5f * glm::radians(s.camera.vertical_fov_degrees)) /
+                  float(t.height) *
+                  std::max(0.125f, 1.0f / std::sqrt(float(std::max(1, t.samples_per_pixel))))} {}
 };
 
 }  // namespace glint

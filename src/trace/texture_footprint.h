@@ -12,7 +12,8 @@ namespace glint {
 
 // Texture filtering in the ray tracers by ray cones (Akenine-Möller et al., "Texture Level of
 // Detail Strategies for Real-Time Ray Tracing", 2019): a camera ray carries a cone as wide as its
-// pixel, growing by `spread` per unit distance through mirrors and glass (their curvature is
+// pixel (narrower with more samples per pixel: RenderContext::camera_cone), growing by `spread`
+// per unit distance through mirrors and glass (their curvature is
 // ignored); where it meets a textured triangle, the mip level is
 //   λ = ½·log2(texel area / world area of the triangle) + log2(width) − log2|n·d|,
 // which at 1 spp reads what the pixel covers instead of aliasing level 0. After a rough bounce
