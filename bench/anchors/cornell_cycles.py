@@ -10,12 +10,12 @@ bounces after the first hit, so it gets MAXDEPTH - 1. Prints the render time in 
 import math
 import os
 import sys
-import time
 
 import bpy
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from cornell_to_pbrt import read_mtl  # noqa: E402  (the same MTL reading as the pbrt side)
+from cycles_render import render  # noqa: E402
 
 
 def make_material(name, kd, ke):
@@ -74,31 +74,7 @@ def main():
     world.color = (0.0, 0.0, 0.0)
     scene.world = world
 
-    scene.render.engine = "CYCLES"
-    cycles = scene.cycles
-    cycles.device = "CPU"
-    cycles.samples = int(spp)
-    cycles.use_adaptive_sampling = False
-    cycles.use_denoising = False
-    cycles.max_bounces = cycles.diffuse_bounces = cycles.glossy_bounces = int(max_depth) - 1
-    cycles.transmission_bounces = cycles.transparent_max_bounces = int(max_depth) - 1
-    cycles.sample_clamp_direct = cycles.sample_clamp_indirect = 0.0
-    cycles.blur_glossy = 0.0
-    cycles.pixel_filter_type = "BOX"
-    cycles.filter_width = 1.0
-    cycles.seed = int(seed)
-    scene.render.threads_mode = "FIXED"
-    scene.render.threads = int(threads)
-    scene.render.resolution_x = scene.render.resolution_y = 512
-    scene.render.resolution_percentage = 100
-    scene.render.film_transparent = False
-    scene.view_settings.view_transform = "Standard"
-    scene.render.image_settings.file_format = "OPEN_EXR"
-    scene.render.image_settings.color_depth = "32"
-    scene.render.filepath = out
-    start = time.perf_counter()
-    bpy.ops.render.render(write_still=True)
-    print("render seconds: %.3f" % (time.perf_counter() - start))
+    render(scene, out, 512, 512, spp, threads, max_depth, seed)
 
 
 main()

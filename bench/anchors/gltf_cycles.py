@@ -8,16 +8,18 @@ y-up coordinates; a one-pixel box filter, no denoising, no adaptive sampling, no
 The importer turns glTF's +y up into Blender's +z (x, y, z) -> (x, -z, y); the camera is turned
 the same way. Blender's equirectangular lookup for a z-up world is the one glint uses for y-up
 (docs/scene-format.md, "Environment"), so one map lights both alike. MAXDEPTH counts scattering
-events as glint does; Cycles counts bounces after the first hit, so it gets MAXDEPTH - 1. Prints
-the render time in seconds.
+events as glint does (cycles_render.py). Prints the render time in seconds.
 """
 import math
+import os
 import sys
-import time
 
 import bpy
 import numpy
 from mathutils import Vector
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cycles_render import render  # noqa: E402
 
 # Blender 3.4's glTF importer still uses numpy.bool, which Debian 12's NumPy 1.24 no longer has.
 if not hasattr(numpy, "bool"):
@@ -64,36 +66,7 @@ def main():
     camera_object.rotation_euler = direction.to_track_quat("-Z", "Y").to_euler()
     scene.camera = camera_object
 
-    scene.render.engine = "CYCLES"
-    cycles = scene.cycles
-    cycles.device = "CPU"
-    cycles.samples = int(spp)
-    cycles.use_adaptive_sampling = False
-    cycles.use_denoising = False
-    bounces = int(max_depth) - 1
-    cycles.max_bounces = cycles.diffuse_bounces = cycles.glossy_bounces = bounces
-    cycles.transmission_bounces = cycles.transparent_max_bounces = bounces
-    cycles.sample_clamp_direct = cycles.sample_clamp_indirect = 0.0
-    cycles.blur_glossy = 0.0
-    cycles.caustics_reflective = cycles.caustics_refractive = True
-    cycles.pixel_filter_type = "BOX"
-    cycles.filter_width = 1.0
-    cycles.seed = int(seed)
-    scene.render.threads_mode = "FIXED"
-    scene.render.threads = int(threads)
-    scene.render.resolution_x, scene.render.resolution_y = int(width), int(height)
-    scene.render.resolution_percentage = 100
-    scene.render.film_transparent = False
-    scene.view_settings.view_transform = "Standard"
-    if out.endswith(".png"):  # to look at (sRGB, clamped)
-        scene.render.image_settings.file_format = "PNG"
-    else:
-        scene.render.image_settings.file_format = "OPEN_EXR"
-        scene.render.image_settings.color_depth = "32"
-    scene.render.filepath = out
-    start = time.perf_counter()
-    bpy.ops.render.render(write_still=True)
-    print("render seconds: %.3f" % (time.perf_counter() - start))
+    render(scene, out, width, height, spp, threads, max_depth, seed)
 
 
 main()

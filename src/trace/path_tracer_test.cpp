@@ -238,62 +238,56 @@ TEST(PathTracing, NoNanOrInfinityReachesTheFilm) {
 namespace glint {
 namespace {
 
-// An emissive sphere is a light sampled by next-event estimation and weighed by MIS against the
-// BSDF's hits on it: path tracing with and without next-event estimation agree.
-TEST(PathTracing, EmissiveSpheresLightTheSceneWithAndWithoutNextEvents) {
-    auto job = [](bool next_event) {
-        test::SceneJob j = test::scene_from_json(R"({
-            "render": {"width": 32, "height": 32, "spp": 128, "max_depth": 3, "integrator": "path"},
-            "camera": {"eye": [0, 2, 6], "look_at": [0, 0.5, 0], "fov": 40},
-            "materials": {"floor": {"base_color": [0.7, 0.7, 0.7]},
-                          "lamp": {"base_color": [0, 0, 0], "emission": [30, 25, 20]}},
-            "objects": [
-                {"type": "polygon", "material": "floor",
-                 "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]},
-                {"type": "sphere", "center": [0, 1.5, 0], "radius": 0.3, "material": "lamp"}]})");
-        j.settings.next_event = next_event;
-        return j;
-    };
-    const Image with = render(job(true), 0, nullptr), without = render(job(false), 0, nullptr);
-    // The floor, below the sphere's image: rows 20 to 32.
+// A 6 × 6 floor under one emissive object (JSON), 32 × 32 at 128 spp, depth 3.
+test::SceneJob lamp_over_floor(const std::string& lamp, const char* integrator, bool next_event) {
+    test::SceneJob j = test::scene_from_json(std::string(R"({
+        "render": {"width": 32, "height": 32, "spp": 128, "max_depth": 3, "integrator": ")") +
+                                             integrator + R"("},
+        "camera": {"eye": [0, 2, 6], "look_at": [0, 0.5, 0], "fov": 40},
+        "materials": {"floor": {"base_color": [0.7, 0.7, 0.7]},
+                      "lamp": {"base_color": [0, 0, 0], "emission": [30, 25, 20]}},
+        "objects": [
+            {"type": "polygon", "material": "floor",
+             "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]}, )" +
+                                             lamp + "]}");
+    j.settings.next_event = next_event;
+    return j;
+}
+
+// Path tracing with and without next-event estimation agree on the floor (rows 20 to 32, below
+// the lamp's image), and so does `integrator` when given.
+void expect_the_floor_lit_alike(const std::string& lamp, const char* integrator = nullptr) {
+    const Image with = render(lamp_over_floor(lamp, "path", true), 0, nullptr);
+    const Image without = render(lamp_over_floor(lamp, "path", false), 0, nullptr);
     for (int c = 0; c < 3; ++c) {
         Stats a = channel_stats(with, c, 0, 20), b = channel_stats(without, c, 0, 20);
         EXPECT_NEAR(a.mean, b.mean, 4.0 * std::hypot(a.error, b.error)) << c;
         EXPECT_GT(a.mean, 0.05);
     }
+    if (!integrator) return;
+    const Image other = render(lamp_over_floor(lamp, integrator, true), 0, nullptr);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(channel_stats(other, c, 0, 20).mean, channel_stats(with, c, 0, 20).mean,
+                    0.05 * channel_stats(with, c, 0, 20).mean)
+            << integrator << " " << c;
+}
+
+// An emissive sphere is a light sampled by next-event estimation and weighed by MIS against the
+// BSDF's hits on it.
+TEST(PathTracing, EmissiveSpheresLightTheSceneWithAndWithoutNextEvents) {
+    expect_the_floor_lit_alike(
+        R"({"type": "sphere", "center": [0, 1.5, 0], "radius": 0.3, "material": "lamp"})");
 }
 
 // An emissive box, turned so that no face is axis-aligned, is a light of twelve triangles: next
-// events find it with the density BSDF-sampled rays see (both estimates agree), and the light
-// tracer, which can only start paths on emitters it samples, sees the floor lit as `path` does.
-// (Boxes used to light nothing: `light` rendered this floor black.)
+// events find it with the density BSDF-sampled rays see, and the light tracer, which can only
+// start paths on emitters it samples, sees the floor lit as `path` does. (Boxes used to light
+// nothing: `light` rendered this floor black.)
 TEST(PathTracing, EmissiveBoxesAreLights) {
-    auto job = [](const char* integrator, bool next_event) {
-        test::SceneJob j = test::scene_from_json(std::string(R"({
-            "render": {"width": 32, "height": 32, "spp": 128, "max_depth": 3, "integrator": ")") +
-                                                 integrator + R"("},
-            "camera": {"eye": [0, 2, 6], "look_at": [0, 0.5, 0], "fov": 40},
-            "materials": {"floor": {"base_color": [0.7, 0.7, 0.7]},
-                          "lamp": {"base_color": [0, 0, 0], "emission": [30, 25, 20]}},
-            "objects": [
-                {"type": "polygon", "material": "floor",
-                 "vertices": [[-3, 0, 3], [3, 0, 3], [3, 0, -3], [-3, 0, -3]]},
-                {"type": "box", "min": [-0.3, -0.2, -0.25], "max": [0.3, 0.2, 0.25],
-                 "material": "lamp", "transform": {"translate": [0, 1.5, 0],
-                 "rotate": {"axis": [1, 1, 0], "degrees": 35}}}]})");
-        j.settings.next_event = next_event;
-        return j;
-    };
-    const Image with = render(job("path", true), 0, nullptr);
-    const Image without = render(job("path", false), 0, nullptr);
-    const Image light = render(job("light", true), 0, nullptr);
-    for (int c = 0; c < 3; ++c) {
-        Stats a = channel_stats(with, c, 0, 20), b = channel_stats(without, c, 0, 20),
-              l = channel_stats(light, c, 0, 20);
-        EXPECT_NEAR(a.mean, b.mean, 4.0 * std::hypot(a.error, b.error)) << c;
-        EXPECT_NEAR(a.mean, l.mean, 0.05 * a.mean) << c;
-        EXPECT_GT(a.mean, 0.05);
-    }
+    expect_the_floor_lit_alike(R"({"type": "box", "min": [-0.3, -0.2, -0.25],
+        "max": [0.3, 0.2, 0.25], "material": "lamp",
+        "transform": {"translate": [0, 1.5, 0], "rotate": {"axis": [1, 1, 0], "degrees": 35}}})",
+                               "light");
 }
 
 }  // namespace
