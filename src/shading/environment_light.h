@@ -21,7 +21,16 @@ class EnvironmentLight {
     double luminance_integral() const { return luminance_integral_; }
 
   private:
-    std::vector<float> row_cdf_, column_cdf_, texel_probability_;
+    struct Table {
+        std::vector<float> row_cdf, column_cdf, texel_probability;
+        // weight(x, y): a texel's weight before sin θ.
+        template <typename Weight>
+        void build(int w, int h, Weight&& weight);
+        TexelDistribution view() const {
+            return {row_cdf.data(), column_cdf.data(), texel_probability.data()};
+        }
+    };
+    Table power_, compensated_;
     double luminance_integral_ = 0.0;
     EnvironmentView view_;
 };

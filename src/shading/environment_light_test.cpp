@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/rng.h"
 #include "shading/environment_light.h"
@@ -59,33 +60,92 @@ TEST(Environment, MapConventionIsBlendersForAYUpWorld) {
     }
 }
 
+// Both distributions: by the map's power (sample, pdf) and MIS-compensated (sample_next_event,
+// next_event_pdf).
 TEST(Environment, SamplesCarryTheDensityThatPdfGivesAndItIntegratesToOne) {
-    for (float rotation : {0.0f, 37.0f}) {
-        Scene scene = sky_scene(64, rotation);
-        EnvironmentLight light(scene);
-        const EnvironmentView& env = light.view();
-        Rng rng(3, 0);
-        for (int i = 0; i < 2000; ++i) {
+    for (bool compensated : {false, true})
+        for (float rotation : {0.0f, 37.0f}) {
+            SCOPED_TRACE(std::string(compensated ? "compensated" : "power") + ", rotation " +
+                         std::to_string(rotation));
+            Scene scene = sky_scene(64, rotation);
+            EnvironmentLight light(scene);
+            const EnvironmentView& env = light.view();
+            auto sample = [&](Vec2 u, Vec3& wi, Color& radiance, float& pdf) {
+                return compensated ? env.sample_next_event(u, wi, radiance, pdf)
+                                   : env.sample(u, wi, radiance, pdf);
+            };
+            auto pdf_of = [&](Vec3 wi) {
+                return compensated ? env.next_event_pdf(wi) : env.pdf(wi);
+            };
+            Rng rng(3, 0);
+            for (int i = 0; i < 2000; ++i) {
+                Vec3 wi;
+                Color radiance;
+                float pdf;
+                if (!sample(Vec2(rng.next_float(), rng.next_float()), wi, radiance, pdf)) continue;
+                ASSERT_NEAR(glm::length(wi), 1.0f, 1e-5f);
+                // Texel edges are where the two can disagree by rounding: allow a few in 2000.
+                EXPECT_NEAR(pdf_of(wi), pdf, 1e-3f * pdf + 1e-6f);
+                EXPECT_NEAR(luminance(radiance), luminance(env.radiance(wi)), 1e-4f);
+            }
+            // ∫ pdf dω = 1 over a grid four times finer than the map, dω = 2π² sin θ du dv.
+            const int nu = 4 * env.map.width, nv = 4 * env.map.height;
+            double sum = 0.0;
+            for (int j = 0; j < nv; ++j)
+                for (int i = 0; i < nu; ++i) {
+                    Vec2 uv((float(i) + 0.5f) / float(nu), (float(j) + 0.5f) / float(nv));
+                    sum += pdf_of(env.direction(uv)) * 2.0 * kPi * kPi * std::sin(kPi * uv.y) /
+                           (double(nu) * double(nv));
+                }
+            EXPECT_NEAR(sum, 1.0, 1e-3);
+        }
+}
+
+// What next events are compensated for: combined by MIS (power heuristic) with cosine-weighted
+// BSDF samples, a compensated environment sample leaves the sky below its mean to the BSDF and
+// spends itself on the sun — the same irradiance at less variance than MIS with the power
+// distribution. (Duck under scenes/sky.hdr at 64 spp: relMSE 0.00078 against 0.00085.)
+TEST(Environment, CompensatedNextEventsLowerTheVarianceOfMis) {
+    Scene scene = sky_scene(128);
+    EnvironmentLight light(scene);
+    const EnvironmentView& env = light.view();
+    auto estimate = [&](bool compensated, uint64_t seed) {
+        Rng rng(seed, 0);
+        const int n = 40000;
+        double sum = 0.0, sum2 = 0.0;
+        for (int i = 0; i < n; ++i) {
+            double value = 0.0;
+            auto light_pdf = [&](Vec3 w) {
+                return compensated ? env.next_event_pdf(w) : env.pdf(w);
+            };
             Vec3 wi;
             Color radiance;
             float pdf;
-            if (!env.sample(Vec2(rng.next_float(), rng.next_float()), wi, radiance, pdf)) continue;
-            ASSERT_NEAR(glm::length(wi), 1.0f, 1e-5f);
-            // Texel edges are where the two can disagree by rounding: allow a few in 2000.
-            EXPECT_NEAR(env.pdf(wi), pdf, 1e-3f * pdf + 1e-6f);
-            EXPECT_NEAR(luminance(radiance), luminance(env.radiance(wi)), 1e-4f);
-        }
-        // ∫ pdf dω = 1, summed over a grid four times finer than the map, dω = 2π² sin θ du dv.
-        const int nu = 4 * env.map.width, nv = 4 * env.map.height;
-        double sum = 0.0;
-        for (int j = 0; j < nv; ++j)
-            for (int i = 0; i < nu; ++i) {
-                Vec2 uv((float(i) + 0.5f) / float(nu), (float(j) + 0.5f) / float(nv));
-                sum += env.pdf(env.direction(uv)) * 2.0 * kPi * kPi * std::sin(kPi * uv.y) /
-                       (double(nu) * double(nv));
+            const Vec2 u(rng.next_float(), rng.next_float());
+            if (compensated ? env.sample_next_event(u, wi, radiance, pdf)
+                            : env.sample(u, wi, radiance, pdf)) {
+                const float cos = std::max(0.0f, wi.y), bsdf = cos / kPi;
+                value += luminance(radiance) * cos / pdf * pdf * pdf / (pdf * pdf + bsdf * bsdf);
             }
-        EXPECT_NEAR(sum, 1.0, 1e-3);
-    }
+            // A cosine-weighted direction about +y.
+            const Vec3 local = sample_cosine_hemisphere(Vec2(rng.next_float(), rng.next_float()));
+            const Vec3 w(local.x, local.z, local.y);
+            const float bsdf = local.z / kPi, lp = light_pdf(w);
+            if (bsdf > 0.0f)
+                value += luminance(env.radiance(w)) * local.z / bsdf * bsdf * bsdf /
+                         (bsdf * bsdf + lp * lp);
+            sum += value;
+            sum2 += value * value;
+        }
+        const double mean = sum / n;
+        return std::pair{mean, (sum2 / n - mean * mean) / n};
+    };
+    auto [power_mean, power_variance] = estimate(false, 5);
+    // The same random numbers for both (identical distributions would give a ratio of exactly 1).
+    auto [compensated_mean, compensated_variance] = estimate(true, 5);
+    EXPECT_NEAR(compensated_mean, power_mean,
+                4.0 * std::sqrt(power_variance + compensated_variance));
+    EXPECT_LT(compensated_variance, 0.95 * power_variance);  // measured: 0.90
 }
 
 TEST(Environment, ImportanceSamplingHasTheMeanOfUniformSamplingAtAFractionOfTheVariance) {

@@ -22,21 +22,29 @@ GLINT_HD inline Color equirect_texel(const TextureView& map, Vec2 uv) {
     return Color(t);
 }
 
+// A piecewise-constant 2D distribution over a map's texels. row_cdf: height + 1 entries from 0
+// to 1; column_cdf: height rows of width + 1 entries, each from 0 to 1; texel_probability:
+// height × width, summing to 1.
+struct TexelDistribution {
+    const float* row_cdf = nullptr;
+    const float* column_cdf = nullptr;
+    const float* texel_probability = nullptr;
+};
+
 // The environment (scene/environment.h) as plain data, with the queries the integrators make:
 // radiance along a direction, and importance sampling by a piecewise-constant 2D distribution
 // over the map's texels (luminance × sin θ, so that a texel's chance follows its power), whose
 // density in solid angle is p_uv / (2π² sin θ). Without a map: the constant radiance, sampled
-// uniformly over the sphere.
+// uniformly over the sphere. Two distributions: `sample` follows the map's power, for estimators
+// that have nothing else (the light tracer's emission, the classic integrators' environment
+// rays); `sample_next_event` is MIS-compensated (Karlík et al. 2019: the power above its mean),
+// for next events that BSDF sampling, weighed by MIS, completes where the map is dim.
 struct EnvironmentView {
     TextureView map;  // texels == nullptr: constant
     Color constant{0.0f};
     float intensity = 1.0f;
     float cos_rotation = 1.0f, sin_rotation = 0.0f;
-    // row_cdf: height + 1 entries from 0 to 1; column_cdf: height rows of width + 1 entries,
-    // each from 0 to 1; texel_probability: height × width, summing to 1.
-    const float* row_cdf = nullptr;
-    const float* column_cdf = nullptr;
-    const float* texel_probability = nullptr;
+    TexelDistribution power, compensated;
 
     GLINT_HD bool has_map() const { return map.texels != nullptr; }
 
@@ -68,6 +76,19 @@ struct EnvironmentView {
 
     // Samples a unit direction towards the environment; false where none can be taken.
     GLINT_HD bool sample(Vec2 u, Vec3& wi, Color& radiance_out, float& pdf_out) const {
+        return sample_from(power, u, wi, radiance_out, pdf_out);
+    }
+    GLINT_HD bool sample_next_event(Vec2 u, Vec3& wi, Color& radiance_out, float& pdf_out) const {
+        return sample_from(compensated, u, wi, radiance_out, pdf_out);
+    }
+
+    // The solid-angle densities with which sample() and sample_next_event() give unit `wi`.
+    GLINT_HD float pdf(Vec3 wi) const { return pdf_of(power, wi); }
+    GLINT_HD float next_event_pdf(Vec3 wi) const { return pdf_of(compensated, wi); }
+
+  private:
+    GLINT_HD bool sample_from(const TexelDistribution& d, Vec2 u, Vec3& wi, Color& radiance_out,
+                              float& pdf_out) const {
         if (!has_map()) {
             wi = sample_uniform_sphere(u);
             radiance_out = constant;
@@ -76,14 +97,14 @@ struct EnvironmentView {
         }
         const int w = map.width, h = map.height;
         float dv;
-        int y = pick(row_cdf, h, u.y, dv);
-        const float* columns = column_cdf + size_t(y) * size_t(w + 1);
+        int y = pick(d.row_cdf, h, u.y, dv);
+        const float* columns = d.column_cdf + size_t(y) * size_t(w + 1);
         float du;
         int x = pick(columns, w, u.x, du);
         Vec2 uv((float(x) + du) / float(w), (float(y) + dv) / float(h));
         float sin_theta = std::sin(kPi * uv.y);
         if (!(sin_theta > 1e-6f)) return false;
-        pdf_out = texel_probability[size_t(y) * size_t(w) + size_t(x)] * float(w) * float(h) /
+        pdf_out = d.texel_probability[size_t(y) * size_t(w) + size_t(x)] * float(w) * float(h) /
                   (2.0f * kPi * kPi * sin_theta);
         if (!(pdf_out > 0.0f)) return false;
         wi = direction(uv);
@@ -91,19 +112,17 @@ struct EnvironmentView {
         return true;
     }
 
-    // The solid-angle density with which sample() gives unit direction `wi`.
-    GLINT_HD float pdf(Vec3 wi) const {
+    GLINT_HD float pdf_of(const TexelDistribution& d, Vec3 wi) const {
         if (!has_map()) return kUniformSpherePdf;
         Vec2 uv = map_coordinates(wi);
         float sin_theta = std::sin(kPi * uv.y);
         if (!(sin_theta > 1e-6f)) return 0.0f;
         int x = std::min(int(uv.x * float(map.width)), map.width - 1);
         int y = std::min(int(uv.y * float(map.height)), map.height - 1);
-        return texel_probability[size_t(y) * size_t(map.width) + size_t(x)] * float(map.width) *
+        return d.texel_probability[size_t(y) * size_t(map.width) + size_t(x)] * float(map.width) *
                float(map.height) / (2.0f * kPi * kPi * sin_theta);
     }
 
-  private:
     // The interval i of a cdf of n intervals that holds u (never one of zero width), and where
     // in it u lies, in [0, 1).
     GLINT_HD static int pick(const float* cdf, int n, float u, float& offset) {

@@ -187,7 +187,7 @@ struct LightSamplerView {
                 return true;
             }
             case LightKind::kBackground:
-                if (!environment.sample(u, out.wi, out.radiance, out.pdf)) return false;
+                if (!environment.sample_next_event(u, out.wi, out.radiance, out.pdf)) return false;
                 out.distance = kInfinity;
                 out.pdf *= selection;
                 return true;
@@ -207,7 +207,7 @@ struct LightSamplerView {
     // The solid-angle density with which sample_arrival picks the environment along unit `wi`.
     GLINT_HD float environment_pdf(Vec3 wi) const {
         if (empty() || entries[count - 1].kind != LightKind::kBackground) return 0.0f;
-        return probability[count - 1] * environment.pdf(wi);
+        return probability[count - 1] * environment.next_event_pdf(wi);
     }
 
     // A cosine-distributed direction about out.normal, from either side of a two-sided emitter
