@@ -6,7 +6,7 @@
 
 #include "core/error.h"
 #include "core/fnv1a.h"
-#include "film/checkpoint.h"
+#include "film/partial_film.h"
 #include "io/gltf_loader.h"
 #include "io/json_scene_loader.h"
 #include "io/obj_loader.h"
@@ -88,43 +88,33 @@ void fuzz_level(std::string_view input) {
     }
 }
 
-// Two properties of the checkpoint format. The input as a checkpoint file, resumed by the job its
-// header claims (so the fuzzer gets past the header to the checksum and the sums); and a film made
-// from the input, written, changed in one byte the input chooses and read back: that must be
-// refused, and the unchanged bytes read back to the same film.
+// Two properties of the film format (checkpoints and a farm's parts): the input as a film file
+// must be read or refused with a message; and a film made from the input, written, changed in one
+// byte the input chooses and read back, must be refused, and the unchanged bytes read back to the
+// same film.
 void fuzz_checkpoint(std::string_view input) {
     auto byte = [&](size_t i) { return i < input.size() ? uint8_t(input[i]) : uint8_t(0); };
-    auto field = [&](size_t at, auto value) {
-        if (input.size() >= at + sizeof value) std::memcpy(&value, input.data() + at, sizeof value);
-        return value;
-    };
-    const uint64_t claimed = field(8, uint64_t(0));
-    const int32_t width = field(16, int32_t(1)), height = field(20, int32_t(1));
-    const bool small = width >= 1 && width <= 1024 && height >= 1 && height <= 1024;
     try {
-        parse_checkpoint(input, "fuzz.checkpoint", claimed, small ? width : 1, small ? height : 1);
+        parse_film(input, "fuzz.glintfilm");
     } catch (const InputError&) {
     }
 
-    Accumulator film(1 + byte(0) % 4, 1 + byte(1) % 4);
-    film.passes = 1 + byte(2);
-    for (size_t i = 0; i < film.sum.size(); ++i)
-        film.sum[i] = glm::dvec3(byte(6 + i), byte(7 + i) / 8.0, -double(byte(8 + i)));
-    Fnv1a hash;
-    hash.bytes(input.data(), input.size());
-    const uint64_t fingerprint = hash.hash();
-    const std::string good = checkpoint_bytes(film, fingerprint);
-    Accumulator back =
-        parse_checkpoint(good, "fuzz.checkpoint", fingerprint, film.width, film.height);
-    if (back.passes != film.passes || back.sum != film.sum) __builtin_trap();
+    PartialFilm film(ShareKind::kPasses, 1 + byte(0) % 4, 1 + byte(1) % 4, 1 + byte(2));
+    Image pass(film.width, film.height);
+    for (size_t i = 0; i < pass.pixels.size(); ++i)
+        pass.pixels[i] = Color(float(byte(6 + i)), byte(7 + i) / 8.0f, -float(byte(8 + i)));
+    for (uint32_t p = byte(2) % 2; p < film.job_shares; p += 2) film.add_share(p, pass);
+    const std::string good = film_bytes(film);
+    PartialFilm back = parse_film(good, "fuzz.glintfilm");
+    if (back.shares != film.shares || back.sums != film.sums) __builtin_trap();
     std::string bad = good;
     bad[(size_t(byte(3)) | size_t(byte(4)) << 8) % bad.size()] ^= char(byte(5) | 1);
     try {
-        parse_checkpoint(bad, "fuzz.checkpoint", fingerprint, film.width, film.height);
+        parse_film(bad, "fuzz.glintfilm");
     } catch (const InputError&) {
         return;
     }
-    __builtin_trap();  // a damaged checkpoint would have resumed
+    __builtin_trap();  // a damaged film would have been read
 }
 
 constexpr FuzzTarget kTargets[] = {

@@ -18,7 +18,8 @@ glint_layer(scene USES core
             scene/triangulate.cpp)
 
 glint_layer(film USES core
-    SOURCES film/checkpoint.cpp film/pixel_filter.cpp film/tone_map.cpp)
+    SOURCES film/partial_film.cpp film/partial_film_io.cpp film/pixel_filter.cpp film/share_set.cpp
+            film/tone_map.cpp)
 
 glint_layer(io USES core scene film
     SOURCES io/environment_map.cpp io/file_reader.cpp io/glb_container.cpp io/gltf_accessor.cpp io/gltf_camera_light.cpp io/gltf_instancing.cpp
@@ -59,7 +60,7 @@ glint_layer(visibility USES core scene film
 
 glint_layer(render USES core scene film io shading accel trace raster radiosity visibility
     SOURCES render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp
-            render/ray_methods.cpp render/render_options.cpp render/renderer.cpp)
+            render/ray_methods.cpp render/render_job.cpp render/render_options.cpp render/renderer.cpp)
 
 glint_layer(app USES core scene film io render trace raster radiosity visibility
     SOURCES app/info_command.cpp app/interrupt.cpp app/level_commands.cpp app/render_command.cpp

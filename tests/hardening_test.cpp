@@ -303,15 +303,15 @@ TEST(Hardening, DamagedCheckpointsAreRefused) {
     const int32_t wide = 64, low = 16;
     std::memcpy(resized.data() + 16, &wide, 4);
     std::memcpy(resized.data() + 20, &low, 4);
-    expect_refused(resume_with(resized), "damaged checkpoint (its image is 64x16");
+    expect_refused(resume_with(resized), "damaged film (checksum mismatch)");
     // Bytes 16–27 changed, and one bit of the sums.
     std::string changed = good;
     for (size_t i = 16; i < 28; ++i) changed[i] = char(changed[i] ^ 0x5a);
-    expect_refused(resume_with(changed), "damaged checkpoint");
+    expect_refused(resume_with(changed), "damaged film");
     std::string flipped = good;
     flipped[flipped.size() / 2] = char(flipped[flipped.size() / 2] ^ 1);
-    expect_refused(resume_with(flipped), "damaged checkpoint (checksum mismatch)");
-    expect_refused(resume_with(good.substr(0, good.size() - 8)), "truncated or too long");
+    expect_refused(resume_with(flipped), "damaged film (checksum mismatch)");
+    expect_refused(resume_with(good.substr(0, good.size() - 8)), "damaged film");
 }
 
 // Every method that can run for long (all but raster) stops on SIGTERM at the end of its pass,

@@ -23,7 +23,7 @@ inline std::pair<uint64_t, uint64_t> lane_range(int lane, uint64_t count) {
 // The one film every ray method renders a pass into (pbrt's Film::AddSample / AddSplat): camera
 // samples, one per pixel, drawn around the pixel centre with the filter's density so that each
 // weighs 1 (the pixel loop writes them), or splats anywhere on the film, weighted by the filter,
-// in lanes (light tracing, Metropolis). Passes add up in an Accumulator.
+// in lanes (light tracing, Metropolis). Passes add up, exactly, in a PartialFilm.
 class Film {
   public:
     Film(int width, int height, PixelFilter filter) : filter_(filter), pass_(width, height) {}
@@ -44,6 +44,7 @@ class Film {
     void add_splat(int lane, Vec2 position, Color value) {
         glint::add_splat(lanes_[size_t(lane)], filter_, position.x, position.y, value);
     }
+    const Image& lane(int lane) const { return lanes_[size_t(lane)]; }
     // The lanes summed in order: the pass of a splatting method.
     const Image& sum_splats() {
         std::fill(pass_.pixels.begin(), pass_.pixels.end(), Color(0.0f));

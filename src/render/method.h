@@ -5,6 +5,7 @@
 #include <string>
 
 #include "film/image.h"
+#include "film/partial_film.h"
 #include "trace/integrator.h"
 
 namespace glint {
@@ -60,11 +61,13 @@ struct MethodInfo {
     uint32_t options;  // OptionGroup: the settings it reads
     SampleCount samples;
     bool progressive;    // renders in passes: checkpoints, --resume, previews
+    ShareKind shares;    // what its job is cut into for a farm's parts (film/partial_film.h)
     bool interruptible;  // Ctrl-C or kill ends it early and keeps the image so far
     bool culls;          // visibility culling, its statistics and debug views
     bool fog;            // applies the scene's fog
     ImageContent output;
-    Image (*render)(const RenderRequest& request, RenderStatus& status);
+    // Adds the shares request.shares to `film` (one of the job's: render/render_job.h).
+    void (*render)(const RenderRequest& request, PartialFilm& film, RenderStatus& status);
     // Methods that give each camera ray its value (render = render_ray_integrator): that value.
     CameraRayIntegrator camera_ray = nullptr;
 };

@@ -101,10 +101,13 @@ Image raycast_radiosity(const Scene& scene, const TraceSettings& settings, const
                           });
         return film.samples();
     };
-    return render_progressive(scene, settings, "radiosity", pass, nullptr, {}).image;
+    PartialFilm passes(ShareKind::kPasses, settings.width, settings.height,
+                       uint32_t(settings.samples_per_pixel));
+    render_passes(passes, ShareSet::all(passes.job_shares), pass, nullptr, {});
+    return passes.image();
 }
 
-Image render_radiosity_view(const RenderRequest& request, RenderStatus& status) {
+void render_radiosity_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
     const Scene& scene = request.scene;
     const RadiositySettings& settings = request.settings.radiosity;
     const float patch_size =
@@ -124,10 +127,11 @@ Image render_radiosity_view(const RenderRequest& request, RenderStatus& status) 
                     : solution.stopped ? " (stopped)"
                                        : " (stopped at max_shots)",
                     solution.seconds);
-    return request.settings.radiosity_view == RadiosityView::kRaster
-               ? draw_radiosity(scene, request.settings.width, request.settings.height, mesh,
-                                solution)
-               : raycast_radiosity(scene, request.settings.trace(), mesh, solution, *accelerator);
+    const Image image =
+        request.settings.radiosity_view == RadiosityView::kRaster
+            ? draw_radiosity(scene, request.settings.width, request.settings.height, mesh, solution)
+            : raycast_radiosity(scene, request.settings.trace(), mesh, solution, *accelerator);
+    for (uint32_t band : request.shares.shares()) film.add_band(band, image);
 }
 
 }  // namespace glint

@@ -11,8 +11,9 @@
 namespace glint {
 
 // The method table's entry for `radiosity`: meshes the scene into patches, solves, and shows the
-// solution by settings.radiosity_view.
-Image render_radiosity_view(const RenderRequest& request, RenderStatus& status);
+// solution by settings.radiosity_view. The solution is global: every part of a farm solves it
+// (deterministically) and shows its bands.
+void render_radiosity_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status);
 
 // The solution from the scene's camera — the views that combine the solver with a display path,
 // which is why they live above radiosity/, raster/ and trace/: drawn by the rasterizer,

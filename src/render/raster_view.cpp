@@ -6,7 +6,7 @@
 
 namespace glint {
 
-Image render_raster_view(const RenderRequest& request, RenderStatus& status) {
+void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
     const Scene& scene = request.scene;
     const RenderSettings& settings = request.settings;
     RasterRenderer renderer(scene, settings.raster());
@@ -19,7 +19,7 @@ Image render_raster_view(const RenderRequest& request, RenderStatus& status) {
     status.cull = stats;
     if (settings.level_map) status.level_map = level_map(scene.level, scene.camera, aspect, culler);
     if (request.progress) request.progress->finish();
-    return image;
+    for (uint32_t band : request.shares.shares()) film.add_band(band, image);
 }
 
 }  // namespace glint

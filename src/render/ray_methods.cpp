@@ -12,37 +12,35 @@ namespace glint {
 
 namespace {
 
-Image progressive_image(const RenderRequest& request, const TraceSettings& settings,
-                        const PassFunction& pass, RenderStatus& status) {
-    const char* method = method_info(request.settings.method).name;
-    ProgressiveResult result = render_progressive(request.scene, settings, method, pass,
-                                                  request.progress, request.progressive);
-    status.complete = result.complete;
-    status.done = fmt::format("{} of {} passes", result.passes, settings.samples_per_pixel);
-    result.image.content = method_info(request.settings.method).output;
-    return std::move(result.image);
+void add_passes(const RenderRequest& request, const PassFunction& pass, PartialFilm& film,
+                RenderStatus& status) {
+    status.complete =
+        render_passes(film, request.shares, pass, request.progress, request.progressive);
+    status.done = fmt::format("{} of {} passes", film.shares.count(),
+                              request.shares.count() + film.shares.minus(request.shares).count());
 }
 
 }  // namespace
 
-Image render_ray_integrator(const RenderRequest& request, RenderStatus& status) {
+void render_ray_integrator(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
     const TraceSettings settings = request.settings.trace();
     RenderContext context(request.scene, settings, *request.accelerator);
     CameraRayPasses passes(context, method_info(request.settings.method).camera_ray);
-    return progressive_image(request, settings, std::ref(passes), status);
+    add_passes(request, std::ref(passes), film, status);
 }
 
-Image render_light_tracing(const RenderRequest& request, RenderStatus& status) {
+void render_light_tracing(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
     const TraceSettings settings = request.settings.trace();
     RenderContext context(request.scene, settings, *request.accelerator);
     LightTracingPasses passes(context);
-    return progressive_image(request, settings, std::ref(passes), status);
+    add_passes(request, std::ref(passes), film, status);
 }
 
-Image render_metropolis(const RenderRequest& request, RenderStatus& status) {
+void render_metropolis(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
     RenderContext context(request.scene, request.settings.trace(), *request.accelerator);
     MltStatistics stats;
-    Image image = render_mlt(context, request.progress, &stats, request.progressive.stop_requested);
+    render_mlt(context, request.shares, film, request.progress, &stats,
+               request.progressive.stop_requested);
     status.complete = stats.complete();
     status.done = fmt::format("{} of {} rounds of mutations", stats.rounds, stats.planned_rounds);
     status.report = fmt::format(
@@ -50,7 +48,6 @@ Image render_metropolis(const RenderRequest& request, RenderStatus& status) {
         stats.normalization, stats.mutations,
         stats.mutations ? 100.0 * double(stats.accepted) / double(stats.mutations) : 0.0,
         stats.seconds);
-    return image;
 }
 
 }  // namespace glint

@@ -20,6 +20,7 @@ struct RenderRequest {
     const RenderSettings& settings;
     Progress* progress = nullptr;
     const ProgressiveOptions& progressive;
+    const ShareSet& shares;  // of the job (render/render_job.h): what to add to the film
     const Accelerator* accelerator = nullptr;  // over the scene, for methods that need one
 };
 

@@ -2,12 +2,10 @@
 
 #include <unistd.h>
 
-#include <memory>
 #include <string>
 
 #include "core/error.h"
-#include "render/method.h"
-#include "scene/scene_checks.h"
+#include "render/render_job.h"
 
 namespace glint {
 
@@ -44,11 +42,10 @@ Image render(const Scene& scene, const RenderSettings& settings, Progress* progr
     RenderStatus& out = status ? *status : own_status;
     out = RenderStatus{};
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
-    check_scene_coordinates(scene);
-    const MethodInfo& method = method_info(settings.method);
-    std::unique_ptr<Accelerator> accelerator;
-    if (method.needs_accelerator) accelerator = make_accelerator(scene, settings.accelerator);
-    return method.render({scene, settings, progress, progressive, accelerator.get()}, out);
+    PartialFilm film = start_film(scene, settings, progressive);
+    render_shares(scene, settings, ShareSet::all(job_shares(settings)), film, progress, progressive,
+                  out);
+    return film_image(film, settings.method);
 }
 
 }  // namespace glint

@@ -124,8 +124,9 @@ bool mutate(Chain& chain, const PrimaryPath& path, Film& lanes, int lane) {
 
 }  // namespace
 
-Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics,
-                 const std::function<bool()>& stop_requested) {
+void render_mlt(const RenderContext& ctx, const ShareSet& lanes_wanted, PartialFilm& film,
+                Progress* progress, MltStatistics* statistics,
+                const std::function<bool()>& stop_requested) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const TraceSettings& s = ctx.settings;
@@ -137,15 +138,18 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
     stats.normalization = cdf.empty() ? 0.0 : cdf.back() / double(cdf.size());
     const uint64_t mutations_per_pixel = uint64_t(s.samples_per_pixel);
     const uint64_t mutations = mutations_per_pixel * uint64_t(s.width) * uint64_t(s.height);
-    Image image(s.width, s.height);
+    const double pixels = double(s.width) * double(s.height);
+    const std::vector<uint32_t> lanes_todo = lanes_wanted.minus(film.shares).shares();
+    Film lanes(s.width, s.height, s.filter);
+    lanes.clear_splats();
     if (stats.normalization > 0.0) {  // else no path found any light: the image is black
         std::vector<std::optional<Chain>> chains = start_chains(path, s, cdf, mutations);
-        Film lanes(s.width, s.height, s.filter);
-        lanes.clear_splats();
         std::vector<uint64_t> accepted(kSplatLanes, 0);
+        uint64_t made = 0;  // by all chains, for the scale of a stopped render
         for (uint64_t round = 0; round < kRounds; ++round, ++stats.rounds) {
             if (round > 0 && stop_requested && stop_requested()) break;
-            tbb::parallel_for(0, kSplatLanes, [&](int lane) {
+            tbb::parallel_for(size_t(0), lanes_todo.size(), [&](size_t i) {
+                const int lane = int(lanes_todo[i]);
                 auto [first, last] = lane_range(lane, chains.size());
                 for (size_t c = first; c < last; ++c) {
                     Chain& chain = *chains[c];
@@ -157,21 +161,31 @@ Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* st
             });
             if (progress) progress->update(int64_t(round + 1), int64_t(kRounds));
         }
+        for (uint32_t lane : lanes_todo) {
+            auto [first, last] = lane_range(int(lane), chains.size());
+            for (size_t c = first; c < last; ++c)
+                stats.mutations += chains[c]->steps * stats.rounds / kRounds;
+            stats.accepted += accepted[lane];
+        }
         for (const std::optional<Chain>& chain : chains)
-            stats.mutations += chain->steps * stats.rounds / kRounds;
+            made += chain->steps * stats.rounds / kRounds;
         // b / mutations per pixel when complete; a stopped render made fewer.
-        const double pixels = double(s.width) * double(s.height);
-        const float scale =
-            stats.mutations ? float(stats.normalization * pixels / double(stats.mutations)) : 0.0f;
-        image = lanes.sum_splats();
-        for (Color& p : image.pixels) p *= scale;
-        for (uint64_t a : accepted) stats.accepted += a;
+        film.scale = made ? stats.normalization * pixels / double(made) : 0.0;
     } else
         stats.rounds = stats.planned_rounds;
+    for (uint32_t lane : lanes_todo) film.add_share(lane, lanes.lane(int(lane)));
     if (progress) progress->finish();
     stats.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     if (statistics) *statistics = stats;
-    return image;
+}
+
+Image render_mlt(const RenderContext& ctx, Progress* progress, MltStatistics* statistics,
+                 const std::function<bool()>& stop_requested) {
+    const TraceSettings& s = ctx.settings;
+    PartialFilm film(ShareKind::kLanes, s.width, s.height, uint32_t(kSplatLanes));
+    render_mlt(ctx, ShareSet::all(uint32_t(kSplatLanes)), film, progress, statistics,
+               stop_requested);
+    return film.image();
 }
 
 }  // namespace glint

@@ -5,6 +5,7 @@
 
 #include "core/progress.h"
 #include "film/image.h"
+#include "film/partial_film.h"
 #include "trace/render_context.h"
 
 namespace glint {
@@ -32,11 +33,18 @@ struct MltStatistics {
 //      (weight 1 − a) are splatted, Kelemen's expected values, scaled by b / (f · mutations per
 //      pixel).
 //
-// Chains run in a fixed number of lanes, each splatting into its own film, summed in order:
-// the image depends on the seed and the settings, not on the thread count.
+// Chains run in a fixed number of lanes (kSplatLanes), each splatting into its own image; the
+// lanes are the job's shares (ShareKind::kLanes): `film` receives the lanes of `lanes`, added
+// exactly, and the scale that makes their sum the image, so lanes rendered apart (a farm's
+// parts) add up to the image of one render. It depends on the seed and the settings, not on
+// the thread count.
 //
-// `stop_requested` (Ctrl-C) is asked after every round; a stopped render's image is scaled by
-// the mutations it made, so it is as bright as the full one, only noisier.
+// `stop_requested` (Ctrl-C) is asked after every round; a stopped render's scale counts the
+// mutations it made, so its image is as bright as the full one, only noisier.
+void render_mlt(const RenderContext& context, const ShareSet& lanes, PartialFilm& film,
+                Progress* progress, MltStatistics* statistics = nullptr,
+                const std::function<bool()>& stop_requested = {});
+// All lanes: the image.
 Image render_mlt(const RenderContext& context, Progress* progress,
                  MltStatistics* statistics = nullptr,
                  const std::function<bool()>& stop_requested = {});

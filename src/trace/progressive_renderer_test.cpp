@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "accel/accelerator.h"
-#include "film/checkpoint.h"
+#include "film/partial_film.h"
 #include "render/renderer.h"
 #include "support/test_support.h"
 
@@ -96,12 +96,12 @@ TEST(ProgressiveRender, CheckpointsOfOtherRendersOrDamagedOnesAreRefused) {
     std::filesystem::resize_file(options.checkpoint_path, 100);
     EXPECT_NE(test::input_error_of([&] {
                   render(scene, 0, nullptr, AcceleratorKind::kBvh, options);
-              }).find("damaged checkpoint"),
+              }).find("damaged film"),
               std::string::npos);
     std::ofstream(options.checkpoint_path) << "not a checkpoint at all";
     EXPECT_NE(test::input_error_of([&] {
                   render(scene, 0, nullptr, AcceleratorKind::kBvh, options);
-              }).find("not a glint checkpoint"),
+              }).find("not a glint film"),
               std::string::npos);
     options.checkpoint_path = (dir.path() / "missing.checkpoint").string();
     std::string missing =
