@@ -62,9 +62,23 @@ glint_layer(render USES core scene film io shading accel trace raster radiosity 
     SOURCES render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp
             render/ray_methods.cpp render/render_job.cpp render/render_options.cpp render/renderer.cpp)
 
-glint_layer(app USES core scene film io render trace raster radiosity visibility
-    SOURCES app/info_command.cpp app/interrupt.cpp app/level_commands.cpp app/render_command.cpp
+# The farm's scheduling; its MPI transport where MPI was found (docs/farm.md).
+set(GLINT_FARM_SOURCES farm/chunking.cpp)
+set(GLINT_APP_SOURCES app/farm_commands.cpp app/info_command.cpp app/interrupt.cpp
+    app/level_commands.cpp app/render_command.cpp)
+if(MPI_CXX_FOUND)
+    list(APPEND GLINT_FARM_SOURCES farm/mpi_farm.cpp)
+    list(APPEND GLINT_APP_SOURCES app/mpi_commands.cpp)
+endif()
+glint_layer(farm USES core film SOURCES ${GLINT_FARM_SOURCES}
+    LIBRARIES $<$<BOOL:${MPI_CXX_FOUND}>:MPI::MPI_CXX>)
+
+glint_layer(app USES core scene film io render trace raster radiosity visibility farm
+    SOURCES ${GLINT_APP_SOURCES}
     PRIVATE_LIBRARIES CLI11::CLI11)
+if(MPI_CXX_FOUND)
+    target_compile_definitions(glint_app PUBLIC GLINT_HAVE_MPI)
+endif()
 
 add_executable(glint app/main.cpp)
 target_compile_definitions(glint PRIVATE GLINT_VERSION="${PROJECT_VERSION}")

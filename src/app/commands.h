@@ -35,6 +35,17 @@ struct RenderArgs {
     bool resume = false;
     std::optional<std::string> stats_json, map;
     bool stats = false, overlay = false;
+    // The farm (docs/farm.md): one part of the job, or all of it over MPI.
+    std::optional<std::string> part;  // "K/N"
+    uint32_t first_pass = 0;
+    bool mpi = false;
+    double mpi_timeout = 30.0;  // seconds of silence after which a rank is lost
+};
+
+struct MergeArgs {
+    std::vector<std::string> films;
+    std::string output;
+    bool exr_half = false, png_linear = false, dither = false, quiet = false;
 };
 
 struct GenLevelArgs {
@@ -51,6 +62,9 @@ struct WalkArgs {
     std::optional<int> width, height;
     int threads = 0;
     bool quiet = false;
+    std::optional<std::string> part;  // "K/N": frames K, K + N, …
+    bool mpi = false;
+    double mpi_timeout = 30.0;
 };
 
 struct InfoArgs {
@@ -61,11 +75,13 @@ void add_render_options(CLI::App& command, RenderArgs& args);
 void add_info_options(CLI::App& command, InfoArgs& args);
 void add_gen_level_options(CLI::App& command, GenLevelArgs& args);
 void add_walk_options(CLI::App& command, WalkArgs& args);
+void add_merge_options(CLI::App& command, MergeArgs& args);
 
 // Each returns the process exit status; InputError propagates to main.
 int run_render(const RenderArgs& args);
 int run_info(const InfoArgs& args);
 int run_gen_level(const GenLevelArgs& args);
 int run_walk(const WalkArgs& args);
+int run_merge(const MergeArgs& args);
 
 }  // namespace glint

@@ -27,6 +27,10 @@ int main(int argc, char** argv) {
         app.add_subcommand("walk", "Move the camera along a level's path, culling every frame");
     glint::add_gen_level_options(*gen_level, gen_level_args);
     glint::add_walk_options(*walk, walk_args);
+    glint::MergeArgs merge_args;
+    CLI::App* merge = app.add_subcommand(
+        "merge", "Add up the parts of a render (glint render --part K/N) into its image");
+    glint::add_merge_options(*merge, merge_args);
 
     try {
         app.parse(argc, argv);
@@ -47,11 +51,13 @@ int main(int argc, char** argv) {
     const char* doing = render->parsed()      ? "rendering"
                         : gen_level->parsed() ? "generating the level"
                         : walk->parsed()      ? "walking the level"
+                        : merge->parsed()     ? "merging the parts"
                                               : "reading the scene";
     try {
         if (render->parsed()) return glint::run_render(render_args);
         if (gen_level->parsed()) return glint::run_gen_level(gen_level_args);
         if (walk->parsed()) return glint::run_walk(walk_args);
+        if (merge->parsed()) return glint::run_merge(merge_args);
         return glint::run_info(info_args);
     } catch (const glint::InputError& e) {
         fmt::print(stderr, "glint: error: {}\n", e.what());

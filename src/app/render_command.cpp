@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/farm_commands.h"
 #include "app/interrupt.h"
 #include "core/error.h"
 #include "core/file_writer.h"
@@ -103,7 +104,7 @@ void check_method_support(const RenderArgs& args, const MethodInfo& method) {
                               : args.checkpoint_every ? "--checkpoint-every"
                               : args.preview_every    ? "--preview-every"
                                                       : nullptr;
-    if (progressive && !method.progressive)
+    if (progressive && !method.progressive && !(args.mpi && args.resume))
         throw InputError("", progressive,
                          "only the " + methods_where(&MethodInfo::progressive) +
                              " integrators render progressively");
@@ -189,20 +190,34 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_flag("--overlay", a.overlay,
                  "raster: draw the portals and anti-portals over the image");
     cmd.add_option("--map", a.map, "raster: write a top-down map of the level's culling to FILE");
+    cmd.add_option("--part", a.part,
+                   "Render part K/N of the job (K from 0) to a film (-o PART.glintfilm) for glint "
+                   "merge");
+    cmd.add_option("--first-pass", a.first_pass,
+                   "With --part: the job is passes FIRST..spp-1, extending a finished render");
+    cmd.add_flag("--mpi", a.mpi, "Render over the ranks of mpirun, rank 0 writing the output");
+    cmd.add_option("--mpi-timeout", a.mpi_timeout,
+                   "Seconds of silence after which an MPI rank counts as lost")
+        ->capture_default_str();
     cmd.add_flag("-q,--quiet", a.quiet, "No progress output");
 }
 
-int run_render(const RenderArgs& args) {
+PreparedRender prepare_render(const RenderArgs& args, bool report) {
     Diagnostics diagnostics;
     RenderSection section;
     const LightingOverrides lighting = lighting_overrides(args);
-    Scene scene = args.scene.empty() ? default_scene(diagnostics, &section, lighting)
-                                     : load_scene(args.scene, diagnostics, &section, lighting);
-    RenderSettings settings = read_render_settings(section);
+    PreparedRender job{args.scene.empty() ? default_scene(diagnostics, &section, lighting)
+                                          : load_scene(args.scene, diagnostics, &section, lighting),
+                       {},
+                       {},
+                       {}};
+    Scene& scene = job.scene;
+    RenderSettings& settings = job.settings;
+    settings = read_render_settings(section);
     apply_table_flags(args, settings);
     report_unused_render_keys(section, settings, diagnostics);
     report_method_limits(scene, settings, diagnostics);
-    if (!args.quiet)
+    if (report && !args.quiet)
         for (const std::string& w : diagnostics.warnings) fmt::print(stderr, "warning: {}\n", w);
     settings.level_overlay = args.overlay;
     settings.level_map = args.map.has_value();
@@ -212,11 +227,24 @@ int run_render(const RenderArgs& args) {
                                            "fog evaluation", "", "--fog-eval");
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
+    check_method_support(args, method_info(settings.method));
+    job.write = ImageWriteOptions{settings.exposure, settings.tone_map, args.exr_half,
+                                  args.png_linear, args.dither};
+    job.progressive = progressive_options(args, job.write);
+    return job;
+}
+
+int run_render(const RenderArgs& args) {
+    if (args.part && args.mpi)
+        throw InputError("", "--part", "--part and --mpi exclude each other");
+    if (args.first_pass > 0 && !args.part)
+        throw InputError("", "--first-pass", "extends a job by parts: needs --part");
+    if (args.mpi) return render_with_mpi(args);
+    PreparedRender job = prepare_render(args, true);
+    if (args.part) return render_part(args, job);
+    const RenderSettings& settings = job.settings;
     const MethodInfo& method = method_info(settings.method);
-    check_method_support(args, method);
-    ImageWriteOptions write_options{settings.exposure, settings.tone_map, args.exr_half,
-                                    args.png_linear, args.dither};
-    ProgressiveOptions progressive = progressive_options(args, write_options);
+    ProgressiveOptions& progressive = job.progressive;
     // Every output is checked before the render, not after minutes of it.
     check_image_output(args.output);
     if (args.map) check_image_output(*args.map);
@@ -231,8 +259,8 @@ int run_render(const RenderArgs& args) {
     progressive.stop_requested = [] { return InterruptGuard::requested(); };
     Progress progress("render", Progress::style_for(stderr, args.quiet));
     RenderStatus status;
-    Image image = render(scene, settings, &progress, progressive, &status);
-    write_image(args.output, image, write_options);
+    Image image = render(job.scene, settings, &progress, progressive, &status);
+    write_image(args.output, image, job.write);
     if (!status.complete) {
         fmt::print(stderr, "interrupted after {}: wrote {}{}\n", status.done, args.output,
                    progressive.checkpoint_path.empty()

@@ -53,6 +53,8 @@ void PartialFilm::add(const PartialFilm& other, const std::string& name) {
     if (kind != ShareKind::kPasses && other.job_shares != job_shares)
         refuse("is a part of a job of " + std::to_string(other.job_shares) + " " +
                share_noun(kind) + ", the others' has " + std::to_string(job_shares));
+    if (other.content != content || other.exposure != exposure || other.tone_map != tone_map)
+        refuse("is a part of a job with other output settings (exposure, tone map)");
     if (kind == ShareKind::kLanes && other.scale != scale)
         refuse("is a part of a job with another normalisation (another spp or bootstrap)");
     if (other.shares.intersects(shares))
@@ -77,6 +79,7 @@ ShareSet PartialFilm::missing(uint32_t job_passes) const {
 
 Image PartialFilm::image() const {
     Image out(width, height);
+    out.content = content;
     if (kind == ShareKind::kBands) {
         out.pixels = pixels;
         return out;

@@ -10,6 +10,7 @@
 #include "film/exact_sum.h"
 #include "film/image.h"
 #include "film/share_set.h"
+#include "film/tone_map.h"
 
 namespace glint {
 
@@ -34,6 +35,10 @@ struct PartialFilm {
     uint32_t job_shares = 0;       // of the whole job: spp, lanes or bands
     uint32_t part = 0, parts = 1;  // which `--part K/N` made it (messages only)
     double scale = 0.0;            // kLanes: what the sum is multiplied by
+    // How the job's image is written (not what it is): the merge writes what the render would.
+    ImageContent content = ImageContent::kRadiance;
+    float exposure = 0.0f;
+    ToneMap tone_map = ToneMap::kClamp;
     ShareSet shares;               // held
     std::vector<FixedColor> sums;  // kPasses, kLanes: one per pixel
     std::vector<Color> pixels;     // kBands: one per pixel, those of held bands
@@ -49,7 +54,7 @@ struct PartialFilm {
     void add(const PartialFilm& other, const std::string& name);
     // The shares of the whole job that it lacks (for passes, below `job_passes`).
     ShareSet missing(uint32_t job_passes) const;
-    Image image() const;
+    Image image() const;  // with `content`
 };
 
 // How many bands an image `height` tall has, and the pixels [first, last) of band `band`.

@@ -86,6 +86,9 @@ std::string film_bytes(const PartialFilm& film) {
     w.put(film.part);
     w.put(film.parts);
     w.put(film.scale);
+    w.put(uint32_t(film.content));
+    w.put(film.exposure);
+    w.put(uint32_t(film.tone_map));
     w.put(uint32_t(film.shares.ranges().size()));
     for (ShareSet::Range r : film.shares.ranges()) {
         w.put(r.first);
@@ -128,6 +131,9 @@ PartialFilm parse_film(std::string_view bytes, const std::string& name) {
     film.part = r.get<uint32_t>();
     film.parts = r.get<uint32_t>();
     film.scale = r.get<double>();
+    const uint32_t content = r.get<uint32_t>();
+    film.exposure = r.get<float>();
+    const uint32_t tone_map = r.get<uint32_t>();
     // Every field checked before the size of anything is taken from the file.
     if (film.width < 1 || film.height < 1 || film.width > (1 << 16) || film.height > (1 << 16))
         r.damaged("image size");
@@ -138,6 +144,11 @@ PartialFilm parse_film(std::string_view bytes, const std::string& name) {
         r.damaged("share count");
     if (film.parts < 1 || film.part >= film.parts) r.damaged("part number");
     if (!std::isfinite(film.scale) || film.scale < 0.0) r.damaged("scale");
+    if (content > uint32_t(ImageContent::kDepth) || tone_map > uint32_t(ToneMap::kAces) ||
+        !(std::abs(film.exposure) <= 64.0f))
+        r.damaged("output settings");
+    film.content = ImageContent(content);
+    film.tone_map = ToneMap(tone_map);
     const uint32_t range_count = r.get<uint32_t>();
     if (range_count > film.job_shares || size_t(range_count) * 8 > r.left())
         r.damaged("share ranges");
@@ -158,6 +169,9 @@ PartialFilm parse_film(std::string_view bytes, const std::string& name) {
     out.part = film.part;
     out.parts = film.parts;
     out.scale = film.scale;
+    out.content = film.content;
+    out.exposure = film.exposure;
+    out.tone_map = film.tone_map;
     out.shares = film.shares;
     if (film.kind == ShareKind::kBands) {
         size_t offset = 0;

@@ -71,6 +71,17 @@ ShareSet ShareSet::minus(const ShareSet& other) const {
     return out;
 }
 
+ShareSet ShareSet::first(uint64_t count) const {
+    ShareSet out;
+    for (Range r : ranges_) {
+        if (count == 0) break;
+        const uint32_t take = uint32_t(std::min<uint64_t>(count, r.last - r.first));
+        out.ranges_.push_back({r.first, r.first + take});
+        count -= take;
+    }
+    return out;
+}
+
 uint64_t ShareSet::count() const {
     uint64_t n = 0;
     for (Range r : ranges_) n += r.last - r.first;

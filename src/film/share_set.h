@@ -29,6 +29,7 @@ class ShareSet {
     bool contains(uint32_t share) const;
     bool intersects(const ShareSet& other) const;
     ShareSet minus(const ShareSet& other) const;
+    ShareSet first(uint64_t count) const;  // the first `count` shares (all if fewer)
     uint64_t count() const;
     bool empty() const { return ranges_.empty(); }
     uint32_t end() const { return ranges_.empty() ? 0 : ranges_.back().last; }  // past the last

@@ -68,6 +68,9 @@ PartialFilm start_film(const Scene& scene, const RenderSettings& settings,
     PartialFilm film(method_info(settings.method).shares, settings.width, settings.height,
                      job_shares(settings));
     film.fingerprint = job_fingerprint(scene, settings);
+    film.content = method_info(settings.method).output;
+    film.exposure = settings.exposure;
+    film.tone_map = settings.tone_map;
     if (!progressive.resume) return film;
     const std::string& path = progressive.checkpoint_path;
     std::error_code error;
@@ -80,6 +83,8 @@ PartialFilm start_film(const Scene& scene, const RenderSettings& settings,
                          "the checkpoint was written by a render of another scene or with other "
                          "settings; render without --resume to start again");
     saved.job_shares = std::max(saved.job_shares, film.job_shares);
+    saved.exposure = film.exposure;  // may change between runs: the output's, not the image's
+    saved.tone_map = film.tone_map;
     return saved;
 }
 
@@ -93,12 +98,6 @@ void render_shares(const Scene& scene, const RenderSettings& settings, const Sha
     if (method.needs_accelerator) accelerator = make_accelerator(scene, settings.accelerator);
     method.render({scene, settings, progress, progressive, shares, accelerator.get()}, film,
                   status);
-}
-
-Image film_image(const PartialFilm& film, Method method) {
-    Image image = film.image();
-    image.content = method_info(method).output;
-    return image;
 }
 
 }  // namespace glint

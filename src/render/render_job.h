@@ -34,7 +34,5 @@ PartialFilm start_film(const Scene& scene, const RenderSettings& settings,
 void render_shares(const Scene& scene, const RenderSettings& settings, const ShareSet& shares,
                    PartialFilm& film, Progress* progress, const ProgressiveOptions& progressive,
                    RenderStatus& status);
-// The image of a complete film (what the method's output is, set).
-Image film_image(const PartialFilm& film, Method method);
 
 }  // namespace glint

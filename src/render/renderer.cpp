@@ -45,7 +45,7 @@ Image render(const Scene& scene, const RenderSettings& settings, Progress* progr
     PartialFilm film = start_film(scene, settings, progressive);
     render_shares(scene, settings, ShareSet::all(job_shares(settings)), film, progress, progressive,
                   out);
-    return film_image(film, settings.method);
+    return film.image();
 }
 
 }  // namespace glint
