@@ -29,3 +29,11 @@ set_tests_properties(LayerCheck.RejectsAnIncludeFromAHigherLayer PROPERTIES
 add_test(NAME LayerCheck.AcceptsIncludesOfAllowedLayers
          COMMAND "${CMAKE_COMMAND}" "-DLAYER_DIR=${layer_fixture}" -DALLOWED=core,scene,render
                  -P "${PROJECT_SOURCE_DIR}/cmake/check_layer_includes.cmake")
+
+# The MPI farm against one process, lost ranks included (docs/farm.md).
+if(MPI_CXX_FOUND)
+    add_test(NAME Farm.MpiRanksGiveTheImageOfOneProcess
+             COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/farm/mpi_farm_test.sh" "$<TARGET_FILE:glint>"
+                     "${CMAKE_CURRENT_BINARY_DIR}/mpi_farm_work")
+    set_tests_properties(Farm.MpiRanksGiveTheImageOfOneProcess PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

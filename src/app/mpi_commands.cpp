@@ -77,7 +77,7 @@ int render_with_mpi(const RenderArgs& args) {
         progress.update(int64_t(collected), int64_t(todo));
     };
     farm_job.stop_requested = [] { return InterruptGuard::requested(); };
-    const FarmReport report = farm.run(farm_job, FarmOptions{args.mpi_timeout, !args.quiet});
+    const FarmReport report = farm.run(farm_job, FarmOptions{args.mpi_timeout});
     if (!root) return 0;
     progress.finish();
     if (report.stopped) {
@@ -131,7 +131,7 @@ int walk_with_mpi(const WalkArgs& args) {
         }
     };
     job.stop_requested = [] { return InterruptGuard::requested(); };
-    const FarmReport report = farm.run(job, FarmOptions{args.mpi_timeout, !args.quiet});
+    const FarmReport report = farm.run(job, FarmOptions{args.mpi_timeout});
     if (!root) return 0;
     if (report.stopped) {
         fmt::print(stderr, "interrupted: not every frame was written\n");

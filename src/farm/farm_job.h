@@ -25,8 +25,9 @@ struct FarmJob {
 };
 
 struct FarmOptions {
-    double heartbeat_timeout = 30.0;  // seconds of silence after which a rank counts as lost
-    bool verbose = true;              // a line per lost rank and per reassigned chunk
+    // Seconds of silence after which a rank counts as lost (said on stderr, even when quiet:
+    // the job goes on with fewer ranks).
+    double heartbeat_timeout = 30.0;
 };
 
 struct FarmReport {

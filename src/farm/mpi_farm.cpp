@@ -143,12 +143,10 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
                 if (!rank.lost && silent > options.heartbeat_timeout) {
                     rank.lost = true;
                     ++report.lost_ranks;
-                    if (options.verbose)
-                        fmt::print(
-                            stderr, "farm: rank {} silent for {:.0f} s, lost{}\n", r, silent,
-                            rank.assigned.empty()
-                                ? ""
-                                : "; its shares " + rank.assigned.describe() + " go to the others");
+                    fmt::print(stderr, "farm: rank {} silent for {:.0f} s, lost{}\n", r, silent,
+                               rank.assigned.empty() ? ""
+                                                     : "; its shares " + rank.assigned.describe() +
+                                                           " go to the others");
                     pending.insert(rank.assigned);
                     rank.assigned = ShareSet{};
                 }

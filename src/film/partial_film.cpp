@@ -55,13 +55,15 @@ void PartialFilm::add(const PartialFilm& other, const std::string& name) {
                share_noun(kind) + ", the others' has " + std::to_string(job_shares));
     if (other.content != content || other.exposure != exposure || other.tone_map != tone_map)
         refuse("is a part of a job with other output settings (exposure, tone map)");
-    if (kind == ShareKind::kLanes && other.scale != scale)
+    // An empty film (a farm's before its first chunk) takes the scale of what it is given.
+    if (kind == ShareKind::kLanes && !shares.empty() && other.scale != scale)
         refuse("is a part of a job with another normalisation (another spp or bootstrap)");
     if (other.shares.intersects(shares))
         refuse("repeats " + std::string(share_noun(kind)) + " " +
                other.shares.minus(other.shares.minus(shares)).describe() +
                " that another part holds");
     job_shares = std::max(job_shares, other.job_shares);
+    if (shares.empty()) scale = other.scale;
     if (kind == ShareKind::kBands) {
         for (uint32_t band : other.shares.shares())
             copy_band(other.pixels, pixels, band, width, height);
