@@ -2,6 +2,7 @@ file(GLOB_RECURSE GLINT_UNIT_TESTS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/
 add_executable(glint_tests
     ${GLINT_UNIT_TESTS}
     cli_test.cpp
+    farm_cli_test.cpp
     fuzz_regression_test.cpp
     hardening_test.cpp
     gltf_conformance_test.cpp

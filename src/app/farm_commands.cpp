@@ -24,18 +24,24 @@ std::string missing_parts(const std::vector<PartialFilm>& films, const PartialFi
     const char* noun = films[0].kind == ShareKind::kPasses  ? "passes"
                        : films[0].kind == ShareKind::kLanes ? "lanes"
                                                             : "bands";
-    std::set<uint32_t> cuts, given;
+    std::set<uint32_t> cuts, given, jobs;
     for (const PartialFilm& f : films) {
         cuts.insert(f.parts);
         given.insert(f.part);
+        jobs.insert(f.job_shares);
     }
+    std::string sizes;
+    for (uint32_t j : jobs) sizes += (sizes.empty() ? "" : " and ") + std::to_string(j);
+    // Passes of jobs of several spp are an extension only when they fit together.
+    const std::string origin =
+        jobs.size() > 1 ? " (the parts come from jobs of " + sizes + " " + noun + ")" : "";
     std::string parts;
     if (cuts.size() == 1 && *cuts.begin() > 1)
         for (uint32_t k = 0; k < *cuts.begin(); ++k)
             if (!given.count(k))
                 parts += (parts.empty() ? "" : ", ") + fmt::format("{}/{}", k, *cuts.begin());
     return (parts.empty() ? std::string("the parts lack ") : "missing part " + parts + ": ") +
-           noun + " " + missing.describe() + " of " + std::to_string(all.job_shares);
+           noun + " " + missing.describe() + " of " + std::to_string(all.job_shares) + origin;
 }
 
 }  // namespace

@@ -107,6 +107,21 @@ TEST(PartialFilms, BytesReadBackToTheSameFilm) {
                   16 * 5 * 12);  // one range, sixteen rows
 }
 
+// A farm's film starts empty and takes the scale of the first lanes it is given (a regression:
+// it was compared with the empty film's 0 and refused).
+TEST(PartialFilms, AnEmptyFilmTakesTheScaleOfItsFirstLanes) {
+    PartialFilm lanes(ShareKind::kLanes, 3, 2, 8), more = lanes, collected = lanes;
+    lanes.scale = more.scale = 0.25;
+    lanes.add_share(1, noise_image(3, 2, 1));
+    more.add_share(4, noise_image(3, 2, 4));
+    collected.add(lanes, "lanes");
+    collected.add(more, "more");
+    EXPECT_EQ(collected.scale, 0.25);
+    more.scale = 0.5;
+    EXPECT_NE(test::input_error_of([&] { lanes.add(more, "m"); }).find("normalisation"),
+              std::string::npos);
+}
+
 // FNV-1a changes with any one byte, and the header fields are checked as well: no change of a
 // single byte anywhere is read as a film.
 TEST(PartialFilms, EveryOneByteCorruptionIsRefused) {
