@@ -23,9 +23,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// What crosses the network: requests, chunks (share ranges), results (the chunk's ranges, then
-// the job's bytes for it), heartbeats, errors and the end.
-enum Tag : int { kRequest = 1, kAssign, kResult, kHeartbeat, kError, kDone };
+// What crosses the network: requests, chunks (share ranges), results, heartbeats, errors and the
+// end. A result is announced (kReady: the chunk's ranges and the result's size) and sent only
+// when rank 0 asks for it (kSend), so a large message never waits on a rank 0 that has moved
+// on — a rank dropped as lost but only slow is told kDone instead, and ends.
+enum Tag : int { kRequest = 1, kAssign, kReady, kSend, kResult, kHeartbeat, kError, kDone };
 
 constexpr auto kHeartbeatPeriod = std::chrono::milliseconds(500);
 
@@ -44,7 +46,43 @@ std::string receive(const MPI_Status& probed) {
     return bytes;
 }
 
+// The result `size` bytes long that rank `from` sends now; nullopt when it stays silent for
+// `timeout` seconds (it died between announcing and sending).
+std::optional<std::string> receive_result(int from, uint64_t size, double timeout) {
+    if (size > uint64_t(INT_MAX)) throw std::runtime_error("farm: a result over 2 GiB");
+    std::string bytes(size_t(size), '\0');
+    MPI_Request request;
+    MPI_Irecv(bytes.data(), int(size), MPI_BYTE, from, kResult, MPI_COMM_WORLD, &request);
+    const auto start = Clock::now();
+    for (;;) {
+        int done = 0;
+        if (MPI_Test(&request, &done, MPI_STATUS_IGNORE) != MPI_SUCCESS) break;
+        if (done) return bytes;
+        if (std::chrono::duration<double>(Clock::now() - start).count() > timeout) break;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    MPI_Cancel(&request);
+    MPI_Request_free(&request);
+    return std::nullopt;
+}
+
+// A message from `from` within `timeout` seconds.
+bool probe_within(int from, double timeout, MPI_Status& status) {
+    const auto start = Clock::now();
+    for (;;) {
+        int flag = 0;
+        if (MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status) != MPI_SUCCESS)
+            return false;
+        if (flag) return true;
+        if (std::chrono::duration<double>(Clock::now() - start).count() > timeout) return false;
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+}
+
 struct Rank {
+    // Silence counts only once a rank has spoken: before, it is loading the scene (which may
+    // take longer on a slow node than the timeout) and holds nothing.
+    bool spoken = false;
     bool lost = false;
     bool idle = false;
     ShareSet assigned;
@@ -77,7 +115,7 @@ int MpiFarm::local_size() const {
 
 FarmReport MpiFarm::run(const FarmJob& job, const FarmOptions& options) {
     if (rank_ == 0) return coordinate(job, options);
-    work(job);
+    work(job, options.heartbeat_timeout);
     return {};
 }
 
@@ -89,9 +127,11 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
     LocalWorker local(job.render);
     ShareSet local_assigned;
     const int workers = size_;
+    // Lost ranks too: one that was only slow or stopped (SIGSTOP) ends when it wakes, instead of
+    // holding every rank in MPI_Finalize. A zero-byte message is sent eagerly: it completes
+    // whether or not the rank is alive, and leaves no request for MPI_Finalize to wait on.
     auto finish = [&] {
-        for (int r = 1; r < size_; ++r)
-            if (!ranks[size_t(r)].lost) MPI_Send(nullptr, 0, MPI_BYTE, r, kDone, MPI_COMM_WORLD);
+        for (int r = 1; r < size_; ++r) MPI_Send(nullptr, 0, MPI_BYTE, r, kDone, MPI_COMM_WORLD);
     };
     auto in_flight = [&] {
         if (!local_assigned.empty()) return true;
@@ -114,20 +154,33 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
                 busy = true;
                 const std::string bytes = receive(status);
                 Rank& from = ranks[size_t(status.MPI_SOURCE)];
-                if (from.lost) continue;  // its chunk went to another: what it says is stale
+                if (from.lost) {  // its chunk went to another: what it says is stale
+                    if (status.MPI_TAG == kReady || status.MPI_TAG == kRequest)
+                        MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kDone, MPI_COMM_WORLD);
+                    continue;
+                }
                 from.heard = Clock::now();
+                from.spoken = true;
                 if (status.MPI_TAG == kRequest) from.idle = true;
                 if (status.MPI_TAG == kError)
                     throw InputError("", fmt::format("rank {}", status.MPI_SOURCE), bytes);
-                if (status.MPI_TAG == kResult) {
+                if (status.MPI_TAG == kReady) {
                     std::string_view rest = bytes;
                     const ShareSet chunk = read_ranges(rest);
-                    if (!(chunk == from.assigned)) throw std::runtime_error("farm: stray result");
-                    job.collect(chunk, rest);
-                    report.bytes_received += bytes.size();
+                    uint64_t size = 0;
+                    if (rest.size() != sizeof size || !(chunk == from.assigned))
+                        throw std::runtime_error("farm: a stray result");
+                    std::memcpy(&size, rest.data(), sizeof size);
+                    MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kSend, MPI_COMM_WORLD);
+                    std::optional<std::string> result =
+                        receive_result(status.MPI_SOURCE, size, options.heartbeat_timeout);
+                    if (!result) continue;  // the silence check below drops it
+                    job.collect(chunk, *result);
+                    report.bytes_received += result->size();
                     ++report.chunks;
                     from.assigned = ShareSet{};
                     from.idle = true;
+                    from.heard = Clock::now();
                 }
             }
             if (std::optional<std::pair<ShareSet, std::string>> done = local.result()) {
@@ -140,7 +193,7 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
                 Rank& rank = ranks[size_t(r)];
                 const double silent =
                     std::chrono::duration<double>(Clock::now() - rank.heard).count();
-                if (!rank.lost && silent > options.heartbeat_timeout) {
+                if (rank.spoken && !rank.lost && silent > options.heartbeat_timeout) {
                     rank.lost = true;
                     ++report.lost_ranks;
                     fmt::print(stderr, "farm: rank {} silent for {:.0f} s, lost{}\n", r, silent,
@@ -181,7 +234,7 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
     return report;
 }
 
-void MpiFarm::work(const FarmJob& job) {
+void MpiFarm::work(const FarmJob& job, double timeout) {
     std::atomic<bool> working{true};
     std::thread heartbeat([&] {
         while (working) {
@@ -198,7 +251,17 @@ void MpiFarm::work(const FarmJob& job) {
             if (status.MPI_TAG == kDone) break;
             std::string_view rest = bytes;
             const ShareSet chunk = read_ranges(rest);
-            send(ranges_bytes(chunk) + job.render(chunk), 0, kResult);
+            const std::string result = job.render(chunk);
+            const uint64_t size = result.size();
+            send(ranges_bytes(chunk) + std::string(reinterpret_cast<const char*>(&size), 8), 0,
+                 kReady);
+            // Rank 0 answers at once; no answer within the timeout means it has dropped this
+            // rank (it was stopped) and ended the job.
+            MPI_Status reply;
+            if (!probe_within(0, timeout, reply)) break;
+            receive(reply);
+            if (reply.MPI_TAG != kSend) break;  // kDone: dropped as lost, or the job ended
+            send(result, 0, kResult);
         }
     } catch (const std::exception& e) {
         send(e.what(), 0, kError);

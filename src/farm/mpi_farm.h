@@ -27,7 +27,7 @@ class MpiFarm {
 
   private:
     FarmReport coordinate(const FarmJob& job, const FarmOptions& options);
-    void work(const FarmJob& job);
+    void work(const FarmJob& job, double timeout);
     int rank_ = 0, size_ = 1;
 };
 

@@ -2,11 +2,12 @@
 # The MPI farm against one process: `mpirun -n 1..4 glint render --mpi` gives the image of a
 # plain `glint render` bit for bit for path, light, mlt, raycast and raster; `walk --mpi` writes
 # the frames of a plain walk; and a rank killed mid-job (SIGKILL) still ends in the same image:
-# at once under `mpirun --enable-recovery`, else through `--resume`.
+# at once under `mpirun --enable-recovery`, else through `--resume`; so does one that stops.
 #   tests/farm/mpi_farm_test.sh GLINT [WORK_DIR]
 set -euo pipefail
 glint=$1
-work=${2:-$(mktemp -d)}
+work=${2:-$(mktemp -d)}/mpi_farm  # emptied first: no output of an earlier run counts
+rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
 # CI runs as root; OpenMPI refuses that unless told.
@@ -63,6 +64,22 @@ wait "$job" || fail "the job did not survive a lost rank: $(cat recovered.log)"
 grep -q "rank 2 silent" recovered.log || fail "the lost rank was not reported: $(cat recovered.log)"
 cmp -s one-long.pfm recovered.pfm || fail "the job that lost a rank differs from one process"
 echo "ok: a rank killed under --enable-recovery; its shares went to the others, same image"
+
+# A rank that stops answering (SIGSTOP) is dropped after the timeout; the image is written
+# without it, and once it wakes it is told the job is over and ends.
+mpi -n 3 --enable-recovery "$glint" "${long[@]}" --mpi-timeout 2 --mpi -o stopped.pfm \
+    2> stopped.log &
+job=$!
+victim=$(rank_pid 2 stopped.pfm)
+[ -n "$victim" ] || fail "rank 2 never started"
+sleep 1.5
+kill -STOP "$victim"
+for _ in $(seq 600); do [ -e stopped.pfm ] && break; sleep 0.1; done
+[ -e stopped.pfm ] || fail "no image without the stopped rank: $(cat stopped.log)"
+kill -CONT "$victim"
+wait "$job" || fail "the job did not end after the stopped rank woke: $(cat stopped.log)"
+cmp -s one-long.pfm stopped.pfm || fail "the job without the stopped rank differs"
+echo "ok: a rank stopped (SIGSTOP) was dropped, same image; woken, it ended"
 
 mpi -n 3 "$glint" "${long[@]}" --mpi -o resumed.pfm 2> killed.log &
 job=$!
