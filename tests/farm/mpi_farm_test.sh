@@ -12,7 +12,11 @@ mkdir -p "$work"
 cd "$work"
 # CI runs as root; OpenMPI refuses that unless told.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-mpi() { timeout 300 mpirun --oversubscribe "$@"; }
+# Under AddressSanitizer, OpenMPI's own allocations (in components it dlopens) are reported as
+# leaks at exit: leak checking is off for mpirun's processes, and on for every other test.
+mpi() {
+    ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" timeout 300 mpirun --oversubscribe "$@"
+}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
 for method in path light mlt raycast raster; do
@@ -85,7 +89,8 @@ mpi -n 3 "$glint" "${long[@]}" --mpi -o resumed.pfm 2> killed.log &
 job=$!
 victim=$(rank_pid 1 resumed.pfm)
 [ -n "$victim" ] || fail "rank 1 never started"
-sleep 2
+# Once rank 0 has collected a chunk (its journal exists), so that --resume has shares to keep.
+for _ in $(seq 1200); do [ -s resumed.pfm.checkpoint ] && break; sleep 0.1; done
 kill -KILL "$victim"
 if wait "$job"; then fail "mpirun survived a lost rank without --enable-recovery (the test assumes not)"; fi
 [ ! -e resumed.pfm ] || fail "an image was written by a job that did not finish"
