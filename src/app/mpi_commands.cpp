@@ -1,6 +1,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <optional>
 #include <thread>
@@ -67,12 +68,21 @@ int render_with_mpi(const RenderArgs& args) {
         return film_bytes(render_film_of(job, chunk, nullptr));
     };
     uint64_t collected = 0;
+    // The journal costs rank 0 at most a tenth of its time: after a save that took d seconds the
+    // next waits 9d (every chunk for small images; a 1080p film takes a while to write).
+    using Clock = std::chrono::steady_clock;
+    Clock::time_point next_save = Clock::now();
+    auto journal = [&] {
+        const Clock::time_point start = Clock::now();
+        save_film(checkpoint, film);
+        next_save = Clock::now() + 9 * (Clock::now() - start);
+    };
     farm_job.collect = [&](const ShareSet& chunk, std::string_view bytes) {
         PartialFilm part =
             parse_film(bytes, fmt::format("the result for shares {}", chunk.describe()));
         if (!(part.shares == chunk)) throw std::runtime_error("farm: a result of other shares");
         film.add(part, "a rank's result");
-        save_film(checkpoint, film);
+        if (Clock::now() >= next_save) journal();
         collected += chunk.count();
         progress.update(int64_t(collected), int64_t(todo));
     };
@@ -80,6 +90,7 @@ int render_with_mpi(const RenderArgs& args) {
     const FarmReport report = farm.run(farm_job, FarmOptions{args.mpi_timeout});
     if (!root) return 0;
     progress.finish();
+    journal();  // what was collected, all of it: to resume from, or to extend later
     if (report.stopped) {
         fmt::print(stderr,
                    "interrupted: {} of {} shares collected in {}; the same command with "
