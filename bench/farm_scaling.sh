@@ -25,7 +25,7 @@ camera="--eye 278,273,-800 --look-at 278,273,0 --up 0,1,0 --fov 39.3077"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$work"
 cd "$work"
-job=(render "$obj" $camera --integrator path --width 320 --height 240 --spp "$spp" --seed 1 -q)
+job=(render "$obj" $camera --integrator path --width 320 --height 240 --spp "$spp" --seed 1)
 
 seconds() {  # COMMAND...: wall seconds
     local start end
@@ -36,22 +36,28 @@ seconds() {  # COMMAND...: wall seconds
 }
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
-: > one1.txt; : > mpi1.txt; : > mpi2.txt; : > one2.txt
+: > one1.txt; : > mpi1.txt; : > mpi2.txt; : > one2.txt; : > parts2.txt
 for ((r = 0; r < rounds; ++r)); do
-    seconds "$glint" "${job[@]}" --threads 1 -o one1.exr >> one1.txt
-    seconds mpirun -n 1 "$glint" "${job[@]}" --threads 1 --mpi -o mpi1.exr >> mpi1.txt
-    seconds mpirun --oversubscribe -n 2 "$glint" "${job[@]}" --threads 1 --mpi -o mpi2.exr >> mpi2.txt
-    seconds "$glint" "${job[@]}" --threads 2 -o one2.exr >> one2.txt
+    seconds "$glint" "${job[@]}" -q --threads 1 -o one1.exr >> one1.txt
+    seconds mpirun -n 1 "$glint" "${job[@]}" -q --threads 1 --mpi -o mpi1.exr >> mpi1.txt
+    seconds mpirun --oversubscribe -n 2 "$glint" "${job[@]}" -q --threads 1 --mpi -o mpi2.exr >> mpi2.txt
+    seconds "$glint" "${job[@]}" -q --threads 2 -o one2.exr >> one2.txt
+    # Two plain processes side by side, half the passes each: what the cores give without MPI.
+    seconds bash -c "\"$glint\" ${job[*]@Q} -q --threads 1 --part 0/2 -o a.glintfilm &
+                     \"$glint\" ${job[*]@Q} -q --threads 1 --part 1/2 -o b.glintfilm & wait" >> parts2.txt
 done
 cmp -s one1.exr mpi2.exr && cmp -s one1.exr one2.exr && echo "images: bit-identical"
 t1=$(median < one1.txt) m1=$(median < mpi1.txt) m2=$(median < mpi2.txt) t2=$(median < one2.txt)
+p2=$(median < parts2.txt)
 printf 'medians of %d rounds, %d passes of 320x240:\n' "$rounds" "$spp"
 printf '  1 process, 1 thread      %7.3f s  (%.2f ms per pass)\n' "$t1" "$(echo "1000 * $t1 / $spp" | bc -l)"
 printf '  mpirun -n 1, 1 thread    %7.3f s  (farm overhead %.3f)\n' "$m1" "$(echo "$m1 / $t1" | bc -l)"
 printf '  mpirun -n 2, 1 thread    %7.3f s  (speed-up %.2f, efficiency %.2f)\n' "$m2" \
     "$(echo "$t1 / $m2" | bc -l)" "$(echo "$t1 / (2 * $m2)" | bc -l)"
 printf '  1 process, 2 threads     %7.3f s  (2 ranks / 2 threads: %.3f)\n' "$t2" "$(echo "$m2 / $t2" | bc -l)"
-mpirun --oversubscribe -n 2 "$glint" "${job[@]/-q/}" --threads 1 --mpi -o mpi2.exr 2>&1 |
+printf '  2 processes, --part 0/2 and 1/2 side by side  %7.3f s  (efficiency %.2f)\n' "$p2" \
+    "$(echo "$t1 / (2 * $p2)" | bc -l)"
+mpirun --oversubscribe -n 2 "$glint" "${job[@]}" --threads 1 --mpi -o mpi2.exr 2>&1 |
     grep '^farm:' | sed 's/^/  /'
 
 echo "merge (2 parts, normals, 1 pass each), medians of $rounds:"

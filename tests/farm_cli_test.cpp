@@ -99,6 +99,11 @@ TEST_F(FarmCli, PartFlagsAreChecked) {
     expect_refused(run_glint(kJob + " --first-pass 2 -o " + quote(path("p.exr"))), "needs --part");
     expect_refused(run_glint(kJob + " --part 0/2 --first-pass 7 -o " + quote(path("p.glintfilm"))),
                    "past the job's 7 passes");
+    expect_refused(run_glint(kJob + " --part 0/2 --stats-json " + quote(path("s.json")) + " -o " +
+                             quote(path("p.glintfilm"))),
+                   "--stats-json: not with --part");
+    expect_refused(run_glint(kJob + " --mpi --preview-every 1 -o " + quote(path("p.exr"))),
+                   "--preview-every: not with --mpi");
 }
 
 // A finished render, merged into one film, is extended by a later job's passes 7..10.

@@ -17,18 +17,25 @@ bool ends_with(const std::string& s, const std::string& tail) {
     return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
+// What glint merge keeps of a part once it is added: enough to name it in messages.
+struct PartRecord {
+    std::string name;
+    ShareSet shares;
+    uint32_t part, parts, job_shares;
+};
+
 // What the parts given lack, by part where they all come from one cut ("part 2/4 (passes 2, 6,
 // …)"), else by share.
-std::string missing_parts(const std::vector<PartialFilm>& films, const PartialFilm& all) {
+std::string missing_parts(const std::vector<PartRecord>& records, const PartialFilm& all) {
     const ShareSet missing = all.missing(0);
-    const char* noun = films[0].kind == ShareKind::kPasses  ? "passes"
-                       : films[0].kind == ShareKind::kLanes ? "lanes"
-                                                            : "bands";
+    const char* noun = all.kind == ShareKind::kPasses  ? "passes"
+                       : all.kind == ShareKind::kLanes ? "lanes"
+                                                       : "bands";
     std::set<uint32_t> cuts, given, jobs;
-    for (const PartialFilm& f : films) {
-        cuts.insert(f.parts);
-        given.insert(f.part);
-        jobs.insert(f.job_shares);
+    for (const PartRecord& r : records) {
+        cuts.insert(r.parts);
+        given.insert(r.part);
+        jobs.insert(r.job_shares);
     }
     std::string sizes;
     for (uint32_t j : jobs) sizes += (sizes.empty() ? "" : " and ") + std::to_string(j);
@@ -45,6 +52,24 @@ std::string missing_parts(const std::vector<PartialFilm>& films, const PartialFi
 }
 
 }  // namespace
+
+void check_farm_flags(const RenderArgs& args) {
+    const char* farm = args.mpi ? "--mpi" : "--part";
+    const char* unsupported = args.stats        ? "--stats"
+                              : args.stats_json ? "--stats-json"
+                              : args.map        ? "--map"
+                                                : nullptr;
+    if (args.mpi && !unsupported)
+        unsupported = args.preview_every      ? "--preview-every"
+                      : args.checkpoint_every ? "--checkpoint-every"
+                                              : nullptr;
+    if (unsupported)
+        throw InputError("", unsupported,
+                         std::string("not with ") + farm +
+                             (args.mpi && args.checkpoint_every
+                                  ? " (rank 0 keeps OUTPUT.checkpoint itself)"
+                                  : " (a frame's statistics and previews are one process's)"));
+}
 
 PartSpec parse_part(const std::string& text, const std::string& flag) {
     PartSpec spec;
@@ -119,20 +144,23 @@ int run_merge(const MergeArgs& args) {
         prepare_output(args.output);
     else
         check_image_output(args.output);
-    std::vector<PartialFilm> films;
-    for (const std::string& name : args.films) films.push_back(load_film(name));
-    PartialFilm all = films[0];
-    for (size_t i = 1; i < films.size(); ++i) {
-        const ShareSet repeated = films[i].shares.minus(films[i].shares.minus(all.shares));
-        if (!repeated.empty())
-            for (size_t j = 0; j < i; ++j)
-                if (films[j].shares.intersects(repeated))
-                    throw InputError(args.films[i], "",
-                                     "holds shares " + repeated.describe() + " that " +
-                                         args.films[j] + " holds too (a part given twice?)");
-        all.add(films[i], args.films[i]);
+    // One part in memory at a time beside the sum: a farm's parts can be many and large.
+    std::vector<PartRecord> records;
+    PartialFilm all;
+    std::string bytes;  // one file's, reused: a farm's parts can be many and large
+    for (const std::string& name : args.films) {
+        read_film_file(name, bytes);
+        const PartialFilm header = film_header(bytes, name);
+        const ShareSet repeated = header.shares.minus(header.shares.minus(all.shares));
+        for (const PartRecord& r : records)
+            if (!repeated.empty() && r.shares.intersects(repeated))
+                throw InputError(name, "",
+                                 "holds shares " + repeated.describe() + " that " + r.name +
+                                     " holds too (a part given twice?)");
+        add_film(all, bytes, name);
+        records.push_back({name, header.shares, header.part, header.parts, header.job_shares});
     }
-    if (!all.missing(0).empty()) throw InputError("", "merge", missing_parts(films, all));
+    if (!all.missing(0).empty()) throw InputError("", "merge", missing_parts(records, all));
     if (to_film) {
         all.part = 0;
         all.parts = 1;
@@ -143,7 +171,7 @@ int run_merge(const MergeArgs& args) {
                                       args.dither});
     }
     if (!args.quiet)
-        fmt::print(stderr, "wrote {} ({} parts, {} shares)\n", args.output, films.size(),
+        fmt::print(stderr, "wrote {} ({} parts, {} shares)\n", args.output, records.size(),
                    all.shares.count());
     return 0;
 }

@@ -22,6 +22,8 @@ struct PreparedRender {
 // `report`: print the scene's warnings (an MPI rank other than 0 does not).
 PreparedRender prepare_render(const RenderArgs& args, bool report);
 
+// Throws InputError for a flag --part or --mpi cannot honour (statistics, maps, previews).
+void check_farm_flags(const RenderArgs& args);
 // "K/N" (0 ≤ K < N) of `flag`.
 PartSpec parse_part(const std::string& text, const std::string& flag);
 // The film a farm's part or chunk renders: `shares` of the job, nothing else.

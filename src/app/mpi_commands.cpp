@@ -78,10 +78,9 @@ int render_with_mpi(const RenderArgs& args) {
         next_save = Clock::now() + 9 * (Clock::now() - start);
     };
     farm_job.collect = [&](const ShareSet& chunk, std::string_view bytes) {
-        PartialFilm part =
-            parse_film(bytes, fmt::format("the result for shares {}", chunk.describe()));
-        if (!(part.shares == chunk)) throw std::runtime_error("farm: a result of other shares");
-        film.add(part, "a rank's result");
+        const std::string name = fmt::format("the result for shares {}", chunk.describe());
+        if (!(add_film(film, bytes, name) == chunk))
+            throw std::runtime_error("farm: a result of other shares");
         if (Clock::now() >= next_save) journal();
         collected += chunk.count();
         progress.update(int64_t(collected), int64_t(todo));

@@ -239,6 +239,7 @@ int run_render(const RenderArgs& args) {
         throw InputError("", "--part", "--part and --mpi exclude each other");
     if (args.first_pass > 0 && !args.part)
         throw InputError("", "--first-pass", "extends a job by parts: needs --part");
+    if (args.part || args.mpi) check_farm_flags(args);
     if (args.mpi) return render_with_mpi(args);
     PreparedRender job = prepare_render(args, true);
     if (args.part) return render_part(args, job);

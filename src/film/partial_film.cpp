@@ -41,7 +41,7 @@ void PartialFilm::add_band(uint32_t share, const Image& frame) {
     shares.insert(share);
 }
 
-void PartialFilm::add(const PartialFilm& other, const std::string& name) {
+void PartialFilm::check_addable(const PartialFilm& other, const std::string& name) const {
     auto refuse = [&](const std::string& why) { throw InputError(name, "", why); };
     if (other.fingerprint != fingerprint || other.kind != kind)
         refuse("is a part of another job (another scene, method, seed or settings)");
@@ -62,15 +62,23 @@ void PartialFilm::add(const PartialFilm& other, const std::string& name) {
         refuse("repeats " + std::string(share_noun(kind)) + " " +
                other.shares.minus(other.shares.minus(shares)).describe() +
                " that another part holds");
+}
+
+void PartialFilm::absorb(const PartialFilm& other) {
     job_shares = std::max(job_shares, other.job_shares);
     if (shares.empty()) scale = other.scale;
+    shares.insert(other.shares);
+}
+
+void PartialFilm::add(const PartialFilm& other, const std::string& name) {
+    check_addable(other, name);
     if (kind == ShareKind::kBands) {
         for (uint32_t band : other.shares.shares())
             copy_band(other.pixels, pixels, band, width, height);
     } else {
         for (size_t i = 0; i < sums.size(); ++i) sums[i].add(other.sums[i]);
     }
-    shares.insert(other.shares);
+    absorb(other);
 }
 
 ShareSet PartialFilm::missing(uint32_t job_passes) const {

@@ -52,6 +52,10 @@ struct PartialFilm {
     void add_band(uint32_t share, const Image& frame);
     // Throws InputError naming `name` unless `other` is of the same job and shares nothing.
     void add(const PartialFilm& other, const std::string& name);
+    // add's checks, against `other`'s header.
+    void check_addable(const PartialFilm& other, const std::string& name) const;
+    // add's bookkeeping once `other`'s sums or rows are in: its shares, job size and scale.
+    void absorb(const PartialFilm& other);
     // The shares of the whole job that it lacks (for passes, below `job_passes`).
     ShareSet missing(uint32_t job_passes) const;
     Image image() const;  // with `content`
@@ -70,6 +74,13 @@ std::string film_bytes(const PartialFilm& film);
 // Throws InputError naming `name` for anything but a well-formed film: bad magic, checksum,
 // sizes, ranges outside the job, sums that would overflow.
 PartialFilm parse_film(std::string_view bytes, const std::string& name);
+// The film's header and shares, checked, without its sums or rows.
+PartialFilm film_header(std::string_view bytes, const std::string& name);
+// The film in `bytes` added to `into` (a default-constructed film becomes it), checked as
+// parse_film and add do; its shares.
+ShareSet add_film(PartialFilm& into, std::string_view bytes, const std::string& name);
+// A film file's bytes into `buffer`, whose memory is reused from file to file.
+void read_film_file(const std::string& path, std::string& buffer);
 // Written to a temporary file and renamed, so a kill mid-write keeps what was there.
 void save_film(const std::string& path, const PartialFilm& film);
 // A file larger than this machine's memory allows is refused before it is read.
