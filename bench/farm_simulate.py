@@ -6,18 +6,20 @@ asks for a chunk, renders it (shares × seconds per share, each node's speed dra
 ±spread), and sends its film back; rank 0 receives the films one at a time (size / bandwidth)
 and adds each (the merge time per film, measured), so the films queue at rank 0 when they come
 faster than it adds them. Chunks are guided as in glint (what is left over twice the nodes,
-at least one share, at most --max-chunk). Efficiency = the rendering work / (nodes × makespan).
+at most --max-chunk, at least what keeps rank 0 half busy: src/farm/chunking.h). Efficiency =
+the rendering work / (nodes × makespan).
 
     bench/farm_simulate.py [--share-seconds T] [--film-mib M] [--merge-seconds C]
                            [--startup-seconds S] [--bandwidth-gbps G] [--shares N] ...
 """
 import argparse
+import math
 import heapq
 import random
 
 
 def simulate(nodes, shares, share_s, film_bytes, merge_s, startup_s, bandwidth, spread,
-             max_chunk, seed=1):
+             max_chunk, adaptive=True, seed=1):
     rng = random.Random(seed)
     speed = [1.0 + rng.uniform(-spread, spread) for _ in range(nodes)]
     pending = shares
@@ -32,7 +34,10 @@ def simulate(nodes, shares, share_s, film_bytes, merge_s, startup_s, bandwidth, 
         t, n = heapq.heappop(events)
         if pending == 0:
             continue
-        size = max(1, min(max_chunk, pending // (2 * nodes)))
+        # glint's ChunkCosts: chunks no smaller than what keeps rank 0 half busy collecting.
+        least = math.ceil(2 * nodes * (film_bytes / bandwidth + merge_s) / share_s) if adaptive else 1
+        least = max(1, min(least, shares // nodes))
+        size = min(pending, max(min(least, max_chunk), min(max_chunk, pending // (2 * nodes))))
         pending -= size
         chunks += 1
         finished = t + size * share_s * speed[n]
@@ -49,10 +54,10 @@ def simulate(nodes, shares, share_s, film_bytes, merge_s, startup_s, bandwidth, 
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--share-seconds", type=float, default=2.2,
+    p.add_argument("--share-seconds", type=float, default=1.5,
                    help="one pass of the job on one node (measured: 1080p Cornell box, 2 threads)")
     p.add_argument("--film-mib", type=float, default=94.9, help="a chunk's film (1080p: 94.9 MiB)")
-    p.add_argument("--merge-seconds", type=float, default=0.45,
+    p.add_argument("--merge-seconds", type=float, default=0.6,
                    help="rank 0's time to read and add one film (measured by farm_scaling.sh)")
     p.add_argument("--startup-seconds", type=float, default=0.7,
                    help="mpirun, MPI start and scene load")
@@ -60,6 +65,8 @@ def main():
     p.add_argument("--shares", type=int, default=16384, help="passes of the job")
     p.add_argument("--spread", type=float, default=0.2, help="nodes' speeds vary by ± this")
     p.add_argument("--max-chunk", type=int, default=1 << 30)
+    p.add_argument("--plain-guided", action="store_true",
+                   help="chunks as small as one share at the end (glint before ChunkCosts)")
     a = p.parse_args()
     film = a.film_mib * 2**20
     bandwidth = a.bandwidth_gbps * 1e9 / 8
@@ -69,7 +76,7 @@ def main():
     for nodes in (8, 16, 32, 64, 128, 256, 512, 1024):
         makespan, efficiency, chunks, busy = simulate(
             nodes, a.shares, a.share_seconds, film, a.merge_seconds, a.startup_seconds,
-            bandwidth, a.spread, a.max_chunk)
+            bandwidth, a.spread, a.max_chunk, not a.plain_guided)
         print(f"{nodes:6d} {makespan:11.1f} {efficiency:10.3f} {chunks:7d} {busy:11.2f}")
     # The smallest share (seconds per share) that keeps 90% at each size, shares fixed.
     print("seconds per share for efficiency >= 0.9 (same films, merge and link):")
@@ -77,7 +84,8 @@ def main():
         t = 0.05
         while t < 1e4:
             _, efficiency, _, _ = simulate(nodes, a.shares, t, film, a.merge_seconds,
-                                           a.startup_seconds, bandwidth, a.spread, a.max_chunk)
+                                           a.startup_seconds, bandwidth, a.spread, a.max_chunk,
+                                           not a.plain_guided)
             if efficiency >= 0.9:
                 break
             t *= 1.25

@@ -17,6 +17,9 @@ namespace glint {
 class LevelWalk {
   public:
     explicit LevelWalk(const WalkArgs& args);  // loads and checks everything the flags name
+    // The renderer and the culler hold the scene by reference: never copied, never moved.
+    LevelWalk(const LevelWalk&) = delete;
+    LevelWalk& operator=(const LevelWalk&) = delete;
 
     int frames() const { return frames_; }
     // Frame f culled (its statistics to `stats`) and, with `image`, drawn.

@@ -14,6 +14,7 @@
 #include "core/progress.h"
 #include "core/thread_limit.h"
 #include "farm/mpi_farm.h"
+#include "render/method.h"
 
 namespace glint {
 
@@ -34,27 +35,43 @@ void print_farm_report(const FarmReport& report, uint64_t shares) {
         report.lost_ranks ? fmt::format(", {} ranks lost", report.lost_ranks) : "");
 }
 
+// What a rank does before the farm runs: a failure there (a scene missing on one node, an
+// output rank 0 cannot write) is said and ends every rank, which would otherwise wait for it.
+template <typename F>
+auto or_abort(MpiFarm& farm, F&& prepare) {
+    try {
+        return prepare();
+    } catch (const InputError& e) {
+        fmt::print(stderr, "glint: error: {}\n", e.what());
+        farm.abort(2);
+    }
+}
+
 }  // namespace
 
 int render_with_mpi(const RenderArgs& args) {
     MpiFarm farm;
     const bool root = farm.rank() == 0;
-    PreparedRender job = prepare_render(args, root);
     const std::string checkpoint = args.output + ".checkpoint";
-    if (root) {
-        check_image_output(args.output);
-        prepare_output(checkpoint);
-    }
+    PreparedRender job = or_abort(farm, [&] {
+        PreparedRender prepared = prepare_render(args, root);
+        if (root) {
+            check_image_output(args.output);
+            prepare_output(checkpoint);
+        }
+        return prepared;
+    });
     ThreadLimit threads(threads_per_rank(args.threads, farm));
     std::optional<InterruptGuard> interrupts;
     if (root) interrupts.emplace();
 
-    // Rank 0's film is the job's journal: saved after every chunk, so a job that loses a rank
-    // MPI cannot survive (mpirun ends them all) resumes from what was collected.
+    // Rank 0's film is the job's journal, so a job that loses a rank MPI cannot survive (mpirun
+    // ends them all) resumes from what was collected.
     ProgressiveOptions resume;
     resume.resume = args.resume;
     resume.checkpoint_path = checkpoint;
-    PartialFilm film = root ? start_film(job.scene, job.settings, resume) : PartialFilm{};
+    PartialFilm film = or_abort(
+        farm, [&] { return root ? start_film(job.scene, job.settings, resume) : PartialFilm{}; });
     const uint32_t total = job_shares(job.settings);
     Progress progress("render", Progress::style_for(stderr, args.quiet || !root));
     FarmJob farm_job;
@@ -62,7 +79,7 @@ int render_with_mpi(const RenderArgs& args) {
     const uint64_t todo = farm_job.todo.count();
     // Bands and lanes re-solve what the whole frame shares (a raster frame, radiosity, mlt's
     // bootstrap): one chunk per rank. Passes: guided.
-    if (film.kind != ShareKind::kPasses || !root)
+    if (method_info(job.settings.method).shares != ShareKind::kPasses)
         farm_job.max_chunk = std::max<uint32_t>(1, (total + farm.size() - 1) / farm.size());
     farm_job.render = [&](const ShareSet& chunk) {
         return film_bytes(render_film_of(job, chunk, nullptr));
@@ -108,7 +125,7 @@ int render_with_mpi(const RenderArgs& args) {
 int walk_with_mpi(const WalkArgs& args) {
     MpiFarm farm;
     const bool root = farm.rank() == 0;
-    LevelWalk walk(args);
+    LevelWalk walk = or_abort(farm, [&] { return LevelWalk(args); });
     ThreadLimit threads(threads_per_rank(args.threads, farm));
     std::optional<InterruptGuard> interrupts;
     if (root) interrupts.emplace();

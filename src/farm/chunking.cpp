@@ -1,19 +1,35 @@
 #include "farm/chunking.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
 
 namespace glint {
 
-ShareSet take_chunk(ShareSet& pending, int workers, uint32_t max_chunk) {
+ShareSet take_chunk(ShareSet& pending, int workers, uint32_t max_chunk, uint32_t min_chunk) {
     const uint64_t left = pending.count();
+    const uint64_t most = std::max(max_chunk, 1u);
     const uint64_t size =
-        std::clamp<uint64_t>(left / uint64_t(2 * std::max(workers, 1)), 1, std::max(max_chunk, 1u));
+        std::clamp<uint64_t>(left / uint64_t(2 * std::max(workers, 1)),
+                             std::min<uint64_t>(std::max(min_chunk, 1u), most), most);
     ShareSet chunk = pending.first(size);
     pending = pending.minus(chunk);
     return chunk;
+}
+
+void ChunkCosts::learn(double share_seconds, double collect_seconds) {
+    // The first chunk sets them; later ones move them halfway (ranks and films vary).
+    share_ = share_ > 0.0 ? 0.5 * (share_ + share_seconds) : share_seconds;
+    collect_ = collect_ > 0.0 ? 0.5 * (collect_ + collect_seconds) : collect_seconds;
+}
+
+uint32_t ChunkCosts::min_chunk(int workers, uint64_t shares) const {
+    if (!(share_ > 0.0)) return 1;
+    const double fair = std::max(1.0, std::floor(double(shares) / double(std::max(workers, 1))));
+    const double least = std::ceil(2.0 * double(workers) * collect_ / share_);
+    return uint32_t(std::clamp(least, 1.0, fair));
 }
 
 std::string ranges_bytes(const ShareSet& chunk) {

@@ -86,8 +86,12 @@ struct Rank {
     bool lost = false;
     bool idle = false;
     ShareSet assigned;
-    Clock::time_point heard = Clock::now();
+    Clock::time_point assigned_at, heard = Clock::now();
 };
+
+double seconds_since(Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 }  // namespace
 
@@ -113,6 +117,11 @@ int MpiFarm::local_size() const {
     return n > 0 ? n : 1;
 }
 
+void MpiFarm::abort(int status) {
+    MPI_Abort(MPI_COMM_WORLD, status);
+    std::exit(status);  // MPI_Abort does not return; this says so to the compiler
+}
+
 FarmReport MpiFarm::run(const FarmJob& job, const FarmOptions& options) {
     if (rank_ == 0) return coordinate(job, options);
     work(job, options.heartbeat_timeout);
@@ -126,7 +135,10 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
     std::vector<Rank> ranks(static_cast<size_t>(size_));
     LocalWorker local(job.render);
     ShareSet local_assigned;
+    Clock::time_point local_assigned_at;
+    ChunkCosts costs;
     const int workers = size_;
+    const uint64_t total = job.todo.count();
     // Lost ranks too: one that was only slow or stopped (SIGSTOP) ends when it wakes, instead of
     // holding every rank in MPI_Finalize. A zero-byte message is sent eagerly: it completes
     // whether or not the rank is alive, and leaves no request for MPI_Finalize to wait on.
@@ -171,11 +183,14 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
                     if (rest.size() != sizeof size || !(chunk == from.assigned))
                         throw std::runtime_error("farm: a stray result");
                     std::memcpy(&size, rest.data(), sizeof size);
+                    const double rendered = seconds_since(from.assigned_at);
+                    const Clock::time_point collecting = Clock::now();
                     MPI_Send(nullptr, 0, MPI_BYTE, status.MPI_SOURCE, kSend, MPI_COMM_WORLD);
                     std::optional<std::string> result =
                         receive_result(status.MPI_SOURCE, size, options.heartbeat_timeout);
                     if (!result) continue;  // the silence check below drops it
                     job.collect(chunk, *result);
+                    costs.learn(rendered / double(chunk.count()), seconds_since(collecting));
                     report.bytes_received += result->size();
                     ++report.chunks;
                     from.assigned = ShareSet{};
@@ -185,14 +200,16 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
             }
             if (std::optional<std::pair<ShareSet, std::string>> done = local.result()) {
                 busy = true;
+                const double rendered = seconds_since(local_assigned_at);
+                const Clock::time_point collecting = Clock::now();
                 job.collect(done->first, done->second);
+                costs.learn(rendered / double(done->first.count()), seconds_since(collecting));
                 ++report.chunks;
                 local_assigned = ShareSet{};
             }
             for (int r = 1; r < size_; ++r) {
                 Rank& rank = ranks[size_t(r)];
-                const double silent =
-                    std::chrono::duration<double>(Clock::now() - rank.heard).count();
+                const double silent = seconds_since(rank.heard);
                 if (rank.spoken && !rank.lost && silent > options.heartbeat_timeout) {
                     rank.lost = true;
                     ++report.lost_ranks;
@@ -207,7 +224,9 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
             for (int r = 1; r < size_ && !pending.empty(); ++r) {
                 Rank& rank = ranks[size_t(r)];
                 if (rank.lost || !rank.idle) continue;
-                rank.assigned = take_chunk(pending, workers, job.max_chunk);
+                rank.assigned =
+                    take_chunk(pending, workers, job.max_chunk, costs.min_chunk(workers, total));
+                rank.assigned_at = Clock::now();
                 rank.idle = false;
                 const std::string assignment = ranges_bytes(rank.assigned);
                 if (MPI_Send(assignment.data(), int(assignment.size()), MPI_BYTE, r, kAssign,
@@ -220,7 +239,9 @@ FarmReport MpiFarm::coordinate(const FarmJob& job, const FarmOptions& options) {
                 busy = true;
             }
             if (local_assigned.empty() && !pending.empty() && local.idle()) {
-                local_assigned = take_chunk(pending, workers, job.max_chunk);
+                local_assigned =
+                    take_chunk(pending, workers, job.max_chunk, costs.min_chunk(workers, total));
+                local_assigned_at = Clock::now();
                 local.start(local_assigned);
                 busy = true;
             }

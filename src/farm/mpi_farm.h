@@ -18,6 +18,8 @@ class MpiFarm {
     int size() const { return size_; }
     // Processes of this job on this machine (for the default thread count).
     int local_size() const;
+    // Ends every rank of the job with `status` (mpirun's exit status).
+    [[noreturn]] void abort(int status);
 
     // Every rank calls it with the same job (collect and stop_requested are rank 0's). Rank 0
     // returns when every share is collected, the job is stopped, or a rank reports an error
