@@ -122,6 +122,27 @@ TEST_F(FarmCli, AMergedRenderIsExtendedByMorePassesLater) {
     EXPECT_EQ(read_bytes(path("extended.pfm")), read_bytes(path("eleven.pfm")));
 }
 
+// A merge tree: films of some parts merged into films, and those merged into the image.
+TEST_F(FarmCli, MergedFilmsOfSomePartsMergeLikeTheParts) {
+    ASSERT_EQ(run_glint(kJob + " -o " + quote(path("one.pfm"))).status, 0);
+    const std::string left = path("left.glintfilm"), right = path("right.glintfilm");
+    ASSERT_EQ(
+        run_glint("merge " + quote(part(0, 4)) + " " + quote(part(3, 4)) + " -q -o " + quote(left))
+            .status,
+        0);
+    ASSERT_EQ(
+        run_glint("merge " + quote(part(1, 4)) + " " + quote(part(2, 4)) + " -q -o " + quote(right))
+            .status,
+        0);
+    expect_refused(run_glint("merge " + quote(left) + " -o " + quote(path("half.pfm"))),
+                   "the parts lack passes 1..2, 5..6 of 7");
+    ASSERT_EQ(
+        run_glint("merge " + quote(right) + " " + quote(left) + " -q -o " + quote(path("tree.pfm")))
+            .status,
+        0);
+    EXPECT_EQ(read_bytes(path("tree.pfm")), read_bytes(path("one.pfm")));
+}
+
 TEST_F(FarmCli, WalkPartsWriteOnlyTheirFramesAsOneWalkWould) {
     const std::string level = path("level.json");
     ASSERT_EQ(run_glint("gen-level --rooms 3 -o " + quote(level)).status, 0);

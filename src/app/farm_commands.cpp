@@ -160,7 +160,9 @@ int run_merge(const MergeArgs& args) {
         add_film(all, bytes, name);
         records.push_back({name, header.shares, header.part, header.parts, header.job_shares});
     }
-    if (!all.missing(0).empty()) throw InputError("", "merge", missing_parts(records, all));
+    // A film may hold some of the job (a merge tree: films of films); an image needs all of it.
+    if (!to_film && !all.missing(0).empty())
+        throw InputError("", "merge", missing_parts(records, all));
     if (to_film) {
         all.part = 0;
         all.parts = 1;
