@@ -104,8 +104,9 @@ TEST(RenderJobs, PartsOfOtherJobsAreRefused) {
     test::SceneJob mlt = room("mlt");
     PartialFilm lanes = render_part(mlt, {0, 2, 0});
     mlt.settings.samples_per_pixel = 4;
-    EXPECT_NE(test::input_error_of([&] { render_part(mlt, {1, 2, 0}).add(lanes, "m"); })
-                  .find("another job"),
+    EXPECT_NE(test::input_error_of([&] {
+                  render_part(mlt, {1, 2, 0}).add(lanes, "m");
+              }).find("another job"),
               std::string::npos);
 }
 
@@ -113,8 +114,9 @@ TEST(RenderJobs, PartNumbersAndFirstPassesAreChecked) {
     const test::SceneJob job = room("raycast");
     for (PartSpec bad : {PartSpec{2, 2, 0}, PartSpec{0, 0, 0}, PartSpec{0, 1, 9}})
         EXPECT_FALSE(test::input_error_of([&] { part_shares(job.settings, bad); }).empty());
-    EXPECT_NE(test::input_error_of([&] { part_shares(room("raster").settings, {0, 1, 1}); })
-                  .find("passes"),
+    EXPECT_NE(test::input_error_of([&] {
+                  part_shares(room("raster").settings, {0, 1, 1});
+              }).find("passes"),
               std::string::npos);
     EXPECT_EQ(part_shares(job.settings, {1, 4, 2}).describe(), "3, 7");
 }
