@@ -152,8 +152,9 @@ TEST_F(FarmCli, WalkPartsWriteOnlyTheirFramesAsOneWalkWould) {
     for (int f = 0; f < 7; ++f) {
         const std::string name = (f < 10 ? "0" : "") + std::to_string(f) + ".png";
         EXPECT_EQ(std::filesystem::exists(path("part/" + name)), f % 3 == 1) << f;
-        if (f % 3 == 1)
+        if (f % 3 == 1) {
             EXPECT_EQ(read_bytes(path("part/" + name)), read_bytes(path("one/" + name)));
+        }
     }
     expect_refused(run_glint(walk + quote(path("x/%02d.png")) + " --part 0/2 --stats-json " +
                              quote(path("s.json"))),
