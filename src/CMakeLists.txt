@@ -42,7 +42,7 @@ glint_layer(accel USES core scene
     PRIVATE_LIBRARIES embree)
 
 glint_layer(trace USES core scene film shading accel
-    SOURCES trace/camera_ray_passes.cpp trace/camera_rays.cpp trace/direct_lighting.cpp
+    SOURCES trace/aov_renderer.cpp trace/camera_ray_passes.cpp trace/camera_rays.cpp trace/direct_lighting.cpp
             trace/integrator.cpp trace/light_tracer.cpp trace/mlt_renderer.cpp
             trace/path_tracer.cpp trace/progressive_renderer.cpp
             trace/texture_footprint.cpp trace/whitted.cpp)

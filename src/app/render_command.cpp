@@ -228,6 +228,12 @@ PreparedRender prepare_render(const RenderArgs& args, bool report) {
     if (args.threads < 0) throw InputError("", "--threads", "must not be negative");
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     check_method_support(args, method_info(settings.method));
+    check_crop(settings);
+    check_aovs(settings);
+    if ((args.part || args.mpi) && (settings.aovs != 0 || !settings.crop.whole()))
+        throw InputError("", settings.aovs ? "--aov" : "--crop",
+                         std::string("not with ") + (args.mpi ? "--mpi" : "--part") +
+                             " (a farm's films hold whole images of the colour alone)");
     job.write = ImageWriteOptions{settings.exposure, settings.tone_map, args.exr_half,
                                   args.png_linear, args.dither};
     job.progressive = progressive_options(args, job.write);
@@ -247,7 +253,7 @@ int run_render(const RenderArgs& args) {
     const MethodInfo& method = method_info(settings.method);
     ProgressiveOptions& progressive = job.progressive;
     // Every output is checked before the render, not after minutes of it.
-    check_image_output(args.output);
+    check_image_output(args.output, settings.aovs != 0);
     if (args.map) check_image_output(*args.map);
     if (args.stats_json) prepare_output(*args.stats_json);
     if (!progressive.checkpoint_path.empty()) prepare_output(progressive.checkpoint_path);
@@ -260,8 +266,9 @@ int run_render(const RenderArgs& args) {
     progressive.stop_requested = [] { return InterruptGuard::requested(); };
     Progress progress("render", Progress::style_for(stderr, args.quiet));
     RenderStatus status;
-    Image image = render(job.scene, settings, &progress, progressive, &status);
-    write_image(args.output, image, job.write);
+    const RenderOutput rendered =
+        render_with_aovs(job.scene, settings, &progress, progressive, &status);
+    write_image(args.output, rendered.image, job.write, rendered.layers);
     if (!status.complete) {
         fmt::print(stderr, "interrupted after {}: wrote {}{}\n", status.done, args.output,
                    progressive.checkpoint_path.empty()

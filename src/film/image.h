@@ -26,4 +26,29 @@ struct Image {
     const Color& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
 };
 
+// Pixels [x0, x1) × [y0, y1) of an image; all zero means the whole image.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+
+    bool whole() const { return x0 == 0 && y0 == 0 && x1 == 0 && y1 == 0; }
+    bool contains(int x, int y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+    int width() const { return x1 - x0; }
+    int height() const { return y1 - y0; }
+    bool operator==(const PixelRect&) const = default;
+};
+
+// `rect`, or the whole width × height image when it is whole().
+inline PixelRect region_of(const PixelRect& rect, int width, int height) {
+    return rect.whole() ? PixelRect{0, 0, width, height} : rect;
+}
+
+// The pixels of `rect` (inside the image) as an image of their own.
+inline Image crop_image(const Image& image, const PixelRect& rect) {
+    if (rect == PixelRect{0, 0, image.width, image.height}) return image;
+    Image out(rect.width(), rect.height(), image.content);
+    for (int y = rect.y0; y < rect.y1; ++y)
+        for (int x = rect.x0; x < rect.x1; ++x) out.at(x - rect.x0, y - rect.y0) = image.at(x, y);
+    return out;
+}
+
 }  // namespace glint

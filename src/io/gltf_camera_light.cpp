@@ -31,16 +31,25 @@ void validate_gltf_camera(const tinygltf::Camera& c, const std::string& source,
         fail(place + ".perspective.aspectRatio", "must be positive");
 }
 
-Camera gltf_camera(const tinygltf::PerspectiveCamera& p, const glm::dmat4& world) {
+Camera gltf_camera(const tinygltf::Camera& c, const glm::dmat4& world) {
     Camera camera;
     glm::dvec3 x = glm::normalize(glm::dvec3(world[0])), y = glm::normalize(glm::dvec3(world[1]));
     glm::dvec3 z = glm::normalize(glm::cross(x, y));
     y = glm::cross(z, x);
     camera.world_from_view =
         Mat4(glm::dmat4(glm::dvec4(x, 0), glm::dvec4(y, 0), glm::dvec4(z, 0), world[3]));
+    // aspectRatio and xmag are not kept: glint's pixels are square, so the image's width and
+    // height give the view's shape (a 1.5 camera rendered 4:3 would otherwise be stretched).
+    if (c.type == "orthographic") {
+        const auto& o = c.orthographic;
+        camera.projection = Projection::kOrthographic;
+        camera.ortho_height = float(2.0 * std::fabs(o.ymag));
+        camera.near_clip = float(o.znear);
+        camera.far_clip = float(o.zfar);
+        return camera;
+    }
+    const auto& p = c.perspective;
     camera.vertical_fov_degrees = float(glm::degrees(p.yfov));
-    // aspectRatio is not kept: glint's pixels are square, so the image's width and height give
-    // the view's shape (a 1.5 camera rendered 4:3 would otherwise be stretched).
     camera.near_clip = float(p.znear);
     // An infinite projection (no zfar) still needs a far plane for the rasterizer's depth range.
     camera.far_clip = p.zfar > 0.0 ? float(p.zfar) : float(p.znear) * 1e7f;

@@ -440,13 +440,8 @@ class GltfImporter {
     void add_camera(int index, const glm::dmat4& world) {
         const tinygltf::Camera& c = m_.cameras[size_t(index)];
         std::string place = "cameras[" + std::to_string(index) + "]";
-        if (c.type != "perspective") {
-            warn_once(place + ": only perspective cameras are supported; this camera is ignored");
-            return;
-        }
-        const auto& p = c.perspective;
         if (!options_.import_camera || scene_.has_camera) return;
-        Camera camera = gltf_camera(p, world);
+        Camera camera = gltf_camera(c, world);
         if (!is_finite(Vec3(camera.world_from_view[0])) ||
             !is_finite(Vec3(camera.world_from_view[1]))) {
             warn_once(place + ": camera node transform is degenerate; camera ignored");

@@ -64,30 +64,49 @@ class MemoryStream : public Imf::OStream {
     size_t position_ = 0;
 };
 
-void write_exr(const std::string& path, const Image& image, bool half_channels) {
+// Every channel is written from a float plane of its own, converted to half where asked (the
+// frame buffer's type must match the file's).
+void write_exr(const std::string& path, const Image& image, std::span<const ImageLayer> layers,
+               bool half_channels) {
+    struct Plane {
+        std::string name;
+        std::vector<float> floats;
+        std::vector<half> halves;
+    };
+    const size_t pixels = image.pixels.size();
+    std::vector<Plane> planes;
+    for (int c = 0; c < 3; ++c) {
+        Plane& plane = planes.emplace_back(Plane{std::string(1, "RGB"[c]), {}, {}});
+        plane.floats.resize(pixels);
+        for (size_t i = 0; i < pixels; ++i) plane.floats[i] = image.pixels[i][c];
+    }
+    for (const ImageLayer& layer : layers)
+        for (size_t c = 0; c < layer.channels.size(); ++c) {
+            Plane& plane = planes.emplace_back(Plane{layer.channel_name(c), {}, {}});
+            plane.floats.resize(pixels);
+            for (size_t i = 0; i < pixels; ++i)
+                plane.floats[i] = layer.values[i * layer.channels.size() + c];
+        }
     std::string bytes;
     try {
         Imf::Header header(image.width, image.height);
-        Imf::PixelType type = half_channels ? Imf::HALF : Imf::FLOAT;
-        for (const char* name : {"R", "G", "B"}) header.channels().insert(name, Imf::Channel(type));
+        const Imf::PixelType type = half_channels ? Imf::HALF : Imf::FLOAT;
+        for (const Plane& plane : planes)
+            header.channels().insert(plane.name, Imf::Channel(type));
         MemoryStream stream;
         Imf::OutputFile file(stream, header);
         Imf::FrameBuffer frame;
-        // The frame buffer's type must match the file's, so half output converts here.
-        std::vector<half> halves;
-        char* base = reinterpret_cast<char*>(const_cast<Color*>(image.pixels.data()));
-        size_t component = sizeof(float);
-        if (half_channels) {
-            halves.reserve(image.pixels.size() * 3);
-            for (const Color& c : image.pixels)
-                halves.insert(halves.end(), {half(c.x), half(c.y), half(c.z)});
-            base = reinterpret_cast<char*>(halves.data());
-            component = sizeof(half);
+        for (Plane& plane : planes) {
+            char* base = reinterpret_cast<char*>(plane.floats.data());
+            size_t component = sizeof(float);
+            if (half_channels) {
+                plane.halves.assign(plane.floats.begin(), plane.floats.end());
+                base = reinterpret_cast<char*>(plane.halves.data());
+                component = sizeof(half);
+            }
+            frame.insert(plane.name, Imf::Slice(type, base, component,
+                                                component * size_t(image.width)));
         }
-        const size_t x_stride = 3 * component, y_stride = x_stride * size_t(image.width);
-        const char* names[] = {"R", "G", "B"};
-        for (size_t ch = 0; ch < 3; ++ch)
-            frame.insert(names[ch], Imf::Slice(type, base + ch * component, x_stride, y_stride));
         file.setFrameBuffer(frame);
         file.writePixels(image.height);
         bytes = std::move(stream.bytes);
@@ -109,18 +128,22 @@ void write_pfm(const std::string& path, const Image& image) {
 
 }  // namespace
 
-void check_image_output(const std::string& path) {
+void check_image_output(const std::string& path, bool layers) {
     const std::string ext = lower_extension(path);
     if (ext != ".png" && ext != ".exr" && ext != ".pfm")
         throw InputError(path, "", "unknown image format '" + ext + "' (use .png, .exr or .pfm)");
+    if (layers && ext != ".exr")
+        throw InputError(path, "",
+                         "AOV layers (--aov) are written as channels of an EXR file: use .exr");
     prepare_output(path);
 }
 
-void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options) {
-    check_image_output(path);
+void write_image(const std::string& path, const Image& image, const ImageWriteOptions& options,
+                 std::span<const ImageLayer> layers) {
+    check_image_output(path, !layers.empty());
     const std::string ext = lower_extension(path);
     if (ext == ".png") return write_png(path, image, options);
-    if (ext == ".exr") return write_exr(path, image, options.exr_half);
+    if (ext == ".exr") return write_exr(path, image, layers, options.exr_half);
     return write_pfm(path, image);
 }
 
@@ -163,6 +186,44 @@ Image read_exr(const std::string& path) {
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);
         return image;
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path, "", std::string("cannot read EXR file: ") + e.what());
+    }
+}
+
+std::vector<std::string> read_exr_channel_names(const std::string& path) {
+    try {
+        Imf::InputFile file(path.c_str());
+        std::vector<std::string> names;
+        for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+            names.emplace_back(it.name());
+        return names;
+    } catch (const std::exception& e) {
+        throw InputError(path, "", std::string("cannot read EXR file: ") + e.what());
+    }
+}
+
+std::vector<float> read_exr_channel(const std::string& path, const std::string& channel) {
+    try {
+        Imf::InputFile file(path.c_str());
+        if (!file.header().channels().findChannel(channel))
+            throw InputError(path, channel, "no such channel");
+        const Imath::Box2i window = file.header().dataWindow();
+        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
+        if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16))
+            throw InputError(path, "dataWindow", "unusable image size");
+        std::vector<float> values(size_t(width) * size_t(height));
+        char* base = reinterpret_cast<char*>(values.data()) -
+                     (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * width) *
+                         ptrdiff_t(sizeof(float));
+        Imf::FrameBuffer frame;
+        frame.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float),
+                                         sizeof(float) * size_t(width)));
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+        return values;
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {

@@ -72,7 +72,8 @@ class JsonSceneReader {
     }
 
     void read_camera(const JsonValue& v) {
-        v.only_keys({"eye", "look_at", "up", "matrix", "fov", "near", "far", "aspect"});
+        v.only_keys({"eye", "look_at", "up", "matrix", "fov", "near", "far", "aspect", "projection",
+                     "ortho_height", "aperture_radius", "focus_distance"});
         float fov = v.get_float("fov", 45.0f);
         if (!(fov > 0.0f && fov < 180.0f)) v.at("fov").fail("must be between 0 and 180 degrees");
         Camera camera;
@@ -92,6 +93,18 @@ class JsonSceneReader {
                 v.fail("'up' is parallel to the viewing direction");
             camera = Camera::look_at(eye, target, up, fov);
         }
+        if (auto p = v.find("projection"))
+            camera.projection = parse_named(kProjectionNames, p->as_string(), "projection",
+                                            v.file(), p->pointer());
+        camera.ortho_height = v.get_positive("ortho_height", camera.ortho_height);
+        if (auto a = v.find("aperture_radius")) {
+            camera.aperture_radius = a->as_float();
+            if (!(camera.aperture_radius >= 0.0f && std::isfinite(camera.aperture_radius)))
+                a->fail("must be a finite number, not negative");
+        }
+        camera.focus_distance = v.get_positive("focus_distance", camera.focus_distance);
+        if (camera.aperture_radius > 0.0f && camera.projection != Projection::kPerspective)
+            v.at("aperture_radius").fail("a thin lens needs the perspective projection");
         camera.near_clip = v.get_positive("near", camera.near_clip);
         camera.far_clip = v.get_positive("far", camera.far_clip);
         if (!(camera.far_clip > camera.near_clip)) v.fail("'far' must be greater than 'near'");

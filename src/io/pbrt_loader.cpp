@@ -74,7 +74,10 @@ class PbrtImporter {
 
     void finish(const std::string& path) {
         if (!camera_seen_) return;
-        Camera camera;
+        Camera camera = camera_;
+        // pbrt's screen window spans [−1, 1] along the shorter image side.
+        if (camera.projection == Projection::kOrthographic)
+            camera.ortho_height = height_ > width_ ? 2.0f * float(height_) / float(width_) : 2.0f;
         // pbrt's camera space looks down +z (left-handed); glint's down −z: flip z.
         const glm::dmat4 world_from_camera = glm::inverse(camera_from_world_);
         camera.world_from_view =
@@ -205,9 +208,24 @@ class PbrtImporter {
                          const std::string& line) {
         GraphicsState& g = state_;
         if (d == "Camera") {
-            if (type != "perspective")
-                warn_once(source,
-                          "Camera \"" + type + "\" is not supported; a perspective camera is used");
+            camera_ = Camera{};
+            if (type == "orthographic") {
+                camera_.projection = Projection::kOrthographic;
+            } else if (type == "spherical" && p.string("mapping", "equalarea") == "equirect") {
+                camera_.projection = Projection::kEquirectangular;
+            } else if (type != "perspective") {
+                warn_once(source, "Camera \"" + type + "\"" +
+                                      (type == "spherical" ? " with mapping other than \"equirect\""
+                                                           : "") +
+                                      " is not supported; a perspective camera is used");
+            }
+            if (camera_.projection != Projection::kEquirectangular) {
+                camera_.aperture_radius = float(p.number("lensradius", 0.0));
+                camera_.focus_distance = float(p.number("focaldistance", 1e6));
+                if (!(camera_.aperture_radius >= 0.0f && camera_.focus_distance > 0.0f))
+                    throw InputError(source, line,
+                                     "lensradius must not be negative, focaldistance positive");
+            }
             camera_from_world_ = g.ctm;
             camera_fov_ = p.number("fov", 90.0);
             camera_seen_ = true;
@@ -459,6 +477,7 @@ class PbrtImporter {
     std::set<std::string> warned_;
     glm::dmat4 camera_from_world_{1.0};
     double camera_fov_ = 90.0;
+    Camera camera_;  // its projection and lens; placed and given its field in finish()
     bool camera_seen_ = false;
     int width_ = 1280, height_ = 720;
 };

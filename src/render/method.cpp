@@ -12,7 +12,7 @@ namespace {
 // Every ray method samples its pixels through the one pixel loop and film: the sampler and the
 // filter reach them all.
 constexpr uint32_t kRayBase =
-    kImageOptions | kSampleOptions | kRayOptions | kFilterOption | kSamplerOption;
+    kImageOptions | kSampleOptions | kRayOptions | kFilterOption | kSamplerOption | kAovOption;
 constexpr uint32_t kPathBase = kRayBase | kDepthOption;
 
 // The one table of methods. Adding a method: the file pair that implements it, its enum value, a
@@ -133,7 +133,7 @@ constexpr MethodInfo kMethods[] = {
      .name = "radiosity",
      .summary = "progressive refinement radiosity, shown by raster or rays",
      .needs_accelerator = false,
-     .options = kRayBase | kRadiosityOptions,
+     .options = (kRayBase & ~kAovOption) | kRadiosityOptions,
      .samples = SampleCount::kPasses,
      .progressive = false,
      .shares = ShareKind::kBands,

@@ -49,6 +49,7 @@ enum OptionGroup : uint32_t {
     kCullOptions = 1u << 9,        // cull
     kMltOptions = 1u << 10,        // mlt/*
     kRadiosityOptions = 1u << 11,  // radiosity/*
+    kAovOption = 1u << 12,         // aov
 };
 
 struct MethodInfo {

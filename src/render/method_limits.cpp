@@ -2,10 +2,36 @@
 
 #include <string>
 
+#include "core/error.h"
+
 namespace glint {
+
+void check_camera_supported(const Camera& camera, Method method) {
+    const bool draws = method == Method::kRaster || method == Method::kRadiosity;
+    const char* name = method_info(method).name;
+    if (draws && camera.projection == Projection::kEquirectangular)
+        throw InputError("", "camera",
+                         std::string(name) +
+                             " projects triangles and cannot draw an equirectangular camera; "
+                             "the ray methods (normals, depth, raycast, whitted, path, mlt) can");
+    // Light tracing connects each light vertex to the one point of a pinhole.
+    if (method == Method::kLight && !camera.is_pinhole())
+        throw InputError("", "camera",
+                         "light tracing needs a pinhole camera (perspective, aperture 0); "
+                         "path and mlt render thin lenses, orthographic and equirectangular");
+}
 
 void report_method_limits(const Scene& scene, const RenderSettings& settings,
                           Diagnostics& diagnostics) {
+    const bool draws = settings.method == Method::kRaster || settings.method == Method::kRadiosity;
+    if (draws && scene.camera.aperture_radius > 0.0f)
+        diagnostics.warn(std::string(method_info(settings.method).name) +
+                         ": the camera's thin lens is drawn as a pinhole (no depth of field); "
+                         "the ray methods render it");
+    if (draws && scene.camera.projection == Projection::kOrthographic &&
+        settings.cull > CullLevel::kFrustum)
+        diagnostics.warn("orthographic camera: visibility culling stops at the frustum (the "
+                         "portal, occluder and fog stages assume an eye point)");
     if (settings.method != Method::kRaster) return;
     size_t transmissive = 0;
     std::string first;

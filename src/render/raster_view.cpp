@@ -13,7 +13,11 @@ void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderS
     VisibilityCuller culler(scene, renderer.triangle_counts());
     CullStats stats;
     const float aspect = float(settings.width) / float(settings.height);
-    const std::vector<uint8_t>& draw = culler.cull(scene.camera, aspect, settings.cull, &stats);
+    // The culler's portal, occluder and fog stages reason from an eye point.
+    const CullLevel level = scene.camera.projection == Projection::kPerspective
+                                ? settings.cull
+                                : std::min(settings.cull, CullLevel::kFrustum);
+    const std::vector<uint8_t>& draw = culler.cull(scene.camera, aspect, level, &stats);
     Image image = renderer.render(scene.camera, settings.shading, &draw);
     if (settings.level_overlay) draw_level_overlay(image, scene.camera, scene.level, culler);
     status.cull = stats;

@@ -7,6 +7,7 @@
 #include "core/fnv1a.h"
 #include "film/film.h"
 #include "render/method.h"
+#include "render/method_limits.h"
 #include "render/renderer.h"
 #include "scene/scene_checks.h"
 #include "scene/scene_fingerprint.h"
@@ -31,6 +32,8 @@ uint64_t job_fingerprint(const Scene& scene, const RenderSettings& s) {
     h.value(s.method);
     h.value(s.width);
     h.value(s.height);
+    h.value(region_of(s.crop, s.width, s.height));
+    h.value(s.aovs);
     if (method_info(s.method).shares != ShareKind::kPasses) h.value(s.samples_per_pixel);
     h.value(s.seed);
     h.value(s.max_depth);
@@ -92,7 +95,9 @@ void render_shares(const Scene& scene, const RenderSettings& settings, const Sha
                    PartialFilm& film, Progress* progress, const ProgressiveOptions& progressive,
                    RenderStatus& status) {
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
+    check_crop(settings);
     check_scene_coordinates(scene);
+    check_camera_supported(scene.camera, settings.method);
     const MethodInfo& method = method_info(settings.method);
     std::unique_ptr<Accelerator> accelerator;
     if (method.needs_accelerator) accelerator = make_accelerator(scene, settings.accelerator);

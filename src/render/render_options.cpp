@@ -66,6 +66,41 @@ RenderOption choice(const char* key, const char* flag, const char* help, uint32_
             }};
 }
 
+std::vector<std::string> comma_separated(const std::string& text) {
+    std::vector<std::string> words;
+    size_t start = 0;
+    while (true) {
+        const size_t comma = text.find(',', start);
+        words.push_back(text.substr(start, comma - start));
+        if (comma == std::string::npos) return words;
+        start = comma + 1;
+    }
+}
+
+PixelRect parse_crop(const OptionInput& in) {
+    const std::string text = in.text();
+    const std::vector<std::string> words = comma_separated(text);
+    int v[4] = {};
+    bool ok = words.size() == 4;
+    for (size_t i = 0; ok && i < 4; ++i) {
+        const char* end = words[i].data() + words[i].size();
+        auto [ptr, ec] = std::from_chars(words[i].data(), end, v[i]);
+        ok = ec == std::errc() && ptr == end && !words[i].empty();
+    }
+    if (!ok) in.fail("expected four integers x0,y0,x1,y1 (pixels), got '" + text + "'");
+    return {v[0], v[1], v[2], v[3]};
+}
+
+uint32_t parse_aovs(const OptionInput& in) {
+    uint32_t aovs = 0;
+    for (const std::string& name : comma_separated(in.text())) {
+        const Aov* aov = find_named(kAovNames, name);
+        if (!aov) in.fail(unknown_name_message(kAovNames, name, "AOV"));
+        aovs |= aov_bit(*aov);
+    }
+    return aovs;
+}
+
 const std::vector<RenderOption>& table() {
     static const std::vector<RenderOption> options = [] {
         std::vector<RenderOption> o;
@@ -89,6 +124,18 @@ const std::vector<RenderOption>& table() {
         o.push_back(choice(
             "tonemap", "--tonemap", "PNG tone map", kImageOptions,
             [](RenderSettings& s) -> ToneMap& { return s.tone_map; }, kToneMapNames, "tone map"));
+        o.push_back({"crop", "--crop",
+                     "Render and write only pixels [x0, x1) x [y0, y1): x0,y0,x1,y1 (bit-identical "
+                     "to that region of the whole image)",
+                     kImageOptions, [](RenderSettings& s, const OptionInput& in) {
+                         s.crop = parse_crop(in);
+                     }});
+        o.push_back({"aov", "--aov",
+                     "Layers written with the image (EXR only), comma-separated: " +
+                         names_of(kAovNames),
+                     kAovOption, [](RenderSettings& s, const OptionInput& in) {
+                         s.aovs = parse_aovs(in);
+                     }});
         o.push_back(integer(
             "spp", "--spp",
             "Samples per pixel: passes of one camera sample (ray methods), mutations (mlt)",

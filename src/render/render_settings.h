@@ -7,6 +7,7 @@
 #include "radiosity/radiosity_solver.h"
 #include "raster/raster_settings.h"
 #include "render/method.h"
+#include "trace/aov_renderer.h"
 #include "trace/trace_settings.h"
 #include "visibility/culler.h"
 
@@ -42,12 +43,14 @@ struct RenderSettings {
     MltSettings mlt;
     RadiositySettings radiosity;
     RadiosityView radiosity_view = RadiosityView::kRaster;
+    uint32_t aovs = 0;  // --aov: a set of aov_bit (trace/aov_renderer.h), written with the image
+    PixelRect crop;  // --crop: the region of the image rendered and written; whole: all of it
     float exposure = 0.0f;  // stops; PNG only, as the tone map
     ToneMap tone_map = ToneMap::kClamp;
 
     TraceSettings trace() const {
         return {width,      height, samples_per_pixel, seed, max_depth, light_samples,
-                next_event, filter, sampler,           mlt};
+                next_event, filter, sampler,           mlt,  crop};
     }
     RasterSettings raster() const { return {width, height, local_viewer}; }
 };

@@ -2,14 +2,26 @@
 
 #include <unistd.h>
 
+#include <memory>
 #include <string>
 
+#include <fmt/core.h>
+
 #include "core/error.h"
+#include "render/method.h"
 #include "render/render_job.h"
+#include "trace/render_context.h"
 
 namespace glint {
 
 namespace {
+
+std::string methods_where_aovs() {
+    std::string names;
+    for (const MethodInfo& m : methods())
+        if (m.options & kAovOption) names += (names.empty() ? "" : ", ") + std::string(m.name);
+    return names;
+}
 
 std::string fmt_resolution(int width, int height) {
     return std::to_string(width) + "x" + std::to_string(height);
@@ -36,16 +48,67 @@ void check_image_fits(int width, int height, int samples_per_pixel) {
                              " MiB, more than half of this machine's memory");
 }
 
-Image render(const Scene& scene, const RenderSettings& settings, Progress* progress,
-             const ProgressiveOptions& progressive, RenderStatus* status) {
+void check_crop(const RenderSettings& settings) {
+    const PixelRect& c = settings.crop;
+    if (c.whole()) return;
+    if (!(c.x0 >= 0 && c.y0 >= 0 && c.x0 < c.x1 && c.y0 < c.y1 && c.x1 <= settings.width &&
+          c.y1 <= settings.height))
+        throw InputError("", "crop",
+                         fmt::format("{},{},{},{} is not a non-empty region of the {}x{} image "
+                                     "(x0,y0,x1,y1 with 0 <= x0 < x1 <= width, 0 <= y0 < y1 <= "
+                                     "height)",
+                                     c.x0, c.y0, c.x1, c.y1, settings.width, settings.height));
+}
+
+void check_aovs(const RenderSettings& settings) {
+    if (settings.aovs == 0) return;
+    const MethodInfo& method = method_info(settings.method);
+    if (!(method.options & kAovOption))
+        throw InputError("", "aov",
+                         std::string("integrator '") + method.name +
+                             "' has no AOVs; the ray methods (" + methods_where_aovs() +
+                             ") write them");
+    if ((settings.aovs & aov_bit(Aov::kVariance)) && method.shares != ShareKind::kPasses)
+        throw InputError("", "aov",
+                         std::string("variance is that of the mean of a render's passes; '") +
+                             method.name + "' does not render in passes");
+}
+
+RenderOutput render_with_aovs(const Scene& scene, const RenderSettings& settings,
+                              Progress* progress, const ProgressiveOptions& progressive,
+                              RenderStatus* status) {
     RenderStatus own_status;
     RenderStatus& out = status ? *status : own_status;
     out = RenderStatus{};
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
+    check_crop(settings);
+    check_aovs(settings);
     PartialFilm film = start_film(scene, settings, progressive);
-    render_shares(scene, settings, ShareSet::all(job_shares(settings)), film, progress, progressive,
+    PassMoments moments;
+    ProgressiveOptions options = progressive;
+    if (settings.aovs & aov_bit(Aov::kVariance)) options.moments = &moments;
+    render_shares(scene, settings, ShareSet::all(job_shares(settings)), film, progress, options,
                   out);
-    return film.image();
+    const PixelRect region = region_of(settings.crop, settings.width, settings.height);
+    RenderOutput output{crop_image(film.image(), region), {}};
+    if (settings.aovs == 0) return output;
+    const uint32_t geometric = settings.aovs & ~aov_bit(Aov::kVariance);
+    if (geometric) {
+        const std::unique_ptr<Accelerator> accelerator =
+            make_accelerator(scene, settings.accelerator);
+        const RenderContext context(scene, settings.trace(), *accelerator);
+        for (ImageLayer& layer : render_geometric_aovs(context, geometric))
+            output.layers.push_back(crop_layer(layer, region));
+    }
+    if (settings.aovs & aov_bit(Aov::kVariance))
+        output.layers.push_back(
+            crop_layer(moments.variance_of_mean(film.shares.count()), region));
+    return output;
+}
+
+Image render(const Scene& scene, const RenderSettings& settings, Progress* progress,
+             const ProgressiveOptions& progressive, RenderStatus* status) {
+    return render_with_aovs(scene, settings, progress, progressive, status).image;
 }
 
 }  // namespace glint

@@ -109,7 +109,11 @@ uint64_t scene_fingerprint(const Scene& scene) {
     h.values(scene.lights);
     h.value(scene.ambient_light);
     h.value(scene.camera.world_from_view);
+    h.value(scene.camera.projection);
     h.value(scene.camera.vertical_fov_degrees);
+    h.value(scene.camera.ortho_height);
+    h.value(scene.camera.aperture_radius);
+    h.value(scene.camera.focus_distance);
     h.value(scene.camera.near_clip);
     h.value(scene.camera.far_clip);
     h.value(scene.background);

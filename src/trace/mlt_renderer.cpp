@@ -38,7 +38,8 @@ class PrimaryPath {
         Vec2 u = samples.next_2d();
         film = Vec2(std::min(u.x * width_, std::nextafter(width_, 0.0f)),
                     std::min(u.y * height_, std::nextafter(height_, 0.0f)));
-        return trace_path(ctx_, camera_.generate(film), samples, ctx_.settings.next_event);
+        const Vec2 lens = camera_.uses_lens() ? samples.next_2d() : Vec2(0.5f);
+        return trace_path(ctx_, camera_.generate(film, lens), samples, ctx_.settings.next_event);
     }
 
   private:

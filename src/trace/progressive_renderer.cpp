@@ -15,7 +15,9 @@ bool render_passes(PartialFilm& film, const ShareSet& wanted, const PassFunction
     size_t done = 0;
     bool stopped = false;
     for (uint32_t p : todo) {
-        film.add_share(p, pass(p));
+        const Image& image = pass(p);
+        film.add_share(p, image);
+        if (options.moments) options.moments->add(image);
         ++done;
         if (progress) progress->update(int64_t(done), int64_t(todo.size()));
         stopped = options.stop_requested && options.stop_requested() && done < todo.size();

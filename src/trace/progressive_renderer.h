@@ -7,6 +7,7 @@
 #include "core/progress.h"
 #include "film/image.h"
 #include "film/partial_film.h"
+#include "film/pass_moments.h"
 
 namespace glint {
 
@@ -18,6 +19,7 @@ struct ProgressiveOptions {
     double preview_every = -1.0;                // seconds between calls of `preview`
     std::function<void(const Image&)> preview;  // receives the running image
     std::function<bool()> stop_requested;       // checked after every pass (Ctrl-C)
+    PassMoments* moments = nullptr;             // receives every pass rendered (variance)
 };
 
 // One pass's estimate of the image: one camera sample per pixel (camera_ray_passes.h) or one

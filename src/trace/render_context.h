@@ -16,6 +16,20 @@
 
 namespace glint {
 
+// A camera ray's cone: as wide as its pixel at one sample, narrowing as 1/√spp (down to an
+// eighth) as pbrt scales its ray differentials, since the samples themselves then cover the
+// pixel. Orthographic pixels keep their width; equirectangular ones span π / height.
+inline RayCone camera_ray_cone(const Camera& camera, const TraceSettings& t) {
+    const float samples = std::max(0.125f, 1.0f / std::sqrt(float(std::max(1, t.samples_per_pixel))));
+    const float height = float(t.height);
+    switch (camera.projection) {
+        case Projection::kOrthographic: return {camera.ortho_height / height * samples, 0.0f};
+        case Projection::kEquirectangular: return {0.0f, glm::pi<float>() / height * samples};
+        case Projection::kPerspective: break;
+    }
+    return {0.0f, 2.0f * std::tan(0.5f * glm::radians(camera.vertical_fov_degrees)) / height * samples};
+}
+
 // What every integrator reads while rendering one frame; built once, shared by all threads.
 struct RenderContext {
     const Scene& scene;
@@ -27,9 +41,7 @@ struct RenderContext {
     EnvironmentLight environment;  // what rays that leave the scene see
     LightSampler lights;           // for the physically based integrators
     SceneMipmaps mipmaps;          // texture filtering by ray cones
-    // A camera ray's: as wide as its pixel at one sample, narrowing as 1/√spp (down to an eighth)
-    // as pbrt scales its ray differentials, since the samples themselves then cover the pixel.
-    RayCone camera_cone;
+    RayCone camera_cone;  // camera_ray_cone's
 
     RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
@@ -41,11 +53,7 @@ struct RenderContext {
           environment(s),
           lights(s, emitters, sphere_emitters, environment),
           mipmaps(s),
-          camera_cone{
-              0.0f,
-              2.0f * std::tan(0.5f * glm::radians(s.camera.vertical_fov_degrees)) /
-                  float(t.height) *
-                  std::max(0.125f, 1.0f / std::sqrt(float(std::max(1, t.samples_per_pixel))))} {}
+          camera_cone(camera_ray_cone(s.camera, t)) {}
 };
 
 }  // namespace glint

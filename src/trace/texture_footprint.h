@@ -20,10 +20,10 @@ namespace glint {
 // the cone is dropped (width 0: level 0, bilinear): noise dominates there.
 struct RayCone {
     float width = 0.0f;   // at the ray's origin
-    float spread = 0.0f;  // radians per unit distance; 0: no cone
+    float spread = 0.0f;  // radians per unit distance (0 and no width: no cone)
 
     RayCone at(float distance) const { return {width + spread * distance, spread}; }
-    bool present() const { return spread > 0.0f; }
+    bool present() const { return spread > 0.0f || width > 0.0f; }
 };
 
 // The mipmap pyramids of a scene's material textures, for the ray tracers (none for the

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "film/image.h"
 #include "film/pixel_filter.h"
 #include "trace/sample_stream.h"
 
@@ -32,6 +33,10 @@ struct TraceSettings {
     PixelFilter filter = PixelFilter::kBox;     // reconstruction filter of path and light
     SamplerKind sampler = SamplerKind::kSobol;  // path's camera samples
     MltSettings mlt;
+    // The pixels the camera-ray methods render (a crop window); the others render all and are
+    // cropped after. Whole: all. Pixels keep their sample streams, so a crop is bit-identical
+    // to its region of the whole image.
+    PixelRect region;
 };
 
 }  // namespace glint
