@@ -5,6 +5,9 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The layers also go into libglint.so (src/CMakeLists.txt), so they are position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
 
 option(GLINT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GLINT_BUILD_BENCH "Build the benchmarks under bench/" OFF)
@@ -43,6 +46,11 @@ if(GLINT_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
     add_subdirectory(tests)
+endif()
+
+option(GLINT_PYTHON "Build the Python module (python/)" ON)
+if(GLINT_PYTHON)
+    add_subdirectory(python)
 endif()
 
 if(GLINT_BUILD_BENCH)

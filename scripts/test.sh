@@ -15,4 +15,6 @@ for preset in release asan; do
     cmake --build --preset "$preset" -j "$jobs"
     echo "== $preset: test"
     ctest --preset "$preset" -j "$jobs"
+    # The installed package: the example built against it alone (docs/api.md).
+    [ "$preset" = release ] && bash scripts/check-install.sh build/release
 done

@@ -80,7 +80,31 @@ if(MPI_CXX_FOUND)
     target_compile_definitions(glint_app PUBLIC GLINT_HAVE_MPI)
 endif()
 
+# The public API (include/glint, docs/api.md) over the layers, and libglint.so, the library an
+# embedding program links: it carries the layers and their dependencies, and exports only the
+# API (the layers' symbols stay inside).
+set(GLINT_API_SOURCES api/image.cpp api/render.cpp api/scene.cpp api/version.cpp)
+glint_layer(api USES core scene film io render trace
+    SOURCES ${GLINT_API_SOURCES}
+    HEADERS "${PROJECT_SOURCE_DIR}/include/glint")
+target_include_directories(glint_api PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>")
+
+add_library(glint_shared SHARED ${GLINT_API_SOURCES})
+set_target_properties(glint_shared PROPERTIES OUTPUT_NAME glint EXPORT_NAME glint
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+target_compile_definitions(glint_shared PRIVATE GLINT_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(glint_api PRIVATE GLINT_VERSION="${PROJECT_VERSION}")
+target_include_directories(glint_shared PUBLIC "$<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>"
+                                               "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
+target_include_directories(glint_shared PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(glint_shared PRIVATE $<BUILD_INTERFACE:glint_render>)
+target_link_options(glint_shared PRIVATE "LINKER:--exclude-libs,ALL")
+set_target_properties(glint_shared PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+target_compile_features(glint_shared PUBLIC cxx_std_20)
+add_library(glint::glint ALIAS glint_shared)
+
 add_executable(glint app/main.cpp)
 target_compile_definitions(glint PRIVATE GLINT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(glint PRIVATE glint_app CLI11::CLI11)
 install(TARGETS glint)
+include(GlintInstall)

@@ -11,12 +11,17 @@ Progress::Progress(std::string label, Style style, std::FILE* out)
       out_(out),
       start_(std::chrono::steady_clock::now()) {}
 
+Progress::Progress(std::function<void(double)> report)
+    : style_(Style::kQuiet), out_(nullptr), start_(std::chrono::steady_clock::now()),
+      report_(std::move(report)) {}
+
 Progress::Style Progress::style_for(std::FILE* out, bool quiet) {
     if (quiet) return Style::kQuiet;
     return isatty(fileno(out)) ? Style::kBar : Style::kLines;
 }
 
 void Progress::update(int64_t done, int64_t total) {
+    if (report_ && total > 0) report_(double(done) / double(total));
     if (style_ == Style::kQuiet || total <= 0) return;
     double fraction = double(done) / double(total);
     double elapsed =

@@ -26,6 +26,8 @@ std::pair<std::string, std::string> valid_value(const RenderOption& o) {
     if (key == "cull") return {"\"portals\"", "portals"};
     if (key == "radiosity/view") return {"\"raycast\"", "raycast"};
     if (key == "tonemap") return {"\"aces\"", "aces"};
+    if (key == "crop") return {"\"1,2,30,40\"", "1,2,30,40"};
+    if (key == "aov") return {"\"albedo,depth,variance\"", "albedo,depth,variance"};
     if (key == "next_event" || key == "local_viewer") return {"false", "false"};
     if (key.find("probability") != std::string::npos) return {"0.25", "0.25"};
     if (key.find("sigma") != std::string::npos || key.find("threshold") != std::string::npos ||
@@ -64,6 +66,8 @@ TEST(RenderOptions, SceneFileAndCommandLineGiveTheSameSettings) {
         EXPECT_EQ(from_file.radiosity.patch_size, from_flag.radiosity.patch_size);
         EXPECT_EQ(from_file.exposure, from_flag.exposure);
         EXPECT_EQ(from_file.tone_map, from_flag.tone_map);
+        EXPECT_EQ(from_file.crop, from_flag.crop);
+        EXPECT_EQ(from_file.aovs, from_flag.aovs);
         ++compared;
     }
     EXPECT_GE(compared, 20);
