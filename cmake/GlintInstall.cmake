@@ -18,6 +18,8 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake"
         DESTINATION "${GLINT_CMAKE_DIR}")
 
+# The prefix as seen from the .pc file's folder, so that the file works under any prefix.
+file(RELATIVE_PATH GLINT_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
 configure_file("${CMAKE_CURRENT_LIST_DIR}/glint.pc.in" "${CMAKE_CURRENT_BINARY_DIR}/glint.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/glint.pc"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

@@ -8,12 +8,13 @@ add_executable(glint_tests
     gltf_conformance_test.cpp
     gltf_markers_test.cpp
     obj_conformance_test.cpp
+    library_test.cpp
 )
 target_compile_definitions(glint_tests PRIVATE
     GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLINT_EXE="$<TARGET_FILE:glint>")
-target_link_libraries(glint_tests PRIVATE glint_app glint_fuzz_targets glint_test_support nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+target_link_libraries(glint_tests PRIVATE glint_app glint_api glint_fuzz_targets glint_test_support nlohmann_json::nlohmann_json OpenEXR::OpenEXR
                                           PkgConfig::STB GTest::gtest_main)
 add_dependencies(glint_tests glint)
 include(GoogleTest)
