@@ -48,6 +48,7 @@ if(GLINT_BUILD_TESTS)
     add_subdirectory(tests)
 endif()
 
+# Off in the sanitizer presets: a sanitized module cannot load into an unsanitized interpreter.
 option(GLINT_PYTHON "Build the Python module (python/)" ON)
 if(GLINT_PYTHON)
     add_subdirectory(python)

@@ -179,8 +179,8 @@ PYBIND11_MODULE(_glint, m) {
             },
             py::arg("positions"), py::arg("indices"), py::arg("material") = 0,
             py::arg("normals") = py::none(), py::arg("uvs") = py::none())
-        .def("add_point_light", &api::Scene::add_point_light, py::arg("position"),
-             py::arg("color"), py::arg("intensity"))
+        .def("add_point_light", &api::Scene::add_point_light, py::arg("position"), py::arg("color"),
+             py::arg("intensity"))
         .def("set_background", &api::Scene::set_background);
 
     m.def("render", &render, py::arg("scene"), py::arg("options"), py::arg("threads") = 0,

@@ -185,15 +185,15 @@ TEST(Aov, TheCommandLineWritesNamedExrChannels) {
     const std::string out = (dir.path() / "aov.exr").string();
     const test::CliResult r = test::run_glint(
         "render --integrator path --spp 2 --width 32 --height 24 --aov "
-        "albedo,normal,depth,position,object_id,material_id,variance -o " + out);
+        "albedo,normal,depth,position,object_id,material_id,variance -o " +
+        out);
     ASSERT_EQ(r.status, 0) << r.output;
     std::vector<std::string> names = read_exr_channel_names(out);
     std::sort(names.begin(), names.end());
-    const std::vector<std::string> want{"B",      "G",        "N.X",        "N.Y",
-                                        "N.Z",    "P.X",      "P.Y",        "P.Z",
-                                        "R",      "Z",        "albedo.B",   "albedo.G",
-                                        "albedo.R", "id.material", "id.object", "variance.B",
-                                        "variance.G", "variance.R"};
+    const std::vector<std::string> want{
+        "B",        "G",           "N.X",       "N.Y",        "N.Z",        "P.X",
+        "P.Y",      "P.Z",         "R",         "Z",          "albedo.B",   "albedo.G",
+        "albedo.R", "id.material", "id.object", "variance.B", "variance.G", "variance.R"};
     std::vector<std::string> sorted_want = want;
     std::sort(sorted_want.begin(), sorted_want.end());
     EXPECT_EQ(names, sorted_want);
@@ -217,19 +217,22 @@ TEST(PublicApi, RoundTripEqualsTheCommandLine) {
     options.set("spp", 3).set("seed", 7);
     double last = 0.0;
     int calls = 0;
-    const api::RenderResult result = api::render(scene, options, {[&](double d) {
-                                                                     EXPECT_GE(d, last);
-                                                                     last = d;
-                                                                     ++calls;
-                                                                 },
-                                                                 {}});
+    const api::RenderResult result = api::render(scene, options,
+                                                 {[&](double d) {
+                                                      EXPECT_GE(d, last);
+                                                      last = d;
+                                                      ++calls;
+                                                  },
+                                                  {}});
     EXPECT_TRUE(result.complete);
     EXPECT_EQ(last, 1.0);
     EXPECT_GE(calls, 3);
     const std::string out = (dir.path() / "cli.pfm").string();
-    const test::CliResult r = test::run_glint("render " + scene_path +
-                                              " --spp 3 --seed 7 --eye 0.5,1.5,4 --up 0,1,0 --look-at "
-                                              "0,0.7,0 -q -o " + out);
+    const test::CliResult r =
+        test::run_glint("render " + scene_path +
+                        " --spp 3 --seed 7 --eye 0.5,1.5,4 --up 0,1,0 --look-at "
+                        "0,0.7,0 -q -o " +
+                        out);
     ASSERT_EQ(r.status, 0) << r.output;
     const Image cli = read_pfm(out);
     ASSERT_EQ(result.image.width(), cli.width);

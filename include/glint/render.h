@@ -47,6 +47,6 @@ struct RenderResult {
 // thread count, and the image `glint render` writes for them. Throws Error for options glint
 // does not know or the method does not read, and for what the method cannot render.
 GLINT_API RenderResult render(const Scene& scene, const RenderOptions& options = {},
-                    const RenderControl& control = {});
+                              const RenderControl& control = {});
 
 }  // namespace glint::api

@@ -22,10 +22,10 @@ struct Camera {
     Vec3 target{0.0f, 0.0f, 0.0f};
     Vec3 up{0.0f, 1.0f, 0.0f};
     Projection projection = Projection::kPerspective;
-    float fov_degrees = 45.0f;      // vertical; perspective
-    float ortho_height = 2.0f;      // the view's height in scene units; orthographic
-    float aperture_radius = 0.0f;   // thin lens; 0 is a pinhole
-    float focus_distance = 1.0f;    // of the plane in focus, along the view direction
+    float fov_degrees = 45.0f;     // vertical; perspective
+    float ortho_height = 2.0f;     // the view's height in scene units; orthographic
+    float aperture_radius = 0.0f;  // thin lens; 0 is a pinhole
+    float focus_distance = 1.0f;   // of the plane in focus, along the view direction
     float near_clip = 0.01f, far_clip = 10000.0f;
 
     Camera& look_at(Vec3 from, Vec3 to, Vec3 up_direction = {0.0f, 1.0f, 0.0f}) {

@@ -25,14 +25,15 @@ void write(const Image& image, const std::string& path, const WriteOptions& opti
             throw InputError(path, "", "the image's first channels must be R, G, B");
         glint::Image colour(image.width(), image.height());
         for (size_t i = 0; i < colour.pixels.size(); ++i)
-            colour.pixels[i] = Color(image.values()[i * n], image.values()[i * n + 1],
-                                     image.values()[i * n + 2]);
+            colour.pixels[i] =
+                Color(image.values()[i * n], image.values()[i * n + 1], image.values()[i * n + 2]);
         // The other channels, one layer each, named as they are.
         std::vector<ImageLayer> layers;
         for (size_t c = 3; c < n; ++c) {
-            ImageLayer& layer = layers.emplace_back("", std::vector<std::string>{image.channels()[c]},
-                                                    image.width(), image.height());
-            for (size_t i = 0; i < layer.values.size(); ++i) layer.values[i] = image.values()[i * n + c];
+            ImageLayer& layer = layers.emplace_back(
+                "", std::vector<std::string>{image.channels()[c]}, image.width(), image.height());
+            for (size_t i = 0; i < layer.values.size(); ++i)
+                layer.values[i] = image.values()[i * n + c];
         }
         ImageWriteOptions write_options;
         write_options.exposure = options.exposure;

@@ -36,7 +36,8 @@ RenderSettings settings_for(const Scene::Impl& scene, const RenderOptions& optio
 Image to_api_image(const RenderOutput& output) {
     std::vector<std::string> channels{"R", "G", "B"};
     for (const ImageLayer& layer : output.layers)
-        for (size_t c = 0; c < layer.channels.size(); ++c) channels.push_back(layer.channel_name(c));
+        for (size_t c = 0; c < layer.channels.size(); ++c)
+            channels.push_back(layer.channel_name(c));
     const glint::Image& colour = output.image;
     Image image(colour.width, colour.height, channels);
     const size_t n = channels.size();
@@ -55,7 +56,8 @@ Image to_api_image(const RenderOutput& output) {
 
 }  // namespace
 
-RenderResult render(const Scene& scene, const RenderOptions& options, const RenderControl& control) {
+RenderResult render(const Scene& scene, const RenderOptions& options,
+                    const RenderControl& control) {
     return with_errors([&] {
         if (options.threads < 0) throw InputError("", "threads", "must not be negative");
         const RenderSettings settings = settings_for(scene.impl(), options);
@@ -65,9 +67,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options, const Rend
         ProgressiveOptions progressive;
         if (control.cancelled) progressive.stop_requested = control.cancelled;
         RenderStatus status;
-        const RenderOutput output = render_with_aovs(scene.impl().scene, settings,
-                                                     progress ? &*progress : nullptr, progressive,
-                                                     &status);
+        const RenderOutput output = render_with_aovs(
+            scene.impl().scene, settings, progress ? &*progress : nullptr, progressive, &status);
         if (control.progress && status.complete) control.progress(1.0);
         return RenderResult{to_api_image(output), status.complete, status.done};
     });

@@ -80,8 +80,9 @@ void Scene::set_camera(const Camera& camera) {
         throw Error("camera: fov_degrees must be between 0 and 180");
     if (!(camera.ortho_height > 0.0f && camera.focus_distance > 0.0f &&
           camera.aperture_radius >= 0.0f && std::isfinite(camera.aperture_radius)))
-        throw Error("camera: ortho_height and focus_distance must be positive, the aperture "
-                    "radius finite and not negative");
+        throw Error(
+            "camera: ortho_height and focus_distance must be positive, the aperture "
+            "radius finite and not negative");
     if (!(camera.near_clip > 0.0f && camera.far_clip > camera.near_clip))
         throw Error("camera: needs 0 < near_clip < far_clip");
     if (camera.aperture_radius > 0.0f && camera.projection != Projection::kPerspective)
@@ -100,18 +101,27 @@ void Scene::set_camera(const Camera& camera) {
 size_t Scene::material_count() const { return impl_->scene.materials.size(); }
 
 Material Scene::material(size_t index) const {
-    if (index >= material_count()) throw Error("material " + std::to_string(index) + ": no such material");
+    if (index >= material_count())
+        throw Error("material " + std::to_string(index) + ": no such material");
     const glint::Material& m = impl_->scene.materials[index];
-    return {m.name,       from_internal(m.base_color), from_internal(m.emission), m.metallic,
-            m.roughness,  m.transmission,              m.ior,                     m.metallic_roughness};
+    return {m.name,
+            from_internal(m.base_color),
+            from_internal(m.emission),
+            m.metallic,
+            m.roughness,
+            m.transmission,
+            m.ior,
+            m.metallic_roughness};
 }
 
 void Scene::set_material(size_t index, const Material& material) {
-    if (index >= material_count()) throw Error("material " + std::to_string(index) + ": no such material");
+    if (index >= material_count())
+        throw Error("material " + std::to_string(index) + ": no such material");
     for (const Vec3& c : {material.base_color, material.emission})
         for (float x : c)
             if (!(x >= 0.0f && std::isfinite(x)))
-                throw Error("material '" + material.name + "': colours must be finite, not negative");
+                throw Error("material '" + material.name +
+                            "': colours must be finite, not negative");
     for (float x : {material.metallic, material.roughness, material.transmission})
         if (!(x >= 0.0f && x <= 1.0f))
             throw Error("material '" + material.name +

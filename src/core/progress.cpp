@@ -12,7 +12,9 @@ Progress::Progress(std::string label, Style style, std::FILE* out)
       start_(std::chrono::steady_clock::now()) {}
 
 Progress::Progress(std::function<void(double)> report)
-    : style_(Style::kQuiet), out_(nullptr), start_(std::chrono::steady_clock::now()),
+    : style_(Style::kQuiet),
+      out_(nullptr),
+      start_(std::chrono::steady_clock::now()),
       report_(std::move(report)) {}
 
 Progress::Style Progress::style_for(std::FILE* out, bool quiet) {

@@ -91,8 +91,7 @@ void write_exr(const std::string& path, const Image& image, std::span<const Imag
     try {
         Imf::Header header(image.width, image.height);
         const Imf::PixelType type = half_channels ? Imf::HALF : Imf::FLOAT;
-        for (const Plane& plane : planes)
-            header.channels().insert(plane.name, Imf::Channel(type));
+        for (const Plane& plane : planes) header.channels().insert(plane.name, Imf::Channel(type));
         MemoryStream stream;
         Imf::OutputFile file(stream, header);
         Imf::FrameBuffer frame;
@@ -104,8 +103,8 @@ void write_exr(const std::string& path, const Image& image, std::span<const Imag
                 base = reinterpret_cast<char*>(plane.halves.data());
                 component = sizeof(half);
             }
-            frame.insert(plane.name, Imf::Slice(type, base, component,
-                                                component * size_t(image.width)));
+            frame.insert(plane.name,
+                         Imf::Slice(type, base, component, component * size_t(image.width)));
         }
         file.setFrameBuffer(frame);
         file.writePixels(image.height);
@@ -215,12 +214,12 @@ std::vector<float> read_exr_channel(const std::string& path, const std::string& 
         if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16))
             throw InputError(path, "dataWindow", "unusable image size");
         std::vector<float> values(size_t(width) * size_t(height));
-        char* base = reinterpret_cast<char*>(values.data()) -
-                     (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * width) *
-                         ptrdiff_t(sizeof(float));
+        char* base =
+            reinterpret_cast<char*>(values.data()) -
+            (ptrdiff_t(window.min.x) + ptrdiff_t(window.min.y) * width) * ptrdiff_t(sizeof(float));
         Imf::FrameBuffer frame;
-        frame.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float),
-                                         sizeof(float) * size_t(width)));
+        frame.insert(channel,
+                     Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * size_t(width)));
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);
         return values;

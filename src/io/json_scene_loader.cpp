@@ -94,8 +94,8 @@ class JsonSceneReader {
             camera = Camera::look_at(eye, target, up, fov);
         }
         if (auto p = v.find("projection"))
-            camera.projection = parse_named(kProjectionNames, p->as_string(), "projection",
-                                            v.file(), p->pointer());
+            camera.projection =
+                parse_named(kProjectionNames, p->as_string(), "projection", v.file(), p->pointer());
         camera.ortho_height = v.get_positive("ortho_height", camera.ortho_height);
         if (auto a = v.find("aperture_radius")) {
             camera.aperture_radius = a->as_float();

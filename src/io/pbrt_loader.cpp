@@ -214,10 +214,10 @@ class PbrtImporter {
             } else if (type == "spherical" && p.string("mapping", "equalarea") == "equirect") {
                 camera_.projection = Projection::kEquirectangular;
             } else if (type != "perspective") {
-                warn_once(source, "Camera \"" + type + "\"" +
-                                      (type == "spherical" ? " with mapping other than \"equirect\""
-                                                           : "") +
-                                      " is not supported; a perspective camera is used");
+                warn_once(source,
+                          "Camera \"" + type + "\"" +
+                              (type == "spherical" ? " with mapping other than \"equirect\"" : "") +
+                              " is not supported; a perspective camera is used");
             }
             if (camera_.projection != Projection::kEquirectangular) {
                 camera_.aperture_radius = float(p.number("lensradius", 0.0));

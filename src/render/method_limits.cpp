@@ -30,8 +30,9 @@ void report_method_limits(const Scene& scene, const RenderSettings& settings,
                          "the ray methods render it");
     if (draws && scene.camera.projection == Projection::kOrthographic &&
         settings.cull > CullLevel::kFrustum)
-        diagnostics.warn("orthographic camera: visibility culling stops at the frustum (the "
-                         "portal, occluder and fog stages assume an eye point)");
+        diagnostics.warn(
+            "orthographic camera: visibility culling stops at the frustum (the "
+            "portal, occluder and fog stages assume an eye point)");
     if (settings.method != Method::kRaster) return;
     size_t transmissive = 0;
     std::string first;

@@ -127,15 +127,13 @@ const std::vector<RenderOption>& table() {
         o.push_back({"crop", "--crop",
                      "Render and write only pixels [x0, x1) x [y0, y1): x0,y0,x1,y1 (bit-identical "
                      "to that region of the whole image)",
-                     kImageOptions, [](RenderSettings& s, const OptionInput& in) {
-                         s.crop = parse_crop(in);
-                     }});
-        o.push_back({"aov", "--aov",
-                     "Layers written with the image (EXR only), comma-separated: " +
-                         names_of(kAovNames),
-                     kAovOption, [](RenderSettings& s, const OptionInput& in) {
-                         s.aovs = parse_aovs(in);
-                     }});
+                     kImageOptions,
+                     [](RenderSettings& s, const OptionInput& in) { s.crop = parse_crop(in); }});
+        o.push_back(
+            {"aov", "--aov",
+             "Layers written with the image (EXR only), comma-separated: " + names_of(kAovNames),
+             kAovOption,
+             [](RenderSettings& s, const OptionInput& in) { s.aovs = parse_aovs(in); }});
         o.push_back(integer(
             "spp", "--spp",
             "Samples per pixel: passes of one camera sample (ray methods), mutations (mlt)",

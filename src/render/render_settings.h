@@ -44,7 +44,7 @@ struct RenderSettings {
     RadiositySettings radiosity;
     RadiosityView radiosity_view = RadiosityView::kRaster;
     uint32_t aovs = 0;  // --aov: a set of aov_bit (trace/aov_renderer.h), written with the image
-    PixelRect crop;  // --crop: the region of the image rendered and written; whole: all of it
+    PixelRect crop;     // --crop: the region of the image rendered and written; whole: all of it
     float exposure = 0.0f;  // stops; PNG only, as the tone map
     ToneMap tone_map = ToneMap::kClamp;
 

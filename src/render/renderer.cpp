@@ -101,8 +101,7 @@ RenderOutput render_with_aovs(const Scene& scene, const RenderSettings& settings
             output.layers.push_back(crop_layer(layer, region));
     }
     if (settings.aovs & aov_bit(Aov::kVariance))
-        output.layers.push_back(
-            crop_layer(moments.variance_of_mean(film.shares.count()), region));
+        output.layers.push_back(crop_layer(moments.variance_of_mean(film.shares.count()), region));
     return output;
 }
 

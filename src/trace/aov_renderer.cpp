@@ -25,7 +25,8 @@ struct SurfaceSample {
 bool is_specular(const Material& m, const SurfaceTexels& texels) {
     if (m.metallic_roughness)
         return m.roughness * texels.roughness == 0.0f &&
-               (m.metallic * texels.metallic >= 1.0f || m.transmission * texels.transmission >= 1.0f);
+               (m.metallic * texels.metallic >= 1.0f ||
+                m.transmission * texels.transmission >= 1.0f);
     return m.reflectivity >= 1.0f || m.transmission >= 1.0f;
 }
 
@@ -52,10 +53,11 @@ SurfaceSample trace_surface(const RenderContext& ctx, Ray ray) {
         const bool entering = glm::dot(incident, normal) < 0.0f;
         const Vec3 n = entering ? normal : -normal;
         Vec3 next = reflect_direction(incident, n);
-        const bool glass = m.transmission * (m.metallic_roughness ? texels.transmission : 1.0f) >= 1.0f;
+        const bool glass =
+            m.transmission * (m.metallic_roughness ? texels.transmission : 1.0f) >= 1.0f;
         if (glass) refract_direction(incident, n, entering ? 1.0f / m.ior : m.ior, next);
-        ray = Ray{offset_ray_origin(hit.position, hit.geometric_normal, next), next, 0.0f,
-                  kInfinity};
+        ray =
+            Ray{offset_ray_origin(hit.position, hit.geometric_normal, next), next, 0.0f, kInfinity};
     }
     return out;
 }
@@ -92,7 +94,8 @@ std::vector<ImageLayer> render_geometric_aovs(const RenderContext& ctx, uint32_t
                         const Vec2 film = Vec2(float(x) + 0.5f, float(y) + 0.5f) +
                                           sample_filter_offset(s.filter, stream.next_2d());
                         const Vec2 lens = camera.uses_lens() ? stream.next_2d() : Vec2(0.5f);
-                        const SurfaceSample sample = trace_surface(ctx, camera.generate(film, lens));
+                        const SurfaceSample sample =
+                            trace_surface(ctx, camera.generate(film, lens));
                         a += glm::dvec3(sample.albedo);
                         n += glm::dvec3(sample.normal);
                         p += glm::dvec3(sample.position);

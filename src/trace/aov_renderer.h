@@ -26,9 +26,8 @@ enum class Aov : uint8_t {
 };
 
 inline constexpr NamedValue<Aov> kAovNames[] = {
-    {"albedo", Aov::kAlbedo},        {"normal", Aov::kNormal},
-    {"depth", Aov::kDepth},          {"position", Aov::kPosition},
-    {"object_id", Aov::kObjectId},   {"material_id", Aov::kMaterialId},
+    {"albedo", Aov::kAlbedo},     {"normal", Aov::kNormal},      {"depth", Aov::kDepth},
+    {"position", Aov::kPosition}, {"object_id", Aov::kObjectId}, {"material_id", Aov::kMaterialId},
     {"variance", Aov::kVariance}};
 
 inline constexpr uint32_t aov_bit(Aov aov) { return 1u << uint32_t(aov); }

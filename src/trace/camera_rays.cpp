@@ -22,7 +22,8 @@ Ray CameraRays::generate(Vec2 film_position, Vec2 lens_sample) const {
     const double ndc_y = 1.0 - 2.0 * film_position.y / height_;  // rows go down, NDC y goes up
     Ray ray;
     if (camera_.projection == Projection::kEquirectangular) {
-        const double longitude = ndc_x * glm::pi<double>(), latitude = ndc_y * 0.5 * glm::pi<double>();
+        const double longitude = ndc_x * glm::pi<double>(),
+                     latitude = ndc_y * 0.5 * glm::pi<double>();
         const glm::dvec3 view(std::cos(latitude) * std::sin(longitude), std::sin(latitude),
                               -std::cos(latitude) * std::cos(longitude));
         ray.origin = eye_;
@@ -48,7 +49,8 @@ Ray CameraRays::generate(Vec2 film_position, Vec2 lens_sample) const {
         const double along = glm::dot(direction, glm::normalize(forward));
         const glm::dvec3 focus = eye + direction * (double(camera_.focus_distance) / along);
         const Vec2 disk = sample_concentric_disk(lens_sample) * camera_.aperture_radius;
-        const glm::dvec3 origin = eye + world_from_view_directions_ * glm::dvec3(disk.x, disk.y, 0.0);
+        const glm::dvec3 origin =
+            eye + world_from_view_directions_ * glm::dvec3(disk.x, disk.y, 0.0);
         ray.origin = Vec3(origin);
         ray.direction = Vec3(glm::normalize(focus - origin));
         return ray;

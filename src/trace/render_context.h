@@ -20,14 +20,19 @@ namespace glint {
 // eighth) as pbrt scales its ray differentials, since the samples themselves then cover the
 // pixel. Orthographic pixels keep their width; equirectangular ones span π / height.
 inline RayCone camera_ray_cone(const Camera& camera, const TraceSettings& t) {
-    const float samples = std::max(0.125f, 1.0f / std::sqrt(float(std::max(1, t.samples_per_pixel))));
+    const float samples =
+        std::max(0.125f, 1.0f / std::sqrt(float(std::max(1, t.samples_per_pixel))));
     const float height = float(t.height);
     switch (camera.projection) {
-        case Projection::kOrthographic: return {camera.ortho_height / height * samples, 0.0f};
-        case Projection::kEquirectangular: return {0.0f, glm::pi<float>() / height * samples};
-        case Projection::kPerspective: break;
+        case Projection::kOrthographic:
+            return {camera.ortho_height / height * samples, 0.0f};
+        case Projection::kEquirectangular:
+            return {0.0f, glm::pi<float>() / height * samples};
+        case Projection::kPerspective:
+            break;
     }
-    return {0.0f, 2.0f * std::tan(0.5f * glm::radians(camera.vertical_fov_degrees)) / height * samples};
+    return {0.0f,
+            2.0f * std::tan(0.5f * glm::radians(camera.vertical_fov_degrees)) / height * samples};
 }
 
 // What every integrator reads while rendering one frame; built once, shared by all threads.
@@ -41,7 +46,7 @@ struct RenderContext {
     EnvironmentLight environment;  // what rays that leave the scene see
     LightSampler lights;           // for the physically based integrators
     SceneMipmaps mipmaps;          // texture filtering by ray cones
-    RayCone camera_cone;  // camera_ray_cone's
+    RayCone camera_cone;           // camera_ray_cone's
 
     RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
