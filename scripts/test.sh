@@ -15,6 +15,7 @@ for preset in release asan; do
     cmake --build --preset "$preset" -j "$jobs"
     echo "== $preset: test"
     ctest --preset "$preset" -j "$jobs"
-    # The installed package: the example built against it alone (docs/api.md).
-    [ "$preset" = release ] && bash scripts/check-install.sh build/release
+    # The installed package: the example built against it alone (docs/api.md). An `if`, not
+    # `&&`: a false test would be the loop's, and so the script's, exit status.
+    if [ "$preset" = release ]; then bash scripts/check-install.sh build/release; fi
 done
