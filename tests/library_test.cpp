@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "glint/glint.h"
 #include "io/image_io.h"
+#include "io/scene_loader.h"
 #include "support/cli_run.h"
 #include "support/test_support.h"
 
@@ -197,10 +200,56 @@ TEST(Aov, TheCommandLineWritesNamedExrChannels) {
     std::vector<std::string> sorted_want = want;
     std::sort(sorted_want.begin(), sorted_want.end());
     EXPECT_EQ(names, sorted_want);
+    // The Z channel is what the depth method writes for the same camera samples.
+    const std::string depth = (dir.path() / "depth.pfm").string();
+    ASSERT_EQ(
+        test::run_glint("render --integrator depth --spp 2 --width 32 --height 24 -o " + depth)
+            .status,
+        0);
+    const Image reference = read_pfm(depth);
+    const std::vector<float> z = read_exr_channel(out, "Z");
+    ASSERT_EQ(z.size(), reference.pixels.size());
+    for (size_t i = 0; i < z.size(); ++i)
+        ASSERT_NEAR(z[i], reference.pixels[i].x, 1e-5f * reference.pixels[i].x + 1e-6f) << i;
+    EXPECT_THROW(read_exr_channel(out, "nope"), InputError);
     EXPECT_EQ(test::run_glint("render --aov albedo -o " + (dir.path() / "a.png").string()).status,
               2);
     EXPECT_EQ(test::run_glint("render --integrator raster --aov albedo -o " + out).status, 2);
     EXPECT_EQ(test::run_glint("render --aov shadow -o " + out).status, 2);
+}
+
+// A glTF orthographic camera (Khronos' Cameras model, with its nodes' cameras swapped so that
+// the orthographic one is used): ymag is half the view's height, and the square it looks at
+// fills the same part of the image at any distance.
+TEST(Cameras, GltfOrthographicCameraIsImported) {
+    GLINT_REQUIRE_SHARED();
+    const auto source = test::assets_dir() / "gltf/khronos-sample-models/Cameras/glTF";
+    test::TempDir dir;
+    std::filesystem::copy_file(source / "simpleSquare.bin", dir.path() / "simpleSquare.bin");
+    nlohmann::json gltf = nlohmann::json::parse(std::ifstream(source / "Cameras.gltf"));
+    ASSERT_EQ(gltf["cameras"][1]["type"], "orthographic");
+    gltf["nodes"][1]["camera"] = 1;
+    gltf["nodes"][2]["camera"] = 0;
+    const std::string path = dir.file("ortho.gltf", gltf.dump());
+    Diagnostics diagnostics;
+    Scene scene = load_scene(path, diagnostics);
+    EXPECT_EQ(scene.camera.projection, Projection::kOrthographic);
+    EXPECT_FLOAT_EQ(scene.camera.ortho_height, 2.0f);
+    for (const std::string& w : diagnostics.warnings)
+        EXPECT_EQ(w.find("camera"), std::string::npos) << w;
+    RenderSettings settings;
+    settings.method = Method::kDepth;
+    settings.width = settings.height = 40;
+    const Image near = glint::render(scene, settings);
+    scene.camera.world_from_view[3] += Vec4(0.0f, 0.0f, 5.0f, 0.0f);  // 5 units further back
+    const Image far = glint::render(scene, settings);
+    int covered = 0;
+    for (size_t i = 0; i < near.pixels.size(); ++i) {
+        EXPECT_EQ(near.pixels[i].x > 0.0f, far.pixels[i].x > 0.0f) << i;
+        covered += near.pixels[i].x > 0.0f;
+    }
+    EXPECT_GT(covered, 100);
+    EXPECT_LT(covered, 1600);
 }
 
 // The public API: load, edit the camera, render; the same image the command line writes for

@@ -125,6 +125,15 @@ void write_pfm(const std::string& path, const Image& image) {
     write_file(path, bytes);
 }
 
+// The data window's width and height; throws InputError for one glint will not allocate.
+std::pair<int, int> data_window_size(const std::string& path, const Imath::Box2i& window) {
+    const int64_t width = int64_t(window.max.x) - window.min.x + 1,
+                  height = int64_t(window.max.y) - window.min.y + 1;
+    if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16))
+        throw InputError(path, "dataWindow", "unusable image size");
+    return {int(width), int(height)};
+}
+
 }  // namespace
 
 void check_image_output(const std::string& path, bool layers) {
@@ -169,9 +178,7 @@ Image read_exr(const std::string& path) {
     try {
         Imf::InputFile file(path.c_str());
         const Imath::Box2i window = file.header().dataWindow();
-        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
-        if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16))
-            throw InputError(path, "dataWindow", "unusable image size");
+        const auto [width, height] = data_window_size(path, window);
         Image image(width, height);
         // The slices are addressed from the data window's origin, wherever it lies.
         char* base =
@@ -210,9 +217,7 @@ std::vector<float> read_exr_channel(const std::string& path, const std::string& 
         if (!file.header().channels().findChannel(channel))
             throw InputError(path, channel, "no such channel");
         const Imath::Box2i window = file.header().dataWindow();
-        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
-        if (width <= 0 || height <= 0 || width > (1 << 16) || height > (1 << 16))
-            throw InputError(path, "dataWindow", "unusable image size");
+        const auto [width, height] = data_window_size(path, window);
         std::vector<float> values(size_t(width) * size_t(height));
         char* base =
             reinterpret_cast<char*>(values.data()) -

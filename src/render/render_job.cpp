@@ -96,6 +96,7 @@ void render_shares(const Scene& scene, const RenderSettings& settings, const Sha
                    RenderStatus& status) {
     check_image_fits(settings.width, settings.height, settings.samples_per_pixel);
     check_crop(settings);
+    check_aovs(settings);
     check_scene_coordinates(scene);
     check_camera_supported(scene.camera, settings.method);
     const MethodInfo& method = method_info(settings.method);
@@ -103,6 +104,9 @@ void render_shares(const Scene& scene, const RenderSettings& settings, const Sha
     if (method.needs_accelerator) accelerator = make_accelerator(scene, settings.accelerator);
     method.render({scene, settings, progress, progressive, shares, accelerator.get()}, film,
                   status);
+    // The AOVs trace the same accelerator (every method with AOVs has one).
+    if (const uint32_t geometric = settings.aovs & ~aov_bit(Aov::kVariance); geometric)
+        status.aovs = render_geometric_aovs(scene, *accelerator, settings.trace(), geometric);
 }
 
 }  // namespace glint

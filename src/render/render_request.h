@@ -3,10 +3,12 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "accel/accelerator.h"
 #include "core/progress.h"
 #include "film/image.h"
+#include "film/image_layers.h"
 #include "render/render_settings.h"
 #include "scene/scene.h"
 #include "trace/progressive_renderer.h"
@@ -31,6 +33,8 @@ struct RenderStatus {
     std::string report;              // what mlt and radiosity tell about their run (one line)
     std::optional<CullStats> cull;   // raster: the frame's visibility culling
     std::optional<Image> level_map;  // raster with settings.level_map
+    // settings.aovs but variance, whole-frame (render_with_aovs crops them and adds variance).
+    std::vector<ImageLayer> aovs;
 };
 
 }  // namespace glint

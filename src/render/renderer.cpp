@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <memory>
 #include <string>
 
 #include <fmt/core.h>
@@ -10,7 +9,6 @@
 #include "core/error.h"
 #include "render/method.h"
 #include "render/render_job.h"
-#include "trace/render_context.h"
 
 namespace glint {
 
@@ -92,14 +90,7 @@ RenderOutput render_with_aovs(const Scene& scene, const RenderSettings& settings
     const PixelRect region = region_of(settings.crop, settings.width, settings.height);
     RenderOutput output{crop_image(film.image(), region), {}};
     if (settings.aovs == 0) return output;
-    const uint32_t geometric = settings.aovs & ~aov_bit(Aov::kVariance);
-    if (geometric) {
-        const std::unique_ptr<Accelerator> accelerator =
-            make_accelerator(scene, settings.accelerator);
-        const RenderContext context(scene, settings.trace(), *accelerator);
-        for (ImageLayer& layer : render_geometric_aovs(context, geometric))
-            output.layers.push_back(crop_layer(layer, region));
-    }
+    for (const ImageLayer& layer : out.aovs) output.layers.push_back(crop_layer(layer, region));
     if (settings.aovs & aov_bit(Aov::kVariance))
         output.layers.push_back(crop_layer(moments.variance_of_mean(film.shares.count()), region));
     return output;

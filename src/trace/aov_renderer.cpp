@@ -30,7 +30,13 @@ bool is_specular(const Material& m, const SurfaceTexels& texels) {
     return m.reflectivity >= 1.0f || m.transmission >= 1.0f;
 }
 
-SurfaceSample trace_surface(const RenderContext& ctx, Ray ray) {
+// What the AOVs read: the scene and rays into it, none of a render's lights or mipmaps.
+struct AovContext {
+    const Scene& scene;
+    const Accelerator& accelerator;
+};
+
+SurfaceSample trace_surface(const AovContext& ctx, Ray ray) {
     SurfaceSample out;
     Hit hit;
     for (int bounce = 0; bounce <= kMaxSpecularBounces; ++bounce) {
@@ -64,8 +70,9 @@ SurfaceSample trace_surface(const RenderContext& ctx, Ray ray) {
 
 }  // namespace
 
-std::vector<ImageLayer> render_geometric_aovs(const RenderContext& ctx, uint32_t aovs) {
-    const TraceSettings& s = ctx.settings;
+std::vector<ImageLayer> render_geometric_aovs(const Scene& scene, const Accelerator& accelerator,
+                                              const TraceSettings& s, uint32_t aovs) {
+    const AovContext ctx{scene, accelerator};
     const int width = s.width, height = s.height;
     auto wanted = [&](Aov aov) { return (aovs & aov_bit(aov)) != 0; };
     ImageLayer albedo("albedo", {"R", "G", "B"}, width, height);

@@ -3,9 +3,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "accel/accelerator.h"
 #include "core/named_values.h"
 #include "film/image_layers.h"
-#include "trace/render_context.h"
+#include "scene/scene.h"
+#include "trace/trace_settings.h"
 
 namespace glint {
 
@@ -39,6 +41,7 @@ inline constexpr int kMaxAovSamples = 64;
 // The layers of `aovs` (a set of aov_bit) except variance, in the order of Aov, for the whole
 // width × height image; pixels outside settings.region stay zero. Misses: zero albedo, normal,
 // depth and position, id −1.
-std::vector<ImageLayer> render_geometric_aovs(const RenderContext& context, uint32_t aovs);
+std::vector<ImageLayer> render_geometric_aovs(const Scene& scene, const Accelerator& accelerator,
+                                              const TraceSettings& settings, uint32_t aovs);
 
 }  // namespace glint
