@@ -98,8 +98,10 @@ victim=$(rank_pid 2 stopped.pfm)
 [ -n "$victim" ] || fail "rank 2 never started"
 sleep 1.5
 kill -STOP "$victim"
-for _ in $(seq 600); do [ -e stopped.pfm ] && break; sleep 0.1; done
-[ -e stopped.pfm ] || fail "no image without the stopped rank: $(cat stopped.log)"
+# The same budget as the lost rank's: the two live ranks render the whole long job, which under
+# ASan on a loaded 2-core machine takes minutes (60 s was too little once in CI).
+for _ in $(seq 2500); do [ -e stopped.pfm ] && break; sleep 0.1; done
+[ -e stopped.pfm ] || fail "no image without the stopped rank after 250 s: $(cat stopped.log)"
 kill -CONT "$victim"
 wait "$job" || fail "the job did not end after the stopped rank woke: $(cat stopped.log)"
 cmp -s one-long.pfm stopped.pfm || fail "the job without the stopped rank differs"
