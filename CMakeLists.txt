@@ -32,6 +32,8 @@ if(GLINT_MPI)
     endif()
 endif()
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")

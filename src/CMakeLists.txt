@@ -59,13 +59,20 @@ glint_layer(visibility USES core scene film
             visibility/debug_views.cpp visibility/level_generator.cpp)
 
 glint_layer(render USES core scene film io shading accel trace raster radiosity visibility
-    SOURCES render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp
+    SOURCES render/live_view.cpp render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp
             render/ray_methods.cpp render/render_job.cpp render/render_options.cpp render/renderer.cpp)
+
+# The interactive viewer (glint view): SDL2 for the window, Dear ImGui for its panel.
+glint_layer(viewer USES core scene film io render visibility accel
+    SOURCES viewer/fly_camera.cpp viewer/imgui_sdl_draw.cpp viewer/input_log.cpp
+            viewer/view_state.cpp viewer/viewer_loop.cpp viewer/viewer_panel.cpp
+            viewer/viewer_session.cpp viewer/viewer_window.cpp
+    PRIVATE_LIBRARIES PkgConfig::SDL2 PkgConfig::IMGUI)
 
 # The farm's scheduling; its MPI transport where MPI was found (docs/farm.md).
 set(GLINT_FARM_SOURCES farm/chunking.cpp)
 set(GLINT_APP_SOURCES app/farm_commands.cpp app/info_command.cpp app/interrupt.cpp
-    app/level_commands.cpp app/render_command.cpp)
+    app/level_commands.cpp app/render_command.cpp app/view_command.cpp)
 if(MPI_CXX_FOUND)
     list(APPEND GLINT_FARM_SOURCES farm/mpi_farm.cpp)
     list(APPEND GLINT_APP_SOURCES app/mpi_commands.cpp)
@@ -73,7 +80,7 @@ endif()
 glint_layer(farm USES core film SOURCES ${GLINT_FARM_SOURCES}
     LIBRARIES $<$<BOOL:${MPI_CXX_FOUND}>:MPI::MPI_CXX>)
 
-glint_layer(app USES core scene film io render trace raster radiosity visibility farm
+glint_layer(app USES core scene film io render trace raster radiosity visibility farm viewer
     SOURCES ${GLINT_APP_SOURCES}
     PRIVATE_LIBRARIES CLI11::CLI11)
 if(MPI_CXX_FOUND)

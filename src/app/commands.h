@@ -22,6 +22,7 @@ struct RenderArgs {
     std::string output = "render.png";
     std::vector<TableFlag> table_flags;  // the render settings, one per flag of the table
     std::optional<std::string> fog_evaluation;
+    bool no_fog = false;
     int threads = 0;
     bool exr_half = false;
     bool png_linear = false;
@@ -67,6 +68,12 @@ struct WalkArgs {
     double mpi_timeout = 30.0;
 };
 
+struct ViewArgs {
+    RenderArgs render;  // the scene, its settings flags and camera: the view's start
+    std::optional<std::string> replay, record, stats_json;
+    std::vector<std::string> screenshots, captures;  // FRAME:FILE
+};
+
 struct InfoArgs {
     std::string scene;
 };
@@ -76,6 +83,7 @@ void add_info_options(CLI::App& command, InfoArgs& args);
 void add_gen_level_options(CLI::App& command, GenLevelArgs& args);
 void add_walk_options(CLI::App& command, WalkArgs& args);
 void add_merge_options(CLI::App& command, MergeArgs& args);
+void add_view_options(CLI::App& command, ViewArgs& args);
 
 // Each returns the process exit status; InputError propagates to main.
 int run_render(const RenderArgs& args);
@@ -83,5 +91,6 @@ int run_info(const InfoArgs& args);
 int run_gen_level(const GenLevelArgs& args);
 int run_walk(const WalkArgs& args);
 int run_merge(const MergeArgs& args);
+int run_view(const ViewArgs& args);
 
 }  // namespace glint

@@ -31,6 +31,10 @@ int main(int argc, char** argv) {
     CLI::App* merge = app.add_subcommand(
         "merge", "Add up the parts of a render (glint render --part K/N) into its image");
     glint::add_merge_options(*merge, merge_args);
+    glint::ViewArgs view_args;
+    CLI::App* view = app.add_subcommand(
+        "view", "Fly through a scene in a window, switching methods, culling and fog live");
+    glint::add_view_options(*view, view_args);
 
     try {
         app.parse(argc, argv);
@@ -52,12 +56,14 @@ int main(int argc, char** argv) {
                         : gen_level->parsed() ? "generating the level"
                         : walk->parsed()      ? "walking the level"
                         : merge->parsed()     ? "merging the parts"
+                        : view->parsed()      ? "viewing the scene"
                                               : "reading the scene";
     try {
         if (render->parsed()) return glint::run_render(render_args);
         if (gen_level->parsed()) return glint::run_gen_level(gen_level_args);
         if (walk->parsed()) return glint::run_walk(walk_args);
         if (merge->parsed()) return glint::run_merge(merge_args);
+        if (view->parsed()) return glint::run_view(view_args);
         return glint::run_info(info_args);
     } catch (const glint::InputError& e) {
         fmt::print(stderr, "glint: error: {}\n", e.what());

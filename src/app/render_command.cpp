@@ -160,6 +160,7 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     }
     cmd.add_option("--fog-eval", a.fog_evaluation,
                    "Where the rasterizer evaluates fog: " + names_of(kFogEvaluationNames));
+    cmd.add_flag("--no-fog", a.no_fog, "Render without the scene's fog");
     cmd.add_flag("--png-linear", a.png_linear,
                  "PNG holds clamped linear values, no exposure, tone map or sRGB");
     cmd.add_flag("--dither", a.dither, "Dither before 8-bit PNG output against banding");
@@ -222,6 +223,7 @@ PreparedRender prepare_render(const RenderArgs& args, bool report) {
     settings.level_overlay = args.overlay;
     settings.level_map = args.map.has_value();
     apply_camera_overrides(args, scene);
+    if (args.no_fog) scene.fog = FogSettings{};
     if (args.fog_evaluation)
         scene.fog.evaluation = parse_named(kFogEvaluationNames, *args.fog_evaluation,
                                            "fog evaluation", "", "--fog-eval");

@@ -91,6 +91,13 @@ void RasterRenderer::subdivide_for_fog(TriangleBatch& batch) const {
         subdivide(batch, fog.vertex_tessellation);
 }
 
+void RasterRenderer::resize(int width, int height) {
+    if (width == settings_.width && height == settings_.height) return;
+    settings_.width = width;
+    settings_.height = height;
+    target_ = FrameBuffer(width, height, Color(0.0f));
+}
+
 std::vector<uint32_t> RasterRenderer::triangle_counts() const {
     std::vector<uint32_t> counts;
     for (const PreparedInstance& prepared : instances_) {

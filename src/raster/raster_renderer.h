@@ -33,6 +33,8 @@ class RasterRenderer {
     // instances it marks (visibility culling's verdict, one entry per instance).
     const Image& render(const Camera& camera, RasterShading shading,
                         const std::vector<uint8_t>* draw = nullptr);
+    // Frames of another size from now on (the placed triangles are kept).
+    void resize(int width, int height);
     // The triangles each instance is drawn with (infinite planes: their grid around the eye).
     std::vector<uint32_t> triangle_counts() const;
 

@@ -1,27 +1,44 @@
 #include "render/raster_view.h"
 
-#include "raster/raster_renderer.h"
-#include "visibility/culler.h"
 #include "visibility/debug_views.h"
 
 namespace glint {
 
-void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
-    const Scene& scene = request.scene;
-    const RenderSettings& settings = request.settings;
-    RasterRenderer renderer(scene, settings.raster());
-    VisibilityCuller culler(scene, renderer.triangle_counts());
-    CullStats stats;
+RasterView::RasterView(const Scene& scene, const RenderSettings& settings)
+    : scene_(scene),
+      renderer_(scene, settings.raster()),
+      culler_(scene, renderer_.triangle_counts()) {}
+
+const Image& RasterView::draw(const Camera& camera, const RenderSettings& settings,
+                              CullStats& stats) {
+    renderer_.resize(settings.width, settings.height);
     const float aspect = float(settings.width) / float(settings.height);
     // The culler's portal, occluder and fog stages reason from an eye point.
-    const CullLevel level = scene.camera.projection == Projection::kPerspective
+    const CullLevel level = camera.projection == Projection::kPerspective
                                 ? settings.cull
                                 : std::min(settings.cull, CullLevel::kFrustum);
-    const std::vector<uint8_t>& draw = culler.cull(scene.camera, aspect, level, &stats);
-    Image image = renderer.render(scene.camera, settings.shading, &draw);
-    if (settings.level_overlay) draw_level_overlay(image, scene.camera, scene.level, culler);
+    const std::vector<uint8_t>& draw = culler_.cull(camera, aspect, level, &stats);
+    if (settings.level_overlay) {
+        frame_ = renderer_.render(camera, settings.shading, &draw);
+        draw_level_overlay(frame_, camera, scene_.level, culler_);
+        return frame_;
+    }
+    return renderer_.render(camera, settings.shading, &draw);
+}
+
+Image RasterView::map(const Camera& camera, float aspect, int size) const {
+    return level_map(scene_.level, camera, aspect, culler_, size);
+}
+
+void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
+    const RenderSettings& settings = request.settings;
+    RasterView view(request.scene, settings);
+    CullStats stats;
+    const Image& image = view.draw(request.scene.camera, settings, stats);
     status.cull = stats;
-    if (settings.level_map) status.level_map = level_map(scene.level, scene.camera, aspect, culler);
+    if (settings.level_map)
+        status.level_map =
+            view.map(request.scene.camera, float(settings.width) / float(settings.height), 1024);
     if (request.progress) request.progress->finish();
     for (uint32_t band : request.shares.shares()) film.add_band(band, image);
 }

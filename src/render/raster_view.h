@@ -1,14 +1,37 @@
 #pragma once
 
+#include <vector>
+
 #include "film/image.h"
+#include "raster/raster_renderer.h"
 #include "render/render_request.h"
+#include "visibility/culler.h"
 
 namespace glint {
 
-// The method table's entry for `raster`: the scene drawn by the software rasterizer behind
-// visibility culling (settings.cull), with the culling's statistics, overlay and map. The whole
-// frame is drawn whatever bands are asked for (a frame takes milliseconds; a farm splits frame
-// sequences instead).
+// The rasterizer behind visibility culling, kept from frame to frame: `glint render`'s raster
+// method draws one frame with it, the viewer every frame, so both give the same pixels for the
+// same camera and settings. The scene must outlive it.
+class RasterView {
+  public:
+    RasterView(const Scene& scene, const RenderSettings& settings);
+
+    // The frame from `camera` at settings' size, shading and culling (with the level overlay
+    // when settings ask for it); valid until the next call.
+    const Image& draw(const Camera& camera, const RenderSettings& settings, CullStats& stats);
+    // The top-down map of the last frame's culling.
+    Image map(const Camera& camera, float aspect, int size) const;
+
+  private:
+    const Scene& scene_;
+    RasterRenderer renderer_;
+    VisibilityCuller culler_;
+    Image frame_;
+};
+
+// The method table's entry for `raster`: one RasterView frame from the scene's camera, with the
+// culling's statistics and map. The whole frame is drawn whatever bands are asked for (a frame
+// takes milliseconds; a farm splits frame sequences instead).
 void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status);
 
 }  // namespace glint

@@ -1,0 +1,52 @@
+#include "render/live_view.h"
+
+#include "render/method.h"
+#include "render/method_limits.h"
+#include "render/render_job.h"
+
+namespace glint {
+
+const Accelerator& LiveView::accelerator(AcceleratorKind kind) {
+    if (!accelerator_ || accelerator_kind_ != kind) {
+        accelerator_ = make_accelerator(scene_, kind);
+        accelerator_kind_ = kind;
+    }
+    return *accelerator_;
+}
+
+LiveFrame LiveView::frame(const RenderSettings& settings) {
+    check_camera_supported(scene_.camera, settings.method);
+    LiveFrame out;
+    if (settings.method == Method::kRaster) {
+        if (!raster_) raster_ = std::make_unique<RasterView>(scene_, settings);
+        CullStats stats;
+        out.image = &raster_->draw(scene_.camera, settings, stats);
+        out.cull = stats;
+        return out;
+    }
+    const MethodInfo& method = method_info(settings.method);
+    const Accelerator* accel =
+        method.needs_accelerator ? &accelerator(settings.accelerator) : nullptr;
+    const uint32_t shares = job_shares(settings);
+    const bool passes = method.shares == ShareKind::kPasses;
+    if (!passes || !film_ || film_->kind != method.shares || film_->width != settings.width ||
+        film_->height != settings.height || film_->shares.count() > shares) {
+        film_.emplace(method.shares, settings.width, settings.height, shares);
+        film_->content = method.output;
+    }
+    film_->job_shares = shares;  // a raised pass count goes on from the passes held
+    const uint32_t held = uint32_t(film_->shares.count());
+    if (!passes || held < shares) {
+        const ShareSet todo = passes ? ShareSet::range(held, held + 1) : ShareSet::all(shares);
+        const ProgressiveOptions progressive;
+        RenderStatus status;
+        method.render({scene_, settings, nullptr, progressive, todo, accel}, *film_, status);
+        image_ = film_->image();
+    }
+    out.image = &image_;
+    out.passes = passes ? uint32_t(film_->shares.count()) : 0;
+    out.converged = !passes || out.passes >= shares;
+    return out;
+}
+
+}  // namespace glint
