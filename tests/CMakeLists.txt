@@ -9,6 +9,7 @@ add_executable(glint_tests
     gltf_markers_test.cpp
     obj_conformance_test.cpp
     library_test.cpp
+    viewer_cli_test.cpp
 )
 target_compile_definitions(glint_tests PRIVATE
     GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

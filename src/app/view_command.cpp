@@ -58,17 +58,18 @@ void add_view_options(CLI::App& cmd, ViewArgs& a) {
     cmd.add_option("--fov", r.fov, "Vertical field of view in degrees");
     cmd.add_option("--threads", r.threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd.add_option("--replay", a.replay, "Replay recorded input (--record) headless, fixed step");
-    cmd.add_option("--record", a.record, "Write the session's input to FILE when it ends");
+    cmd.add_option("--record", a.record,
+                   "Write the session's input to FILE when it ends (with --replay: what it "
+                   "replayed)");
     cmd.add_option("--screenshot-at", a.screenshots,
                    "FRAME:FILE: write frame FRAME as rendered (.png, .exr, .pfm); headless");
     cmd.add_option("--capture-at", a.captures,
                    "FRAME:FILE.png: write the window at frame FRAME, panel included; headless");
-    cmd.add_option("--stats-json", a.stats_json, "Write every frame's culling statistics to FILE");
+    cmd.add_option("--stats-json", a.stats_json,
+                   "Write the culling statistics of every raster frame to FILE");
 }
 
 int run_view(const ViewArgs& args) {
-    if (args.replay && args.record)
-        throw InputError("", "--record", "records an interactive session: not with --replay");
     ViewerRun run;
     if (args.replay) run.replay = read_input_log(*args.replay);
     run.record = args.record;
@@ -78,10 +79,15 @@ int run_view(const ViewArgs& args) {
     PreparedRender job = prepare_render(args.render, true);
     if (job.scene.camera.projection != Projection::kPerspective)
         fmt::print(stderr, "warning: the viewer flies a perspective pinhole camera\n");
-    ViewerStart start{args.render.scene, {}, job.write};
+    ViewerStart start{args.render.scene, {}, {}, job.write};
     for (const TableFlag& flag : args.render.table_flags)
         if (flag.cli->count() > 0 && !keys_set(*flag.option))
             start.fixed_flags.emplace_back(flag.option, flag.word);
+    const RenderArgs& r = args.render;
+    for (const auto& [flag, value] : {std::pair{"--eye", r.eye}, {"--look-at", r.look_at}})
+        if (value) start.camera_flags.insert(start.camera_flags.end(), {flag, *value});
+    if (r.fov)
+        start.camera_flags.insert(start.camera_flags.end(), {"--fov", fmt::format("{}", *r.fov)});
     run.width = job.settings.width;
     run.height = job.settings.height;
     ThreadLimit threads(args.render.threads);

@@ -26,8 +26,12 @@ InputLog read_input_log(const std::string& path) {
     const JsonValue log(root, path);
     log.only_keys({"time_step", "width", "height", "frames", "events"});
     InputLog out;
-    out.time_step = log.get_positive("time_step", float(out.time_step));
-    if (out.time_step > 1.0) log.at("time_step").fail("must be at most 1 second");
+    if (const std::optional<JsonValue> step = log.find("time_step")) {
+        if (!step->raw().is_number()) step->fail("must be a number of seconds");
+        out.time_step = step->raw().get<double>();
+        if (!(out.time_step > 0.0 && out.time_step <= 1.0))
+            step->fail("must be more than 0 and at most 1 second");
+    }
     out.width = int(log.at("width").as_integer(1, kMaxSide));
     out.height = int(log.at("height").as_integer(1, kMaxSide));
     out.frames = int(log.at("frames").as_integer(1, 10'000'000));

@@ -62,7 +62,8 @@ int run_viewer(ViewerSession& session, const ViewerRun& run) {
     size_t next_event = 0;
     bool minimized = false;
     int shots_taken = 0;
-    std::vector<CullStats> stats;
+    std::vector<CullStats> stats;  // of the raster frames
+    std::vector<int> stats_frames;
     LoopTiming timing;
     Clock::time_point last = Clock::now(), second = last;
     int frames_this_second = 0;
@@ -85,7 +86,10 @@ int run_viewer(ViewerSession& session, const ViewerRun& run) {
             session.handle(e);
             if (run.record) recorded.events.push_back({frame, e});
         }
-        if (session.quit_requested()) break;
+        if (session.quit_requested()) {
+            ++frame;  // the quit is this frame's event: the log holds it
+            break;
+        }
         const double elapsed = std::min(milliseconds_since(last) / 1000.0, 0.1);
         last = Clock::now();
         if (minimized) {  // nothing to draw: wait for the window to come back
@@ -93,7 +97,10 @@ int run_viewer(ViewerSession& session, const ViewerRun& run) {
             continue;
         }
         const ViewFrame& shown = session.advance(fixed_step ? time_step : elapsed);
-        stats.push_back(shown.cull.value_or(CullStats{}));
+        if (shown.cull) {
+            stats.push_back(*shown.cull);
+            stats_frames.push_back(frame);
+        }
         const ImageWriteOptions& write = session.write_options();
         const Image& image = *shown.image;
         std::vector<uint8_t> inset;
@@ -128,7 +135,7 @@ int run_viewer(ViewerSession& session, const ViewerRun& run) {
         recorded.frames = std::max(frame, 1);
         write_input_log(*run.record, recorded);
     }
-    if (run.stats_json) write_cull_stats_json(*run.stats_json, stats);
+    if (run.stats_json) write_cull_stats_json(*run.stats_json, stats, stats_frames);
     return 0;
 }
 

@@ -17,8 +17,8 @@ struct ViewerRun {
     std::optional<std::string> record;  // write the session's input here at the end
     std::vector<std::pair<int, std::string>> screenshots;  // frame → the frame as rendered
     std::vector<std::pair<int, std::string>> captures;     // frame → the window, panel included
-    std::optional<std::string> stats_json;                 // every frame's culling statistics
-    int width = 1280, height = 720;                        // the window at the start
+    std::optional<std::string> stats_json;  // the culling statistics of every raster frame
+    int width = 1280, height = 720;         // the window at the start
 
     bool headless() const { return replay || !screenshots.empty() || !captures.empty(); }
 };

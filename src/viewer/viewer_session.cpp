@@ -149,7 +149,8 @@ const ViewFrame& ViewerSession::advance(double seconds) {
         const double duration =
             kPathSecondsPerStep * double(std::max<size_t>(scene_.level.camera_path.size(), 2) - 1);
         path_time_ = std::min(path_time_ + seconds, duration);
-        camera_ = FlyCamera(camera_on_path(scene_, float(path_time_ / duration)));
+        // Not kept as the path makes it: the view must print as --eye/--look-at flags.
+        camera_ = FlyCamera(camera_on_path(scene_, float(path_time_ / duration)), false);
         if (path_time_ >= duration) state_.playing = false;
     } else {
         const auto held = [&](const char* key) { return held_.count(key) ? 1.0f : 0.0f; };
@@ -208,8 +209,11 @@ std::string ViewerSession::render_command(const std::string& output) const {
     if (method.samples == SampleCount::kPasses)
         line += fmt::format(" --spp {}", std::max<uint32_t>(frame_.passes, 1));
     line += fmt::format(" --width {} --height {}", settings_.width, settings_.height);
-    line += fmt::format(" --eye {} --look-at {} --up 0,1,0 --fov {}", vec3_word(camera_.eye()),
-                        vec3_word(camera_.target()), camera_.fov());
+    if (camera_.moved())
+        line += fmt::format(" --eye {} --look-at {} --up 0,1,0 --fov {}", vec3_word(camera_.eye()),
+                            vec3_word(camera_.target()), camera_.fov());
+    else
+        for (const std::string& word : start_.camera_flags) line += " " + shell_word(word);
     if (scene_fog_.enabled() && !state_.fog) line += " --no-fog";
     if (scene_.fog.mode != FogMode::kNone && settings_.method == Method::kRaster)
         line += fmt::format(" --fog-eval {}", name_of(kFogEvaluationNames, scene_.fog.evaluation));

@@ -23,6 +23,8 @@ struct ViewerStart {
     // The command line's render flags that the keys don't set: each is passed on where the
     // method shown reads it.
     std::vector<std::pair<const RenderOption*, std::string>> fixed_flags;
+    // The camera flags it was given (--eye X …): the start view, until the camera moves.
+    std::vector<std::string> camera_flags;
     ImageWriteOptions write;
 };
 

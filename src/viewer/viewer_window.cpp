@@ -46,14 +46,26 @@ void upload(SDL_Renderer* renderer, SDL_Texture*& texture, int& held_w, int& hel
 }  // namespace
 
 ViewerWindow::ViewerWindow(const std::string& title, int width, int height, bool headless) {
+    const bool driver_chosen = std::getenv("SDL_VIDEODRIVER") != nullptr;
+    const bool display_named = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+    if (!driver_chosen && !display_named) {
+        if (!headless)
+            throw InputError("", "display",
+                             "no display to open a window on (DISPLAY and WAYLAND_DISPLAY are "
+                             "not set); run glint view on a desktop, or headless with --replay "
+                             "or --screenshot-at");
+        // Straight to the offscreen driver: probing X11 and Wayland only prints complaints.
+        SDL_SetHint(SDL_HINT_VIDEODRIVER, "offscreen");
+    }
     if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) sdl_failure("no display (SDL_Init)");
     const char* driver = SDL_GetCurrentVideoDriver();
-    if (!headless && !std::getenv("SDL_VIDEODRIVER") && driver && without_display(driver)) {
+    if (!headless && !driver_chosen && driver && without_display(driver)) {
         SDL_Quit();
         throw InputError("", "display",
-                         "no display to open a window on (DISPLAY and WAYLAND_DISPLAY are not "
-                         "set); run glint view under a desktop, or headless with --replay or "
-                         "--screenshot-at");
+                         std::string("could not open the display ") +
+                             (std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "") +
+                             " (SDL fell back to its offscreen driver); run glint view on a "
+                             "desktop, or headless with --replay or --screenshot-at");
     }
     window_ = SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, width,
                                height, SDL_WINDOW_RESIZABLE);

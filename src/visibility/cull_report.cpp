@@ -40,11 +40,12 @@ std::string format_cull_stats(const CullStats& s) {
     return out;
 }
 
-void write_cull_stats_json(const std::string& path, const std::vector<CullStats>& frames) {
+void write_cull_stats_json(const std::string& path, const std::vector<CullStats>& frames,
+                           const std::vector<int>& frame_numbers) {
     nlohmann::json out = nlohmann::json::array();
     for (size_t f = 0; f < frames.size(); ++f) {
         const CullStats& s = frames[f];
-        out.push_back({{"frame", f},
+        out.push_back({{"frame", frame_numbers.empty() ? int64_t(f) : frame_numbers[f]},
                        {"camera_in_zone", s.camera_in_zone},
                        {"traversal_overflow", s.traversal_overflow},
                        {"zones_visited", s.zones_visited},
