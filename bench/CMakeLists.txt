@@ -21,3 +21,7 @@ target_link_libraries(visibility_bench PRIVATE glint_render glint_test_support)
 # Cracks where meshes meet: the raster normals view of generated levels against ray casting.
 add_executable(raster_seams raster_seams.cpp)
 target_link_libraries(raster_seams PRIVATE glint_render glint_test_support)
+
+# The viewer's frame loop along a generated level's camera path (glint view).
+add_executable(viewer_bench viewer_bench.cpp)
+target_link_libraries(viewer_bench PRIVATE glint_viewer glint_render glint_test_support)

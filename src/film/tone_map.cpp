@@ -1,6 +1,9 @@
 #include "film/tone_map.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "core/error.h"
@@ -44,7 +47,66 @@ float dither_offset(bool dither, size_t pixel, int width) {
     return (float(kBayer[y & 3][x & 3]) + 0.5f) / 16.0f - 0.5f;
 }
 
+// A radiance channel as to_display_rgb8 shows it: exposed, tone mapped, then encoded.
+float tone_mapped(float v, float scale, ToneMap tone_map) {
+    return tone_map_channel(std::max(0.0f, v * scale), tone_map);
+}
+uint8_t encoded_byte(float t, float offset = 0.0f) { return quantize(srgb_encode(t), offset); }
+uint8_t radiance_byte(float v, float scale, ToneMap tone_map, float offset = 0.0f) {
+    return encoded_byte(tone_mapped(v, scale, tone_map), offset);
+}
+
 }  // namespace
+
+DisplayEncoder::DisplayEncoder(float exposure, ToneMap tone_map)
+    : exposure_(exposure), scale_(std::exp2(exposure)), tone_map_(tone_map), first_(1 << 16) {
+    // Byte k starts at the smallest tone-mapped t in [0, 1] that reaches it, by bisection over
+    // the bit patterns, which order non-negative floats as their values.
+    const auto byte_of = [](uint32_t bits) { return encoded_byte(std::bit_cast<float>(bits)); };
+    const uint32_t one = std::bit_cast<uint32_t>(1.0f);
+    starts_[0] = -INFINITY;
+    for (int k = 1; k <= 256; ++k) {
+        if (k == 256 || byte_of(one) < k) {
+            starts_[k] = INFINITY;
+            continue;
+        }
+        uint32_t lo = 0, hi = one;  // byte_of(hi) >= k
+        while (lo < hi) {
+            const uint32_t mid = lo + (hi - lo) / 2;
+            if (byte_of(mid) >= k)
+                hi = mid;
+            else
+                lo = mid + 1;
+        }
+        starts_[k] = std::bit_cast<float>(lo);
+    }
+    for (uint32_t top = 0; top <= (one >> 16); ++top) first_[top] = byte_of(top << 16);
+}
+
+uint8_t DisplayEncoder::byte(float v) const {
+    const float t = tone_mapped(v, scale_, tone_map_);
+    if (!(t >= 0.0f)) return encoded_byte(t);  // NaN (an infinity through Reinhard's curve)
+    const float in_range = std::min(t, 1.0f);  // the sRGB encoding clamps
+    // The table's byte is that of the smallest float sharing t's top bits: raise it past the
+    // starts t has reached.
+    int k = first_[std::bit_cast<uint32_t>(in_range) >> 16];
+    while (in_range >= starts_[k + 1]) ++k;
+    return uint8_t(k);
+}
+
+void DisplayEncoder::encode(const Image& image, std::vector<uint8_t>& out) const {
+    if (image.content != ImageContent::kRadiance) {
+        out = to_display_rgb8(image, exposure_, tone_map_);
+        return;
+    }
+    static_assert(sizeof(Color) == 3 * sizeof(float));
+    out.resize(image.pixels.size() * 3);
+    const float* in = &image.pixels.data()->x;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1 << 15),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                          for (size_t i = r.begin(); i < r.end(); ++i) out[i] = byte(in[i]);
+                      });
+}
 
 std::vector<uint8_t> to_linear_rgb8(const Image& image, bool dither) {
     std::vector<uint8_t> out(image.pixels.size() * 3);
@@ -74,8 +136,9 @@ std::vector<uint8_t> to_display_rgb8(const Image& image, float exposure, ToneMap
             float v = image.pixels[i][ch];
             switch (image.content) {
                 case ImageContent::kRadiance:
-                    v = srgb_encode(tone_map_channel(std::max(0.0f, v * scale), tone_map));
-                    break;
+                    out[3 * i + ch] =
+                        radiance_byte(v, scale, tone_map, dither_offset(dither, i, image.width));
+                    continue;
                 case ImageContent::kNormal:
                     v = missed_normal ? 0.0f : 0.5f * (v + 1.0f);
                     break;

@@ -25,6 +25,7 @@ struct ShaderUniforms {
     // local_viewer false): the camera's unit backward axis; zero for a local viewer.
     Vec3 infinite_viewer;
     const ImageBasedLighting* environment = nullptr;  // the scene's map; null without one
+    bool untextured = false;  // the material has no texture of any kind (has_textures)
 
     Vec3 world_position(const VertexInput& in) const { return in.position; }
     Vec3 world_normal(const VertexInput& in) const { return in.normal; }
@@ -36,6 +37,12 @@ struct ShaderUniforms {
     // own coordinate set (zero derivatives: the full-resolution level, bilinear).
     SurfaceTexels texels(const Fragment& f, int first) const {
         const SurfaceCoordinates at = read_surface_varyings(f.varyings.v + first);
+        if (untextured) {  // what every lookup's fallback gives, without the lookups
+            SurfaceTexels t;
+            t.base = Color(at.color);
+            t.alpha = at.color.w;
+            return t;
+        }
         return read_surface_texels(*material, at.color, [&](const TextureRef& ref, Vec4 fallback) {
             if (ref.texture < 0) return fallback;
             const int set = ref.uv_set == 1 ? 1 : 0;

@@ -60,7 +60,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
     instances_.reserve(scene.instances.size());
     std::vector<TriangleBatch*> still;  // the instances that do not move, placed together
     for (const Instance& inst : scene.instances) {
-        PreparedInstance& prepared = instances_.emplace_back(PreparedInstance{&inst, {}, {}});
+        PreparedInstance& prepared = instances_.emplace_back(PreparedInstance{&inst, {}, {}, {}});
         if (inst.kind == ShapeKind::kPlane) continue;
         prepared.placed_with = inst.world_from_object.matrix;
         prepared.batches = tessellate_instance(scene, inst, Vec3(0.0f), 0.0f);
@@ -71,15 +71,20 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
     }
     split_t_junctions(still);
     for (PreparedInstance& prepared : instances_)
-        for (TriangleBatch& batch : prepared.batches) subdivide_for_fog(batch);
+        for (TriangleBatch& batch : prepared.batches) {
+            subdivide_for_fog(batch);
+            for (const SurfaceVertex& v : batch.vertices) prepared.bounds.grow(v.position);
+        }
 }
 
 void RasterRenderer::place(PreparedInstance& prepared) const {
     prepared.placed_with = prepared.instance->world_from_object.matrix;
     prepared.batches = tessellate_instance(scene_, *prepared.instance, Vec3(0.0f), 0.0f);
+    prepared.bounds = Bounds3{};
     for (TriangleBatch& batch : prepared.batches) {
         place_in_world(batch, prepared.instance->world_from_object);
         subdivide_for_fog(batch);
+        for (const SurfaceVertex& v : batch.vertices) prepared.bounds.grow(v.position);
     }
 }
 
@@ -124,9 +129,19 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     // centres' distance (the order within a batch is its own).
     std::vector<std::pair<float, const TriangleBatch*>> blended;
     const Vec3 eye = camera.eye();
+    // Opaque instances go nearest first, so that the depth test rejects what they hide before
+    // it is shaded (by the distance from the eye to their bounds; ties keep the scene's order).
+    order_.clear();
     for (size_t i = 0; i < instances_.size(); ++i) {
-        PreparedInstance& prepared = instances_[i];
         if (draw && !(*draw)[i]) continue;
+        const Bounds3& b = instances_[i].bounds;
+        const Vec3 outside = glm::max(glm::max(b.min - eye, eye - b.max), Vec3(0.0f));
+        order_.emplace_back(b.empty() ? 0.0f : glm::dot(outside, outside), uint32_t(i));
+    }
+    std::stable_sort(order_.begin(), order_.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [distance, i] : order_) {
+        PreparedInstance& prepared = instances_[i];
         if (prepared.instance->kind != ShapeKind::kPlane) {
             // An instance moved since it was placed is placed again.
             if (prepared.instance->world_from_object.matrix != prepared.placed_with)
@@ -166,7 +181,8 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
         &scene_,
         &mips_,
         settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2])),
-        image_based_lighting_.get()};
+        image_based_lighting_.get(),
+        !has_textures(material)};
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;

@@ -43,6 +43,7 @@ class RasterRenderer {
         const Instance* instance;
         std::vector<TriangleBatch> batches;  // in world space; empty for planes
         Mat4 placed_with;                    // the transform `batches` were placed with
+        Bounds3 bounds;                      // of `batches`; empty for planes
     };
     void draw_batch(const TriangleBatch& batch, const Camera& camera, RasterShading shading,
                     const SceneFog* fog);
@@ -57,6 +58,7 @@ class RasterRenderer {
     EnvironmentLight environment_;
     std::unique_ptr<ImageBasedLighting> image_based_lighting_;  // with an environment map
     std::vector<PreparedInstance> instances_;
+    std::vector<std::pair<float, uint32_t>> order_;  // per frame: squared distance, instance
     FrameBuffer target_;
     Rasterizer rasterizer_;
 };

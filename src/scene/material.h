@@ -142,6 +142,18 @@ struct Material {
 // One texture of a material at a surface point, or `fallback` without one (or where its
 // transformed coordinates are not finite). `Textures` indexes to textures: the scene's vector, or
 // an array of TextureView on a GPU.
+// Whether any of the material's texture references is set (base colour, emission, transmission,
+// metal/rough, normal, occlusion, the clearcoat, sheen and specular layers' maps).
+inline bool has_textures(const Material& m) {
+    for (const TextureRef* ref :
+         {&m.base_color_map, &m.emission_map, &m.transmission_map, &m.metallic_roughness_map,
+          &m.normal_map, &m.occlusion_map, &m.clearcoat.factor_map, &m.clearcoat.roughness_map,
+          &m.clearcoat.normal_map, &m.sheen.color_map, &m.sheen.roughness_map,
+          &m.specular_layer.factor_map, &m.specular_layer.color_map})
+        if (ref->present()) return true;
+    return false;
+}
+
 template <typename Textures>
 GLINT_HD Vec4 material_texel(const TextureRef& ref, const Textures& textures,
                              const SurfaceCoordinates& at, Vec4 fallback) {
