@@ -2,8 +2,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace glint {
@@ -79,6 +81,9 @@ struct InfoArgs {
 };
 
 void add_render_options(CLI::App& command, RenderArgs& args);
+// The option table's command-line flags (render/render_options.h), but those in `except`.
+void add_table_flags(CLI::App& command, RenderArgs& args,
+                     std::initializer_list<std::string_view> except = {});
 void add_info_options(CLI::App& command, InfoArgs& args);
 void add_gen_level_options(CLI::App& command, GenLevelArgs& args);
 void add_walk_options(CLI::App& command, WalkArgs& args);

@@ -1,5 +1,6 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -145,19 +146,23 @@ ProgressiveOptions progressive_options(const RenderArgs& args,
 
 }  // namespace
 
+void add_table_flags(CLI::App& cmd, RenderArgs& a, std::initializer_list<std::string_view> except) {
+    a.table_flags.reserve(render_options().size());
+    for (const RenderOption& o : render_options()) {
+        if (!o.flag || std::find(except.begin(), except.end(), o.flag) != except.end()) continue;
+        TableFlag& flag = a.table_flags.emplace_back(TableFlag{&o, nullptr, {}});
+        flag.cli =
+            o.is_switch ? cmd.add_flag(o.flag, o.help) : cmd.add_option(o.flag, flag.word, o.help);
+    }
+}
+
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option(
         "scene", a.scene,
         "Scene file (.json, .gltf, .glb, .obj, .ply, .pbrt); default: the built-in scene");
     cmd.add_option("-o,--output", a.output, "Output image: .png (sRGB), .exr or .pfm (linear)")
         ->capture_default_str();
-    a.table_flags.reserve(render_options().size());
-    for (const RenderOption& o : render_options()) {
-        if (!o.flag) continue;
-        TableFlag& flag = a.table_flags.emplace_back(TableFlag{&o, nullptr, {}});
-        flag.cli =
-            o.is_switch ? cmd.add_flag(o.flag, o.help) : cmd.add_option(o.flag, flag.word, o.help);
-    }
+    add_table_flags(cmd, a);
     cmd.add_option("--fog-eval", a.fog_evaluation,
                    "Where the rasterizer evaluates fog: " + names_of(kFogEvaluationNames));
     cmd.add_flag("--no-fog", a.no_fog, "Render without the scene's fog");

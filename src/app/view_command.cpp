@@ -43,14 +43,7 @@ std::vector<std::pair<int, std::string>> frame_files(const std::vector<std::stri
 void add_view_options(CLI::App& cmd, ViewArgs& a) {
     RenderArgs& r = a.render;
     cmd.add_option("scene", r.scene, "Scene file; default: the built-in scene");
-    r.table_flags.reserve(render_options().size());
-    for (const RenderOption& o : render_options()) {
-        if (!o.flag || std::string_view(o.flag) == "--aov" || std::string_view(o.flag) == "--crop")
-            continue;
-        TableFlag& flag = r.table_flags.emplace_back(TableFlag{&o, nullptr, {}});
-        flag.cli =
-            o.is_switch ? cmd.add_flag(o.flag, o.help) : cmd.add_option(o.flag, flag.word, o.help);
-    }
+    add_table_flags(cmd, r, {"--aov", "--crop"});  // a view has neither
     cmd.add_option("--fog-eval", r.fog_evaluation,
                    "Where the rasterizer evaluates fog at the start");
     cmd.add_option("--eye", r.eye, "Start camera position x,y,z");
