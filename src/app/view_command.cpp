@@ -70,8 +70,10 @@ int run_view(const ViewArgs& args) {
     run.screenshots = frame_files(args.screenshots, "--screenshot-at");
     run.captures = frame_files(args.captures, "--capture-at");
     PreparedRender job = prepare_render(args.render, true);
-    if (job.scene.camera.projection != Projection::kPerspective)
-        fmt::print(stderr, "warning: the viewer flies a perspective pinhole camera\n");
+    if (!job.scene.camera.is_pinhole())
+        fmt::print(stderr,
+                   "warning: the viewer flies a perspective pinhole camera; it starts from the "
+                   "scene camera's eye and direction\n");
     ViewerStart start{args.render.scene, {}, {}, job.write};
     for (const TableFlag& flag : args.render.table_flags)
         if (flag.cli->count() > 0 && !keys_set(*flag.option))

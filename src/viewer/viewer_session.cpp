@@ -51,7 +51,7 @@ ViewerSession::ViewerSession(Scene scene, const RenderSettings& settings, Viewer
       base_(settings),
       settings_(settings),
       live_(scene_),
-      camera_(scene_.camera),
+      camera_(scene_.camera, scene_.camera.is_pinhole()),
       viewport_width_(settings.width),
       viewport_height_(settings.height) {
     const auto modes = view_modes();
