@@ -86,5 +86,34 @@ TEST(Conservative, FogCullingRemovesOnlyWhatTheFogHides) {
     EXPECT_GT(fog_culled, 0u);
 }
 
+// Issue 16, defect 5: exp fog over a black, unfogged background culled a wall 200 m away that
+// shows as fog colour, so the background showed instead (8,792 pixels changed by 0.6).
+TEST(Conservative, FogCullsNothingInFrontOfABackgroundOfAnotherColour) {
+    const char* scene = R"({"render": {"integrator": "raster", "width": 64, "height": 48,
+                   "background": [0, 0, 0]},
+        "camera": {"eye": [0, 1, 0], "look_at": [0, 1, -1], "fov": 60},
+        "fog": {"mode": "exp", "density": 0.05, "color": [0.6, 0.6, 0.6]},
+        "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+        "objects": [{"type": "box", "min": [-400, -300, -201], "max": [400, 300, -200]}]})";
+    Frames frames(test::scene_from_json(scene));
+    const Camera& camera = frames.scene.camera;
+    CullStats stats;
+    frames.culler.cull(camera, 64.0f / 48.0f, CullLevel::kAll, &stats);
+    EXPECT_EQ(stats.fog.objects_culled, 0u);
+    const Image all = frames.frame(camera, CullLevel::kAll);
+    EXPECT_EQ(all.pixels, frames.frame(camera, CullLevel::kNone).pixels);
+    EXPECT_NEAR(all.pixels[0].x, 0.6f, 1e-3f) << "the wall shows as fog";
+
+    // The same fog over a background of its own colour may cull the wall: it shows the same.
+    frames.scene.background = Color(0.6f);
+    Frames matching(frames.scene);
+    matching.culler.cull(camera, 64.0f / 48.0f, CullLevel::kAll, &stats);
+    EXPECT_EQ(stats.fog.objects_culled, 1u);
+    const Image culled = matching.frame(camera, CullLevel::kAll);
+    const Image drawn = matching.frame(camera, CullLevel::kNone);
+    for (size_t p = 0; p < culled.pixels.size(); ++p)
+        ASSERT_LE(max_component(glm::abs(culled.pixels[p] - drawn.pixels[p])), 1.0f / 512.0f);
+}
+
 }  // namespace
 }  // namespace glint

@@ -50,6 +50,14 @@ float fog_horizon(const FogSettings& fog) {
     return kInfinity;
 }
 
+// Fog may hide an object only where what shows in its place, the background, is the fog's colour
+// too: fogged itself, or a constant background of that colour. An unfogged background of
+// another colour (or a map) would show through where the fogged object was.
+bool background_is_fog(const Scene& scene) {
+    return scene.fog.apply_to_background ||
+           (!scene.environment.has_map() && scene.background == scene.fog.color);
+}
+
 float distance_to_box(Vec3 p, const Bounds3& b) {
     Vec3 nearest = glm::clamp(p, b.min, b.max);
     return glm::length(nearest - p);
@@ -410,7 +418,9 @@ const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float a
             choose_occluders(through_zones);
             if (zones && !occluders_.empty()) find_visible_zones(true);
         }
-        fog_horizon_ = level >= CullLevel::kAll ? fog_horizon(scene_.fog) : kInfinity;
+        fog_horizon_ = level >= CullLevel::kAll && background_is_fog(scene_)
+                           ? fog_horizon(scene_.fog)
+                           : kInfinity;
         if (through_zones) {
             // Only the objects of visible zones are looked at; the rest are culled in bulk.
             uint64_t objects = 0, triangles = 0;

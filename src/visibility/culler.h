@@ -55,7 +55,8 @@ struct CullStats {
 // cast occlusion volumes — the planes through the eye and their edges plus their own plane,
 // minus the pyramids through their holes — that hide the objects and portals entirely inside.
 // Fog that reaches full opacity (linear end; exp and exp² at transmittance 1/512) hides what
-// lies entirely beyond, by true distance from the eye (view depth for view-depth fog).
+// lies entirely beyond, by true distance from the eye (view depth for view-depth fog), where
+// the background shows the fog's colour (fogged, or of that colour) and not something else.
 //
 // Plane storage is kept from frame to frame: a frame allocates nothing once the pools have
 // grown. The scene must outlive the culler; dynamic instances may move between frames.
