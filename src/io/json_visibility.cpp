@@ -11,19 +11,24 @@ int32_t zone_index(const VisibilityLevel& level, const JsonValue& name) {
     name.fail("no zone is called '" + n + "'");
 }
 
-// At least three vertices in one plane, turning the same way at every corner.
+// At least three distinct vertices in one plane, turning the same way at every corner; a
+// vertex that repeats the one before it is refused (its edge has no direction: the planes the
+// culler builds on it would be NaN).
 std::vector<Vec3> read_convex_polygon(const JsonValue& v) {
     size_t n = v.size();
     if (n < 3) v.fail("a polygon needs at least 3 vertices");
     std::vector<Vec3> p;
     for (size_t i = 0; i < n; ++i) p.push_back(v.at(i).as_vec3());
+    float size = 0.0f;
+    for (Vec3 q : p) size = std::max(size, glm::length(q - p[0]));
+    for (size_t i = 0; i < n; ++i)
+        if (!(glm::length(p[i] - p[(i + n - 1) % n]) > 1e-6f * size))
+            v.at(i).fail("this vertex repeats the one before it (a degenerate polygon)");
     Vec3 normal(0.0f);  // Newell's normal
     for (size_t i = 0; i < n; ++i) normal += glm::cross(p[i], p[(i + 1) % n]);
     float length = glm::length(normal);
-    if (!(length > 0.0f)) v.fail("polygon has zero area");
+    if (!(length > 1e-6f * size * size)) v.fail("polygon has zero area");
     normal /= length;
-    float size = 0.0f;
-    for (Vec3 q : p) size = std::max(size, glm::length(q - p[0]));
     for (size_t i = 0; i < n; ++i) {
         if (std::fabs(glm::dot(p[i] - p[0], normal)) > 1e-3f * size)
             v.at(i).fail("polygon vertices are not in one plane");
@@ -86,8 +91,7 @@ void read_anti_portals(const JsonValue& anti_portals, VisibilityLevel& level) {
         AntiPortal a;
         a.name = v.get_string("name", "anti-portal " + std::to_string(i));
         a.vertices = read_convex_polygon(v.at("vertices"));
-        Vec3 normal = glm::normalize(
-            glm::cross(a.vertices[1] - a.vertices[0], a.vertices[2] - a.vertices[0]));
+        const Vec3 normal = polygon_normal(a.vertices);
         float size = glm::length(a.vertices[1] - a.vertices[0]);
         if (auto holes = v.find("holes"))
             for (size_t h = 0; h < holes->size(); ++h) {

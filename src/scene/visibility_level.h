@@ -14,6 +14,14 @@ struct Zone {
     std::vector<Bounds3> boxes;
 };
 
+// The unit normal of a planar polygon by Newell's method: every edge counts, so a collinear
+// first three vertices cannot make it zero (as the cross product of two edges would).
+inline Vec3 polygon_normal(const std::vector<Vec3>& p) {
+    Vec3 normal(0.0f);
+    for (size_t i = 0; i < p.size(); ++i) normal += glm::cross(p[i], p[(i + 1) % p.size()]);
+    return glm::normalize(normal);
+}
+
 // A convex planar window between two zones; a closed portal (a shut door) stops visibility.
 struct Portal {
     std::string name;

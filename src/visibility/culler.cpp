@@ -133,7 +133,7 @@ VisibilityCuller::VisibilityCuller(const Scene& scene, std::vector<uint32_t> tri
         zone_portals_[size_t(portal.zones[0])].push_back(p);
         zone_portals_[size_t(portal.zones[1])].push_back(p);
         const std::vector<Vec3>& v = portal.vertices;
-        Vec3 normal = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
+        const Vec3 normal = polygon_normal(v);
         portal_planes_.push_back(Vec4(normal, -glm::dot(normal, v[0])));
     }
     // Rounding of plane equations far from the origin: a margin no culling test comes within.
@@ -254,7 +254,7 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
         for (int k = 0; k < 6 && !outside; ++k) outside = box_outside(planes_[size_t(k)], box);
         if (outside) return;
         const std::vector<Vec3>& v = occluder.vertices;
-        Vec3 normal = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
+        const Vec3 normal = polygon_normal(v);
         Vec3 to_centre = polygon_centroid(v) - eye_;
         float d2 = glm::dot(to_centre, to_centre);
         float facing = std::fabs(glm::dot(normal, to_centre)) / std::sqrt(d2);
@@ -289,7 +289,7 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
         o.first = uint32_t(occluder_planes_.size());
         add_pyramid(a.vertices);
         const std::vector<Vec3>& v = a.vertices;
-        Vec3 normal = glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
+        const Vec3 normal = polygon_normal(v);
         Vec4 own(normal, -glm::dot(normal, v[0]));
         if (signed_distance(own, eye_) > 0.0f) own = -own;  // inside: behind it, seen from the eye
         own.w -= portal_epsilon_;  // and strictly behind: the occluder's own surface stays

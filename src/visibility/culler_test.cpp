@@ -4,6 +4,7 @@
 #include <memory>
 #include <set>
 
+#include "core/error.h"
 #include "raster/raster_renderer.h"
 #include "support/test_support.h"
 #include "visibility/culler.h"
@@ -70,6 +71,37 @@ TEST(Visibility, APortalSeenEdgeOnShowsNothing) {
     EXPECT_EQ(level.zones_seen(Vec3(2, 1.5f, 2), Vec3(10, 1.5f, 2)), Names({"A"}));
     // A little off the plane the portal is a sliver, and B is seen through it.
     EXPECT_EQ(level.zones_seen(Vec3(2, 1.5f, 1.9f), Vec3(10, 1.5f, 2)), Names({"A", "B"}));
+}
+
+// Issue 16, defect 7: a portal with a repeated vertex was accepted and its plane's normal was
+// NaN. A degenerate polygon is refused with its place; one whose first three vertices lie on a
+// line (not degenerate) gets the plane of all its vertices.
+TEST(Visibility, DegeneratePortalsAreRefusedAndCollinearStartsKeepTheirPlane) {
+    const std::string zones =
+        R"("zones": [{"name": "A", "boxes": [{"min": [0, 0, 0], "max": [10, 3, 2]}]},
+              {"name": "B", "boxes": [{"min": [8, 0, 2], "max": [10, 3, 12]}]}],)";
+    const auto error_of = [&](const std::string& vertices) {
+        try {
+            test::scene_from_json("{" + zones +
+                                  R"("portals": [{"zones": ["A", "B"], "vertices": )" + vertices +
+                                  "}]}");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_NE(error_of("[[8, 0, 2], [8, 0, 2], [10, 0, 2], [10, 3, 2], [8, 3, 2]]")
+                  .find("/portals/0/vertices/1: this vertex repeats the one before it"),
+              std::string::npos);
+    EXPECT_NE(error_of("[[8, 0, 2], [10, 0, 2], [10, 3, 2], [8, 3, 2], [8, 0, 2]]")
+                  .find("/portals/0/vertices/0: this vertex repeats"),
+              std::string::npos);
+    EXPECT_NE(error_of("[[8, 0, 2], [9, 0, 2], [10, 0, 2]]").find("zero area"), std::string::npos);
+
+    Level level("{" + zones + R"("portals": [{"zones": ["A", "B"], "vertices":
+        [[8, 0, 2], [9, 0, 2], [10, 0, 2], [10, 3, 2], [8, 3, 2]]}]})");
+    EXPECT_EQ(polygon_normal(level.scene.level.portals[0].vertices), Vec3(0, 0, 1));
+    EXPECT_EQ(level.zones_seen(Vec3(1, 1.5f, 1), Vec3(10, 1.5f, 1)), Names({"A", "B"}));
 }
 
 TEST(Visibility, AShutDoorStopsTheWalk) {
