@@ -37,10 +37,10 @@ LiveFrame LiveView::frame(const RenderSettings& settings) {
     film_->job_shares = shares;  // a raised pass count goes on from the passes held
     const uint32_t held = uint32_t(film_->shares.count());
     if (!passes || held < shares) {
-        const ShareSet todo = passes ? ShareSet::range(held, held + 1) : ShareSet::all(shares);
+        const ShareSet next = passes ? ShareSet::range(held, held + 1) : ShareSet::all(shares);
         const ProgressiveOptions progressive;
         RenderStatus status;
-        method.render({scene_, settings, nullptr, progressive, todo, accel}, *film_, status);
+        method.render({scene_, settings, nullptr, progressive, next, accel}, *film_, status);
         image_ = film_->image();
     }
     out.image = &image_;
