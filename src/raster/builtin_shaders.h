@@ -26,6 +26,8 @@ struct ShaderUniforms {
     Vec3 infinite_viewer;
     const ImageBasedLighting* environment = nullptr;  // the scene's map; null without one
     bool untextured = false;  // the material has no texture of any kind (has_textures)
+    // Untextured, classic (not metallic-roughness), lit, and no environment map.
+    bool plain = false;
 
     Vec3 world_position(const VertexInput& in) const { return in.position; }
     Vec3 world_normal(const VertexInput& in) const { return in.normal; }
@@ -74,6 +76,8 @@ struct ShaderUniforms {
     }
     // Blended surfaces do not hide what is drawn after them.
     bool writes_depth() const { return material->alpha_mode != AlphaMode::kBlend; }
+    // Opaque materials cover every fragment (with_coverage gives 1).
+    bool always_covers() const { return material->alpha_mode == AlphaMode::kOpaque; }
 
     // The surface varyings: both uv sets and the vertex colour with its alpha, 8 floats.
     static constexpr int kSurfaceVaryings = 8;
@@ -192,6 +196,7 @@ struct UnlitShader {
     ClipVertex vertex(const VertexInput& in) const { return u.surface_vertex(in); }
     bool uses_derivatives() const { return u.textured(); }
     bool writes_depth() const { return u.writes_depth(); }
+    bool always_covers() const { return u.always_covers(); }
     Vec4 pixel(const Fragment& f) const {
         const SurfaceTexels t = u.texels(f, 0);
         return u.with_coverage(u.material->base_color * t.base + u.material->emission * t.emission,
@@ -206,6 +211,7 @@ struct AmbientShader {
     ClipVertex vertex(const VertexInput& in) const { return u.surface_vertex(in); }
     bool uses_derivatives() const { return u.textured(); }
     bool writes_depth() const { return u.writes_depth(); }
+    bool always_covers() const { return u.always_covers(); }
     Vec4 pixel(const Fragment& f) const {
         const SurfaceTexels t = u.texels(f, 0);
         return u.with_coverage(u.material->emission * t.emission +
@@ -239,6 +245,7 @@ struct GouraudShader {
     }
     bool uses_derivatives() const { return u.textured(); }
     bool writes_depth() const { return u.writes_depth(); }
+    bool always_covers() const { return u.always_covers(); }
     Vec4 pixel(const Fragment& f) const {
         const float* c = f.varyings.v + (f.front_facing ? 0 : 3);
         const SurfaceTexels t = u.texels(f, 6);
@@ -263,17 +270,37 @@ struct PhongShader {
     }
     bool uses_derivatives() const { return u.textured(); }
     bool writes_depth() const { return u.writes_depth(); }
+    bool always_covers() const { return u.always_covers(); }
     Vec4 pixel(const Fragment& f) const {
         const Varyings& v = f.varyings;
         Vec3 n(v.v[3], v.v[4], v.v[5]);
         float len = glm::length(n);
         if (len > 0.0f) n /= len;
+        if (u.plain) return plain_lighting(f, n);
         const SurfaceTexels t = u.texels(f, 10);
         const Vec4 tangent(v.v[6], v.v[7], v.v[8], v.v[9] < 0.0f ? -1.0f : 1.0f);
         const SurfaceNormals normals = surface_normals(n, tangent, t);
         return u.with_coverage(classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]),
                                                 f.front_facing ? normals : normals.flipped(), t),
                                t);
+    }
+
+  private:
+    // classic_lighting for a plain material (ShaderUniforms::plain), whose texels are all the
+    // defaults but the vertex colour: the same arithmetic without the texel set, the normal map
+    // and the branches for what the material does not have.
+    Vec4 plain_lighting(const Fragment& f, Vec3 n) const {
+        const float* v = f.varyings.v;
+        const Vec3 p(v[0], v[1], v[2]);
+        const Vec4 vertex_color(v[14], v[15], v[16], v[17]);
+        const ClassicSurface s = u.surface(Color(vertex_color));
+        const Vec3 normal = f.front_facing ? n : -n;
+        const Vec3 to_eye =
+            u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
+        Color out = s.ambient * u.scene->ambient_light;
+        for (const Light& light : u.scene->lights)
+            out += classic_light_term(s, normal, to_eye, sample_light(light, p));
+        return Vec4(u.material->emission + out, coverage(*u.material, vertex_color.w));
     }
 };
 

@@ -32,6 +32,7 @@ struct FoggedShader {
 
     bool uses_derivatives() const { return glint::uses_derivatives(inner); }
     bool writes_depth() const { return glint::writes_depth(inner); }
+    bool always_covers() const { return glint::always_covers(inner); }
     auto pixel(const Fragment& f) const {
         auto c = inner.pixel(f);
         if constexpr (std::same_as<decltype(c), Vec4>)
@@ -53,6 +54,7 @@ struct FoggedShader {
                           : fog_factor(settings, fog_distance(settings, fog->view, p));
             c = blend_fog(c, f, settings.color);
         }
+        if (!settings.height.enabled) return c;
         Vec3 to_point = p - fog->view.eye;
         float length = glm::length(to_point);
         return length > 0.0f

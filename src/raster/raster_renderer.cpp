@@ -118,7 +118,7 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     const RasterSettings& settings = settings_;
     const bool lit = shading == RasterShading::kPhong || shading == RasterShading::kGouraud ||
                      shading == RasterShading::kUnlit || shading == RasterShading::kAmbient;
-    target_.clear(lit ? scene_.background : Color(0.0f));
+    const Color clear = lit ? scene_.background : Color(0.0f);
     target_.color.content = shading == RasterShading::kNormals ? ImageContent::kNormal
                             : shading == RasterShading::kDepth ? ImageContent::kDepth
                                                                : ImageContent::kRadiance;
@@ -165,6 +165,7 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     std::stable_sort(blended.begin(), blended.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     for (const auto& [distance, batch] : blended) draw_batch(*batch, camera, shading, fog);
+    rasterizer_.finish(&clear);
     if (fog || (lit && environment_.view().has_map()))
         paint_background(target_, scene_fog.view.clip_from_world, camera.eye(), environment_, fog);
     return target_.color;
@@ -183,6 +184,8 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
         settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2])),
         image_based_lighting_.get(),
         !has_textures(material)};
+    u.plain =
+        u.untextured && !material.metallic_roughness && !material.unlit && !image_based_lighting_;
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;

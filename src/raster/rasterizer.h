@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include "core/parallel.h"
 #include "raster/frame_buffer.h"
 #include "raster/shader.h"
+#include "raster/triangle_pixels.h"
 #include "raster/triangle_setup.h"
 
 namespace glint {
@@ -22,33 +24,70 @@ struct DrawMesh {
     const std::vector<uint32_t>* indices;  // three per triangle, counter-clockwise = front
 };
 
-// The software pipeline: vertex stage, clipping, setup, binning into screen tiles, and tiles
-// rasterized and shaded in parallel (each tile draws its triangles in submission order, so the
-// image does not depend on the thread count). Depth test: the larger 1/w (FrameBuffer).
-// The set-up buffers and tile bins are kept between draws, so that a frame of many draws, and
-// the frames after the first, allocate nothing.
+// The software pipeline: vertex stage, clipping, set-up and binning into screen tiles as each
+// draw is recorded; then, in finish(), every tile rasterized and shaded in parallel. A tile
+// takes its triangles in submission order, so the image does not depend on the thread count.
+// Depth test: the larger 1/w (FrameBuffer), the first of equal ones.
+//
+// Opaque draws (every fragment covers and writes depth) are shaded deferred: their triangles
+// first only set each pixel's depth and which triangle won it, then each won pixel is shaded
+// once — the image of drawing them one by one, without shading the fragments later hidden. The
+// depth pass skips whole 8×8 blocks that are hidden (behind the farthest depth already there) or
+// outside the triangle. Any other draw (blending, discarding, not writing depth) is drawn
+// forward where it comes, after the pixels won so far are shaded.
+//
+// The set-up buffers and tile bins are kept between frames, so that frames after the first
+// allocate little.
 class Rasterizer {
   public:
-    explicit Rasterizer(FrameBuffer& target, int tile_size = 32)
-        : target_(&target), tile_size_(tile_size) {}
+    explicit Rasterizer(FrameBuffer& target, int tile_size = 32);
+    ~Rasterizer();
+    Rasterizer(const Rasterizer&) = delete;
+    Rasterizer& operator=(const Rasterizer&) = delete;
 
+    // Records a draw; the shader is copied and the target is not touched until finish().
     template <Shader S>
     void draw(const S& shader, const DrawMesh& mesh, CullMode cull);
+    // Draws what was recorded into the target, which it first clears to `background` (and depth
+    // to nothing) when one is given.
+    void finish(const Color* background = nullptr);
+
+    // How one recorded draw's pixels are coloured (implemented per shader type).
+    class DrawShading {
+      public:
+        virtual ~DrawShading() = default;
+        // Every fragment covers and writes depth: the draw can be shaded deferred.
+        virtual bool opaque() const = 0;
+        // Colours the listed pixels (indices within the tile, row-major) of the triangle.
+        virtual void shade(const TriangleEdges& t, const float* varyings_over_w,
+                           const uint16_t* pixels, int count, const Tile& tile,
+                           FrameBuffer& target) const = 0;
+        // Draws the triangle's fragments inside the tile, tested, shaded and written in turn.
+        virtual void forward(const TriangleEdges& t, const float* varyings_over_w, const Tile& tile,
+                             FrameBuffer& target) const = 0;
+    };
 
   private:
-    // `varyings_over_w`: the three corners' varyings divided by w, kVaryings floats each.
     template <Shader S>
-    void rasterize(const S& shader, const TriangleEdges& t, const float* varyings_over_w,
-                   const Tile& tile);
-
-    // Bins refer to triangles by (chunk, index), so the chunks are never copied together.
+    class ShadingOf;
+    // Bins refer to triangles by (draw, chunk, index), so the chunks are never copied together.
     struct TriangleRef {
-        uint32_t chunk, index;
+        uint32_t draw, chunk, index;
     };
+    struct DrawGeometry {
+        std::vector<std::vector<TriangleEdges>> chunk_edges;
+        std::vector<std::vector<float>> chunk_varyings;  // 3 × the shader's varyings each
+        int varyings = 0;
+    };
+    void bin(uint32_t draw, size_t chunks);
+    void draw_tile(size_t bin, const Color* background);
+
     FrameBuffer* target_;
     int tile_size_;
-    std::vector<std::vector<TriangleEdges>> chunk_edges_;
-    std::vector<std::vector<float>> chunk_varyings_;
+    int tiles_x_ = 0, tiles_y_ = 0;       // of the frame being recorded
+    uint32_t draws_ = 0;                  // recorded since the last finish()
+    std::vector<DrawGeometry> geometry_;  // the first draws_ are in use
+    std::vector<std::unique_ptr<DrawShading>> shading_;
     std::vector<std::vector<TriangleRef>> bins_;
 };
 
@@ -99,22 +138,97 @@ class PostTransformCache {
 };
 
 template <Shader S>
+class Rasterizer::ShadingOf final : public Rasterizer::DrawShading {
+  public:
+    explicit ShadingOf(const S& shader) : shader_(shader) {}
+    bool opaque() const override { return always_covers(shader_) && writes_depth(shader_); }
+    void shade(const TriangleEdges& t, const float* varyings_over_w, const uint16_t* pixels,
+               int count, const Tile& tile, FrameBuffer& target) const override {
+        const TrianglePixels p(t);
+        const int tile_width = tile.x1 - tile.x0, width = target.width();
+        for (int i = 0; i < count; ++i) {
+            const int x = tile.x0 + pixels[i] % tile_width, y = tile.y0 + pixels[i] / tile_width;
+            int64_t w[3];
+            p.edges_at(x, y, w);
+            float b0, b1;
+            p.inverse_w(w, b0, b1);
+            target.color.pixels[size_t(y) * size_t(width) + size_t(x)] =
+                Color(shade_pixel(shader_, p, varyings_over_w, b0, b1));
+        }
+    }
+    void forward(const TriangleEdges& t, const float* varyings_over_w, const Tile& tile,
+                 FrameBuffer& target) const override {
+        const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
+        const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
+        if (x0 > x1 || y0 > y1) return;
+        const TrianglePixels p(t);
+        const int width = target.width();
+        const bool depth_writes = writes_depth(shader_);
+        int64_t row[3];
+        p.edges_at(x0, y0, row);
+        for (int y = y0; y <= y1; ++y) {
+            int64_t w[3] = {row[0], row[1], row[2]};
+            for (int x = x0; x <= x1; ++x) {
+                if ((w[0] | w[1] | w[2]) >= 0) {
+                    float b0, b1;
+                    const float inv_w = p.inverse_w(w, b0, b1);
+                    const size_t at = size_t(y) * size_t(width) + size_t(x);
+                    float& nearest = target.inverse_w[at];
+                    if (inv_w > nearest) {
+                        const auto color = shade_pixel(shader_, p, varyings_over_w, b0, b1);
+                        Color& pixel = target.color.pixels[at];
+                        if constexpr (std::same_as<std::remove_const_t<decltype(color)>, Vec4>) {
+                            if (color.w > 0.0f) {
+                                if (depth_writes) nearest = inv_w;
+                                pixel = color.w >= 1.0f ? Color(color)
+                                                        : glm::mix(pixel, Color(color), color.w);
+                            }
+                        } else {
+                            nearest = inv_w;
+                            pixel = color;
+                        }
+                    }
+                }
+                for (int e = 0; e < 3; ++e) w[e] += p.step_x[e];
+            }
+            for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
+        }
+    }
+
+  private:
+    S shader_;
+};
+
+template <Shader S>
 void Rasterizer::draw(const S& shader, const DrawMesh& mesh, CullMode cull) {
     static_assert(S::kVaryings <= kMaxVaryings);
+    if (draws_ == 0) {
+        tiles_x_ = (target_->width() + tile_size_ - 1) / tile_size_;
+        tiles_y_ = (target_->height() + tile_size_ - 1) / tile_size_;
+        bins_.resize(size_t(tiles_x_) * size_t(tiles_y_));
+    }
+    const uint32_t draw = draws_++;
+    if (geometry_.size() < draws_) {
+        geometry_.resize(draws_);
+        shading_.resize(draws_);
+    }
+    shading_[draw] = std::make_unique<ShadingOf<S>>(shader);
+    DrawGeometry& geometry = geometry_[draw];
+    geometry.varyings = S::kVaryings;
     const auto& indices = *mesh.indices;
     // Vertex stage and set-up in parallel chunks, kept in submission order; each triangle keeps
     // only the varyings its shader uses (3 × kVaryings floats).
     constexpr size_t kChunk = 4096;
     const size_t triangle_count = indices.size() / 3,
                  chunks = (triangle_count + kChunk - 1) / kChunk;
-    if (chunk_edges_.size() < chunks) {
-        chunk_edges_.resize(chunks);
-        chunk_varyings_.resize(chunks);
+    if (geometry.chunk_edges.size() < chunks) {
+        geometry.chunk_edges.resize(chunks);
+        geometry.chunk_varyings.resize(chunks);
     }
     const int width = target_->width(), height = target_->height();
     tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
-        std::vector<TriangleEdges>& edges = chunk_edges_[c];
-        std::vector<float>& varyings = chunk_varyings_[c];
+        std::vector<TriangleEdges>& edges = geometry.chunk_edges[c];
+        std::vector<float>& varyings = geometry.chunk_varyings[c];
         edges.clear();
         varyings.clear();
         PostTransformCache<S> cache(shader, *mesh.vertices);
@@ -131,138 +245,7 @@ void Rasterizer::draw(const S& shader, const DrawMesh& mesh, CullMode cull) {
             }
         }
     });
-    const int tiles_x = (width + tile_size_ - 1) / tile_size_;
-    const int tiles_y = (height + tile_size_ - 1) / tile_size_;
-    bins_.resize(size_t(tiles_x) * size_t(tiles_y));
-    for (auto& bin : bins_) bin.clear();
-    for (uint32_t c = 0; c < chunks; ++c)
-        for (uint32_t i = 0; i < chunk_edges_[c].size(); ++i) {
-            const TriangleEdges& t = chunk_edges_[c][i];
-            for (int ty = t.min_y / tile_size_; ty <= t.max_y / tile_size_; ++ty)
-                for (int tx = t.min_x / tile_size_; tx <= t.max_x / tile_size_; ++tx)
-                    bins_[size_t(ty) * size_t(tiles_x) + size_t(tx)].push_back({c, i});
-        }
-    tbb::parallel_for(size_t(0), bins_.size(), [&](size_t b) {
-        int tx = int(b % size_t(tiles_x)), ty = int(b / size_t(tiles_x));
-        Tile tile{tx * tile_size_, ty * tile_size_, std::min((tx + 1) * tile_size_, width),
-                  std::min((ty + 1) * tile_size_, height)};
-        for (const TriangleRef& r : bins_[b])
-            rasterize(shader, chunk_edges_[r.chunk][r.index],
-                      &chunk_varyings_[r.chunk][size_t(r.index) * 3 * S::kVaryings], tile);
-    });
-}
-
-// A pixel centre exactly on an edge belongs to the triangles on the side the top-left rule
-// picks, as if the sample sat an infinitesimal step inside them. Two triangles on the same side
-// of an edge they share — a box's hidden side face and the front face it folds from, where two
-// boxes abut — then both cover the centre at the same depth, and the draw order, not the
-// geometry, would pick the one seen (a pixel-wide crack down the seam wherever the edge runs
-// through a column of centres). Taking 1/w a step inside instead, where the sample notionally
-// is, puts the hidden face behind. The step is one sub-pixel, the grid the corners are snapped
-// to, and the result stays within the triangle's own 1/w range: a sliver a fraction of a pixel
-// wide must not reach far nearer than its corners. `w` are the edge functions at the centre;
-// edge e has w[e] == 0 and its inward normal (step_x[e], step_y[e]).
-inline float inverse_w_inside_edges(float inv_w, const TriangleEdges& t, const int64_t step_x[3],
-                                    const int64_t step_y[3], const int64_t w[3], float dinv_w_dx,
-                                    float dinv_w_dy) {
-    constexpr float kStep = 1.0f / float(kSubpixel);  // pixels
-    for (int e = 0; e < 3; ++e) {
-        if (w[e] != 0) continue;
-        const float nx = float(step_x[e]), ny = float(step_y[e]);
-        inv_w += kStep * (dinv_w_dx * nx + dinv_w_dy * ny) / std::sqrt(nx * nx + ny * ny);
-    }
-    return std::clamp(inv_w, std::min({t.inv_w[0], t.inv_w[1], t.inv_w[2]}),
-                      std::max({t.inv_w[0], t.inv_w[1], t.inv_w[2]}));
-}
-
-template <Shader S>
-void Rasterizer::rasterize(const S& shader, const TriangleEdges& t, const float* varyings_over_w,
-                           const Tile& tile) {
-    const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
-    const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
-    if (x0 > x1 || y0 > y1) return;
-    // Edge e is opposite corner e; its function is positive inside and steps by (a, b) per pixel.
-    int64_t step_x[3], step_y[3], row[3];
-    const int64_t px = int64_t(x0) * kSubpixel + kSubpixel / 2,
-                  py = int64_t(y0) * kSubpixel + kSubpixel / 2;
-    for (int e = 0; e < 3; ++e) {
-        int a = (e + 1) % 3, b = (e + 2) % 3;
-        step_x[e] = -(t.y[b] - t.y[a]) * kSubpixel;
-        step_y[e] = (t.x[b] - t.x[a]) * kSubpixel;
-        row[e] = (t.x[b] - t.x[a]) * (py - t.y[a]) - (t.y[b] - t.y[a]) * (px - t.x[a]) + t.bias[e];
-    }
-    const float inv_area = 1.0f / float(t.area);
-    const int width = target_->width();
-    const bool derivatives = uses_derivatives(shader);
-    const bool depth_writes = writes_depth(shader);
-    // The change of 1/w per pixel to the right and below (it is affine in screen space).
-    const float dinv_w_dx = (float(step_x[0]) * (t.inv_w[0] - t.inv_w[2]) +
-                             float(step_x[1]) * (t.inv_w[1] - t.inv_w[2])) *
-                            inv_area,
-                dinv_w_dy = (float(step_y[0]) * (t.inv_w[0] - t.inv_w[2]) +
-                             float(step_y[1]) * (t.inv_w[1] - t.inv_w[2])) *
-                            inv_area;
-    for (int y = y0; y <= y1; ++y) {
-        int64_t w[3] = {row[0], row[1], row[2]};
-        for (int x = x0; x <= x1; ++x) {
-            if ((w[0] | w[1] | w[2]) >= 0) {
-                // Barycentrics without the bias, which only decides ties on edges.
-                float b0 = float(w[0] - t.bias[0]) * inv_area,
-                      b1 = float(w[1] - t.bias[1]) * inv_area;
-                float b2 = 1.0f - b0 - b1;
-                float inv_w = b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2];
-                if ((w[0] == 0) | (w[1] == 0) | (w[2] == 0))
-                    inv_w =
-                        inverse_w_inside_edges(inv_w, t, step_x, step_y, w, dinv_w_dx, dinv_w_dy);
-                float& nearest = target_->inverse_w[size_t(y) * size_t(width) + size_t(x)];
-                if (inv_w > nearest) {
-                    const float* v0 = varyings_over_w;
-                    const float* v1 = v0 + S::kVaryings;
-                    const float* v2 = v1 + S::kVaryings;
-                    // Perspective-correct: interpolate v/w and 1/w linearly in screen space.
-                    auto interpolate = [&](float c0, float c1, Varyings& out) {
-                        float c2 = 1.0f - c0 - c1;
-                        float to_perspective =
-                            1.0f / (c0 * t.inv_w[0] + c1 * t.inv_w[1] + c2 * t.inv_w[2]);
-                        for (int i = 0; i < S::kVaryings; ++i)
-                            out.v[i] = (c0 * v0[i] + c1 * v1[i] + c2 * v2[i]) * to_perspective;
-                    };
-                    Varyings varyings;
-                    interpolate(b0, b1, varyings);
-                    decltype(shader.pixel(std::declval<const Fragment&>())) color;
-                    if (!derivatives) {
-                        static constexpr Varyings kNone{};
-                        color = shader.pixel(Fragment{varyings, kNone, kNone, t.front_facing});
-                    } else {
-                        // The varyings one pixel to the right and one below, from the same planes.
-                        Varyings right, below, ddx, ddy;
-                        interpolate(b0 + float(step_x[0]) * inv_area,
-                                    b1 + float(step_x[1]) * inv_area, right);
-                        interpolate(b0 + float(step_y[0]) * inv_area,
-                                    b1 + float(step_y[1]) * inv_area, below);
-                        for (int i = 0; i < S::kVaryings; ++i) {
-                            ddx.v[i] = right.v[i] - varyings.v[i];
-                            ddy.v[i] = below.v[i] - varyings.v[i];
-                        }
-                        color = shader.pixel(Fragment{varyings, ddx, ddy, t.front_facing});
-                    }
-                    Color& pixel = target_->color.at(x, y);
-                    if constexpr (std::same_as<decltype(color), Vec4>) {
-                        if (color.w > 0.0f) {
-                            if (depth_writes) nearest = inv_w;
-                            pixel = color.w >= 1.0f ? Color(color)
-                                                    : glm::mix(pixel, Color(color), color.w);
-                        }
-                    } else {
-                        nearest = inv_w;
-                        pixel = color;
-                    }
-                }
-            }
-            for (int e = 0; e < 3; ++e) w[e] += step_x[e];
-        }
-        for (int e = 0; e < 3; ++e) row[e] += step_y[e];
-    }
+    bin(draw, chunks);
 }
 
 }  // namespace glint

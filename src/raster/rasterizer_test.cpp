@@ -62,6 +62,7 @@ void expect_every_pixel_once(int width, int height, int nx, int ny, float margin
                                                vertices.begin() + long(t) + 3);
         target.clear(Color(0.0f));
         rasterizer.draw(PassThroughShader{}, DrawMesh{&corners, &one_triangle}, CullMode::kNone);
+        rasterizer.finish();
         for (size_t p = 0; p < covered.size(); ++p) covered[p] += target.color.pixels[p].x > 0.0f;
     }
     for (size_t p = 0; p < covered.size(); ++p)
@@ -91,7 +92,9 @@ struct PositionShader {
 Image draw_triangles(const std::vector<VertexInput>& vertices,
                      const std::vector<uint32_t>& indices) {
     FrameBuffer target(32, 32, Color(0.0f));
-    Rasterizer(target).draw(PositionShader{}, DrawMesh{&vertices, &indices}, CullMode::kNone);
+    Rasterizer rasterizer(target);
+    rasterizer.draw(PositionShader{}, DrawMesh{&vertices, &indices}, CullMode::kNone);
+    rasterizer.finish();
     return target.color;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <concepts>
+#include <utility>
 
 #include "core/math.h"
 #include "scene/tessellation.h"
@@ -55,6 +56,19 @@ bool writes_depth(const S& shader) {
         return shader.writes_depth();
     else
         return true;
+}
+
+// Whether every fragment of this draw covers its pixel (`bool always_covers() const`): a shader
+// returning a colour does; one returning colour and coverage only if it says so. Such draws,
+// when they also write depth, are shaded once per pixel after the depth test (Rasterizer).
+template <Shader S>
+bool always_covers(const S& shader) {
+    if constexpr (std::same_as<decltype(shader.pixel(std::declval<const Fragment&>())), Color>)
+        return true;
+    else if constexpr (requires { shader.always_covers(); })
+        return shader.always_covers();
+    else
+        return false;
 }
 
 // Derivatives cost two more interpolations per pixel, so the rasterizer computes them only for

@@ -83,6 +83,7 @@ Image draw_radiosity(const Scene& scene, int width, int height, const PatchMesh&
                     DrawMesh{&vertices, &front}, CullMode::kBack);
     rasterizer.draw(PatchLookupShader{clip_from_world, &mesh, &solution, true},
                     DrawMesh{&vertices, &back}, CullMode::kBack);
+    rasterizer.finish();
     return std::move(target.color);
 }
 
