@@ -36,6 +36,10 @@ pkg_check_modules(SDL2 REQUIRED IMPORTED_TARGET sdl2)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
+# glint never reads errno after a math function nor traps on floating-point exceptions; without
+# both the compiler may turn loops of square roots, divisions and selects (the rasterizer's
+# fragment batches) into SIMD instructions. Neither changes a result.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 add_subdirectory(src)

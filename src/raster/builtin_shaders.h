@@ -1,5 +1,6 @@
 #pragma once
 
+#include "raster/batched_lighting.h"
 #include "raster/shader.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
@@ -202,6 +203,16 @@ struct UnlitShader {
         return u.with_coverage(u.material->base_color * t.base + u.material->emission * t.emission,
                                t);
     }
+    // Untextured: the base colour times the vertex colour, plus the emission.
+    bool shades_batches() const { return u.untextured; }
+    void pixels(const FragmentBatch& f, ColorBatch& out) const {
+        const Color3 base(u.material->base_color), emission(u.material->emission);
+        for (int i = 0; i < kBatch; ++i) {
+            out.r[i] = base.c[0] * f.v[4][i] + emission.c[0];
+            out.g[i] = base.c[1] * f.v[5][i] + emission.c[1];
+            out.b[i] = base.c[2] * f.v[6][i] + emission.c[2];
+        }
+    }
 };
 
 // Emission plus the global ambient term only.
@@ -253,6 +264,16 @@ struct GouraudShader {
         if (u.material->emission_map.present()) lit += u.material->emission * t.emission;
         return u.with_coverage(lit, t);
     }
+    // Untextured: the side's colour times the vertex colour.
+    bool shades_batches() const { return u.untextured; }
+    void pixels(const FragmentBatch& f, ColorBatch& out) const {
+        const int side = f.front_facing ? 0 : 3;
+        for (int i = 0; i < kBatch; ++i) {
+            out.r[i] = f.v[side][i] * f.v[10][i];
+            out.g[i] = f.v[side + 1][i] * f.v[11][i];
+            out.b[i] = f.v[side + 2][i] * f.v[12][i];
+        }
+    }
 };
 
 // The same equation per pixel, from interpolated world position, normal, tangent and surface
@@ -283,6 +304,11 @@ struct PhongShader {
         return u.with_coverage(classic_lighting(u, Vec3(v.v[0], v.v[1], v.v[2]),
                                                 f.front_facing ? normals : normals.flipped(), t),
                                t);
+    }
+
+    bool shades_batches() const { return u.plain; }
+    void pixels(const FragmentBatch& f, ColorBatch& out) const {
+        plain_lighting_batch(*u.material, *u.scene, u.eye, u.infinite_viewer, f, 0, 3, 14, out);
     }
 
   private:

@@ -41,6 +41,12 @@ struct FoggedShader {
             return fog_pixel(c, f.varyings);
     }
 
+    bool shades_batches() const requires BatchShader<S> { return glint::shades_batches(inner); }
+    void pixels(const FragmentBatch& f, ColorBatch& out) const requires BatchShader<S> {
+        inner.pixels(f, out);
+        fog_batch(*fog, f, S::kVaryings, out);
+    }
+
   private:
     Color fog_pixel(Color c, const Varyings& v) const {
         const FogSettings& settings = *fog->context.settings;

@@ -132,6 +132,7 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     // Opaque instances go nearest first, so that the depth test rejects what they hide before
     // it is shaded (by the distance from the eye to their bounds; ties keep the scene's order).
     order_.clear();
+    frame_batches_.clear();
     for (size_t i = 0; i < instances_.size(); ++i) {
         if (draw && !(*draw)[i]) continue;
         const Bounds3& b = instances_[i].bounds;
@@ -155,11 +156,12 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
             }
             continue;
         }
+        // The rasterizer reads a draw's triangles when the frame is finished.
         for (TriangleBatch& batch :
              tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
             place_in_world(batch, prepared.instance->world_from_object);
             subdivide_for_fog(batch);
-            draw_batch(batch, camera, shading, fog);
+            draw_batch(frame_batches_.emplace_back(std::move(batch)), camera, shading, fog);
         }
     }
     std::stable_sort(blended.begin(), blended.end(),

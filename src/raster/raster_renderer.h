@@ -1,5 +1,6 @@
 #pragma once
 
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -59,6 +60,7 @@ class RasterRenderer {
     std::unique_ptr<ImageBasedLighting> image_based_lighting_;  // with an environment map
     std::vector<PreparedInstance> instances_;
     std::vector<std::pair<float, uint32_t>> order_;  // per frame: squared distance, instance
+    std::deque<TriangleBatch> frame_batches_;  // per frame: the planes' (a deque: they stay put)
     FrameBuffer target_;
     Rasterizer rasterizer_;
 };

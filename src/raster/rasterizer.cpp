@@ -1,6 +1,8 @@
 #include "raster/rasterizer.h"
 
-#include <array>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
 
 #include "raster/tile_depth.h"
 
@@ -11,27 +13,50 @@ Rasterizer::Rasterizer(FrameBuffer& target, int tile_size)
 
 Rasterizer::~Rasterizer() = default;
 
-void Rasterizer::bin(uint32_t draw, size_t chunks) {
-    const DrawGeometry& geometry = geometry_[draw];
-    for (uint32_t c = 0; c < chunks; ++c)
-        for (uint32_t i = 0; i < geometry.chunk_edges[c].size(); ++i) {
-            const TriangleEdges& t = geometry.chunk_edges[c][i];
+void Rasterizer::set_up_chunks() {
+    // Chunks small enough to share a frame of many small draws out between the threads, large
+    // enough that each pays its post-transform cache's set-up many times over.
+    constexpr size_t kChunk = 1024;
+    chunk_count_ = 0;
+    for (uint32_t d = 0; d < draws_.size(); ++d) {
+        const size_t triangles = draws_[d].mesh.indices->size() / 3;
+        for (size_t first = 0; first < triangles; first += kChunk) {
+            if (chunk_count_ == chunks_.size()) chunks_.emplace_back();
+            Chunk& chunk = chunks_[chunk_count_++];
+            chunk.draw = d;
+            chunk.first = first;
+            chunk.count = std::min(kChunk, triangles - first);
+        }
+    }
+    const int width = target_->width(), height = target_->height();
+    tbb::parallel_for(size_t(0), chunk_count_, [&](size_t c) {
+        Chunk& chunk = chunks_[c];
+        const RecordedDraw& draw = draws_[chunk.draw];
+        draw.shading->set_up(draw.mesh, chunk.first, chunk.count, draw.cull, width, height,
+                             chunk.edges, chunk.varyings);
+    });
+}
+
+void Rasterizer::bin() {
+    tiles_x_ = (target_->width() + tile_size_ - 1) / tile_size_;
+    tiles_y_ = (target_->height() + tile_size_ - 1) / tile_size_;
+    bins_.resize(size_t(tiles_x_) * size_t(tiles_y_));
+    for (auto& bin : bins_) bin.clear();
+    for (uint32_t c = 0; c < chunk_count_; ++c)
+        for (uint32_t i = 0; i < chunks_[c].edges.size(); ++i) {
+            const TriangleEdges& t = chunks_[c].edges[i];
             for (int ty = t.min_y / tile_size_; ty <= t.max_y / tile_size_; ++ty)
                 for (int tx = t.min_x / tile_size_; tx <= t.max_x / tile_size_; ++tx)
-                    bins_[size_t(ty) * size_t(tiles_x_) + size_t(tx)].push_back({draw, c, i});
+                    bins_[size_t(ty) * size_t(tiles_x_) + size_t(tx)].push_back({c, i});
         }
 }
 
 void Rasterizer::finish(const Color* background) {
-    if (draws_ == 0) {
-        if (background) target_->clear(*background);
-        return;
-    }
+    set_up_chunks();
+    bin();
     tbb::parallel_for(size_t(0), bins_.size(), [&](size_t b) { draw_tile(b, background); });
-    for (auto& bin : bins_) bin.clear();
     // The shaders may point at what the caller owns only until now.
-    for (uint32_t d = 0; d < draws_; ++d) shading_[d].reset();
-    draws_ = 0;
+    draws_.clear();
 }
 
 void Rasterizer::draw_tile(size_t b, const Color* background) {
@@ -52,29 +77,31 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
     if (bin.empty()) return;
     thread_local TileDepth depth;
     depth.start(*target_, tile);
+    auto shading = [&](const TriangleRef& r) -> const DrawShading& {
+        return *draws_[chunks_[r.chunk].draw].shading;
+    };
     auto triangle = [&](const TriangleRef& r) -> std::pair<const TriangleEdges&, const float*> {
-        const DrawGeometry& g = geometry_[r.draw];
-        return {g.chunk_edges[r.chunk][r.index],
-                &g.chunk_varyings[r.chunk][size_t(r.index) * 3 * size_t(g.varyings)]};
+        const Chunk& c = chunks_[r.chunk];
+        return {c.edges[r.index], &c.varyings[size_t(r.index) * 3 * size_t(shading(r).varyings())]};
     };
     // Shades the pixels the deferred triangles bin[first, last) won since the last time.
     uint32_t first = 0;
     auto shade_won = [&](uint32_t last) {
         depth.for_each_winner(first, last, [&](uint32_t k, const uint16_t* pixels, int count) {
             const auto [edges, varyings] = triangle(bin[k]);
-            shading_[bin[k].draw]->shade(edges, varyings, pixels, count, tile, *target_);
+            shading(bin[k]).shade(edges, varyings, pixels, count, tile, *target_);
         });
         first = last;
     };
     for (uint32_t k = 0; k < bin.size(); ++k) {
-        const DrawShading& shading = *shading_[bin[k].draw];
+        const DrawShading& draw = shading(bin[k]);
         const auto [edges, varyings] = triangle(bin[k]);
-        if (shading.opaque()) {
+        if (draw.opaque()) {
             depth.draw(edges, *target_, tile, k);
             continue;
         }
         shade_won(k);
-        shading.forward(edges, varyings, tile, *target_);
+        draw.forward(edges, varyings, tile, *target_);
         first = k + 1;
         depth.refresh(*target_, tile, edges);
     }

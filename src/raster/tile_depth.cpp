@@ -9,7 +9,8 @@ namespace glint {
 void TileDepth::start(const FrameBuffer& target, const Tile& tile) {
     width_ = tile.x1 - tile.x0;
     height_ = tile.y1 - tile.y0;
-    std::fill_n(won_by_.begin(), width_ * height_, kNone);
+    for (int y = 0; y < height_; ++y)
+        std::fill_n(won_by_.begin() + y * kMaxTileSize, width_, kNone);
     for (int by = 0; by * kBlock < height_; ++by)
         for (int bx = 0; bx * kBlock < width_; ++bx) update_block(target, tile, bx, by);
 }
@@ -63,7 +64,7 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
             for (int y = by0; y <= by1; ++y) {
                 int64_t w[3] = {row[0], row[1], row[2]};
                 float* depth = &target.inverse_w[size_t(y) * size_t(width)];
-                uint32_t* won = &won_by_[size_t((y - tile.y0) * width_)];
+                uint32_t* won = &won_by_[size_t((y - tile.y0) * kMaxTileSize)];
                 for (int x = bx0; x <= bx1; ++x) {
                     if ((w[0] | w[1] | w[2]) >= 0) {
                         float b0, b1;

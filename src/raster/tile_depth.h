@@ -26,7 +26,8 @@ class TileDepth {
     void refresh(const FrameBuffer& target, const Tile& tile, const TriangleEdges& t);
 
     // Calls f(entry, pixels, count) once for each entry in [first, last) that won pixels, with
-    // those pixels (tile-local, row-major, ascending); they are no longer won afterwards.
+    // those pixels (tile-local y · kMaxTileSize + x, ascending); they are no longer won
+    // afterwards.
     template <typename F>
     void for_each_winner(uint32_t first, uint32_t last, F&& f);
 
@@ -45,20 +46,23 @@ class TileDepth {
 template <typename F>
 void TileDepth::for_each_winner(uint32_t first, uint32_t last, F&& f) {
     if (first >= last) return;
-    const int size = width_ * height_;
     // A counting sort of the won pixels by entry.
     starts_.assign(size_t(last - first) + 1, 0);
-    for (int i = 0; i < size; ++i)
-        if (won_by_[size_t(i)] != kNone) ++starts_[won_by_[size_t(i)] - first + 1];
+    for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x) {
+            const uint32_t entry = won_by_[size_t(y * kMaxTileSize + x)];
+            if (entry != kNone) ++starts_[entry - first + 1];
+        }
     for (size_t e = 1; e < starts_.size(); ++e) starts_[e] += starts_[e - 1];
     if (starts_.back() == 0) return;
     cursor_.assign(starts_.begin(), starts_.end() - 1);
-    for (int i = 0; i < size; ++i) {
-        uint32_t& entry = won_by_[size_t(i)];
-        if (entry == kNone) continue;
-        pixels_[cursor_[entry - first]++] = uint16_t(i);
-        entry = kNone;
-    }
+    for (int y = 0; y < height_; ++y)
+        for (int x = 0; x < width_; ++x) {
+            uint32_t& entry = won_by_[size_t(y * kMaxTileSize + x)];
+            if (entry == kNone) continue;
+            pixels_[cursor_[entry - first]++] = uint16_t(y * kMaxTileSize + x);
+            entry = kNone;
+        }
     for (uint32_t e = 0; e < last - first; ++e)
         if (starts_[e + 1] > starts_[e])
             f(first + e, &pixels_[starts_[e]], int(starts_[e + 1] - starts_[e]));

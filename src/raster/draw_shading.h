@@ -1,0 +1,165 @@
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+#include "core/parallel.h"
+#include "raster/fragment_batch.h"
+#include "raster/frame_buffer.h"
+#include "raster/post_transform_cache.h"
+#include "raster/shader.h"
+#include "raster/tile_depth.h"
+#include "raster/triangle_pixels.h"
+#include "raster/triangle_setup.h"
+
+namespace glint {
+
+// Indexed triangles in object space, as the vertex stage reads them.
+struct DrawMesh {
+    const std::vector<VertexInput>* vertices;
+    const std::vector<uint32_t>* indices;  // three per triangle, counter-clockwise = front
+};
+
+// What the rasterizer does with one recorded draw that depends on its shader's type: the vertex
+// stage and set-up of its triangles, and the colouring of their pixels.
+class DrawShading {
+  public:
+    virtual ~DrawShading() = default;
+    // Floats of varyings per corner.
+    virtual int varyings() const = 0;
+    // Triangles [first, first + count) of the mesh through the vertex stage, clipping, culling
+    // and set-up, into `edges` and, 3 × varyings() floats each, `varyings` (both replaced).
+    virtual void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, int width,
+                        int height, std::vector<TriangleEdges>& edges,
+                        std::vector<float>& varyings) const = 0;
+    // Every fragment covers and writes depth: the draw can be shaded deferred.
+    virtual bool opaque() const = 0;
+    // Colours the listed pixels (tile-local y · kMaxTileSize + x) of the triangle.
+    virtual void shade(const TriangleEdges& t, const float* varyings_over_w, const uint16_t* pixels,
+                       int count, const Tile& tile, FrameBuffer& target) const = 0;
+    // Draws the triangle's fragments inside the tile, tested, shaded and written in turn.
+    virtual void forward(const TriangleEdges& t, const float* varyings_over_w, const Tile& tile,
+                         FrameBuffer& target) const = 0;
+};
+
+template <Shader S>
+class ShadingOf final : public DrawShading {
+  public:
+    explicit ShadingOf(const S& shader) : shader_(shader) {}
+    int varyings() const override { return S::kVaryings; }
+    void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, int width,
+                int height, std::vector<TriangleEdges>& edges,
+                std::vector<float>& varyings) const override {
+        static_assert(S::kVaryings <= kMaxVaryings);
+        edges.clear();
+        varyings.clear();
+        edges.reserve(count);
+        varyings.reserve(count * 3 * S::kVaryings);
+        PostTransformCache<S> cache(shader_, *mesh.vertices);
+        const uint32_t* indices = mesh.indices->data();
+        for (size_t t = first; t < first + count; ++t) {
+            const ClipVertex* corners[3];
+            ClipVertex spill[3];
+            cache.corners(&indices[3 * t], corners, spill);
+            ScreenTriangle out[kMaxSetupTriangles];
+            const int n = setup_triangles(corners, S::kVaryings, width, height, cull, out);
+            for (int i = 0; i < n; ++i) {
+                edges.push_back(out[i].edges);
+                varyings.insert(varyings.end(), out[i].varyings_over_w,
+                                out[i].varyings_over_w + 3 * S::kVaryings);
+            }
+        }
+    }
+    bool opaque() const override { return always_covers(shader_) && writes_depth(shader_); }
+    void shade(const TriangleEdges& t, const float* varyings_over_w, const uint16_t* pixels,
+               int count, const Tile& tile, FrameBuffer& target) const override {
+        const TrianglePixels p(t);
+        const size_t width = size_t(target.width());
+        auto pixel_at = [&](int i, float& b0, float& b1) {
+            const int x = tile.x0 + pixels[i] % kMaxTileSize,
+                      y = tile.y0 + pixels[i] / kMaxTileSize;
+            int64_t w[3];
+            p.edges_at(x, y, w);
+            p.inverse_w(w, b0, b1);
+            return size_t(y) * width + size_t(x);
+        };
+        if constexpr (BatchShader<S>)
+            if (shades_batches(shader_))
+                return shade_batches(t, varyings_over_w, pixel_at, count, target);
+        for (int i = 0; i < count; ++i) {
+            float b0, b1;
+            const size_t at = pixel_at(i, b0, b1);
+            target.color.pixels[at] = Color(shade_pixel(shader_, p, varyings_over_w, b0, b1));
+        }
+    }
+    // The pixels kBatch at a time; pixel_at(i, b0, b1) gives pixel i's place and barycentrics.
+    template <typename PixelAt>
+    void shade_batches(const TriangleEdges& t, const float* varyings_over_w,
+                       const PixelAt& pixel_at, int count, FrameBuffer& target) const {
+        FragmentBatch batch;
+        batch.front_facing = t.front_facing;
+        ColorBatch colors;
+        alignas(64) float b0[kBatch], b1[kBatch];
+        size_t at[kBatch];
+        for (int first = 0; first < count; first += kBatch) {
+            batch.count = std::min(kBatch, count - first);
+            for (int i = 0; i < kBatch; ++i) {
+                if (i < batch.count) {
+                    at[i] = pixel_at(first + i, b0[i], b1[i]);
+                } else {
+                    b0[i] = b0[0];
+                    b1[i] = b1[0];
+                }
+            }
+            interpolate_batch<S::kVaryings>(t, varyings_over_w, b0, b1, batch);
+            shader_.pixels(batch, colors);
+            for (int i = 0; i < batch.count; ++i)
+                target.color.pixels[at[i]] = Color(colors.r[i], colors.g[i], colors.b[i]);
+        }
+    }
+    void forward(const TriangleEdges& t, const float* varyings_over_w, const Tile& tile,
+                 FrameBuffer& target) const override {
+        const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
+        const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
+        if (x0 > x1 || y0 > y1) return;
+        const TrianglePixels p(t);
+        const int width = target.width();
+        const bool depth_writes = writes_depth(shader_);
+        int64_t row[3];
+        p.edges_at(x0, y0, row);
+        for (int y = y0; y <= y1; ++y) {
+            int64_t w[3] = {row[0], row[1], row[2]};
+            for (int x = x0; x <= x1; ++x) {
+                if ((w[0] | w[1] | w[2]) >= 0) {
+                    float b0, b1;
+                    const float inv_w = p.inverse_w(w, b0, b1);
+                    const size_t at = size_t(y) * size_t(width) + size_t(x);
+                    float& nearest = target.inverse_w[at];
+                    if (inv_w > nearest) {
+                        const auto color = shade_pixel(shader_, p, varyings_over_w, b0, b1);
+                        Color& pixel = target.color.pixels[at];
+                        if constexpr (std::same_as<std::remove_const_t<decltype(color)>, Vec4>) {
+                            if (color.w > 0.0f) {
+                                if (depth_writes) nearest = inv_w;
+                                pixel = color.w >= 1.0f ? Color(color)
+                                                        : glm::mix(pixel, Color(color), color.w);
+                            }
+                        } else {
+                            nearest = inv_w;
+                            pixel = color;
+                        }
+                    }
+                }
+                for (int e = 0; e < 3; ++e) w[e] += p.step_x[e];
+            }
+            for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
+        }
+    }
+
+  private:
+    S shader_;
+};
+
+}  // namespace glint
