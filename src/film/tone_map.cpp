@@ -83,15 +83,36 @@ DisplayEncoder::DisplayEncoder(float exposure, ToneMap tone_map)
     for (uint32_t top = 0; top <= (one >> 16); ++top) first_[top] = byte_of(top << 16);
 }
 
-uint8_t DisplayEncoder::byte(float v) const {
-    const float t = tone_mapped(v, scale_, tone_map_);
-    if (!(t >= 0.0f)) return encoded_byte(t);  // NaN (an infinity through Reinhard's curve)
+namespace {
+
+// DisplayEncoder::byte with the tone map known when compiling, for the loop over a frame.
+template <ToneMap kToneMap>
+uint8_t encoder_byte(float v, float scale, const uint8_t* first, const float* starts) {
+    const float t = tone_mapped(v, scale, kToneMap);
+    if (!(t >= 0.0f)) [[unlikely]]
+        return encoded_byte(t);                // NaN (an infinity through Reinhard's curve)
     const float in_range = std::min(t, 1.0f);  // the sRGB encoding clamps
     // The table's byte is that of the smallest float sharing t's top bits: raise it past the
-    // starts t has reached.
-    int k = first_[std::bit_cast<uint32_t>(in_range) >> 16];
-    while (in_range >= starts_[k + 1]) ++k;
+    // starts t has reached. A byte spans more than such a run of floats (0.9 % of its value at
+    // 1, more below), so one step is all it takes: without a branch, which mispredicts often.
+    int k = first[std::bit_cast<uint32_t>(in_range) >> 16];
+    k += int(in_range >= starts[k + 1]);
+    while (in_range >= starts[k + 1]) ++k;
     return uint8_t(k);
+}
+
+}  // namespace
+
+uint8_t DisplayEncoder::byte(float v) const {
+    switch (tone_map_) {
+        case ToneMap::kClamp:
+            return encoder_byte<ToneMap::kClamp>(v, scale_, first_.data(), starts_);
+        case ToneMap::kReinhard:
+            return encoder_byte<ToneMap::kReinhard>(v, scale_, first_.data(), starts_);
+        case ToneMap::kAces:
+            return encoder_byte<ToneMap::kAces>(v, scale_, first_.data(), starts_);
+    }
+    return 0;
 }
 
 void DisplayEncoder::encode(const Image& image, std::vector<uint8_t>& out) const {
@@ -102,10 +123,22 @@ void DisplayEncoder::encode(const Image& image, std::vector<uint8_t>& out) const
     static_assert(sizeof(Color) == 3 * sizeof(float));
     out.resize(image.pixels.size() * 3);
     const float* in = &image.pixels.data()->x;
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1 << 15),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                          for (size_t i = r.begin(); i < r.end(); ++i) out[i] = byte(in[i]);
-                      });
+    auto encode_all = [&]<ToneMap kToneMap>() {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1 << 15),
+                          [&](const tbb::blocked_range<size_t>& r) {
+                              for (size_t i = r.begin(); i < r.end(); ++i)
+                                  out[i] =
+                                      encoder_byte<kToneMap>(in[i], scale_, first_.data(), starts_);
+                          });
+    };
+    switch (tone_map_) {
+        case ToneMap::kClamp:
+            return encode_all.template operator()<ToneMap::kClamp>();
+        case ToneMap::kReinhard:
+            return encode_all.template operator()<ToneMap::kReinhard>();
+        case ToneMap::kAces:
+            return encode_all.template operator()<ToneMap::kAces>();
+    }
 }
 
 std::vector<uint8_t> to_linear_rgb8(const Image& image, bool dither) {

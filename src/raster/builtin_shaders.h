@@ -205,6 +205,7 @@ struct UnlitShader {
     }
     // Untextured: the base colour times the vertex colour, plus the emission.
     bool shades_batches() const { return u.untextured; }
+    uint32_t batch_varyings() const { return varying_bits(4, 3); }
     void pixels(const FragmentBatch& f, ColorBatch& out) const {
         const Color3 base(u.material->base_color), emission(u.material->emission);
         for (int i = 0; i < kBatch; ++i) {
@@ -266,6 +267,7 @@ struct GouraudShader {
     }
     // Untextured: the side's colour times the vertex colour.
     bool shades_batches() const { return u.untextured; }
+    uint32_t batch_varyings() const { return varying_bits(0, 6) | varying_bits(10, 3); }
     void pixels(const FragmentBatch& f, ColorBatch& out) const {
         const int side = f.front_facing ? 0 : 3;
         for (int i = 0; i < kBatch; ++i) {
@@ -307,6 +309,8 @@ struct PhongShader {
     }
 
     bool shades_batches() const { return u.plain; }
+    // Position, normal and the vertex colour (not its alpha: the batches are opaque).
+    uint32_t batch_varyings() const { return varying_bits(0, 6) | varying_bits(14, 3); }
     void pixels(const FragmentBatch& f, ColorBatch& out) const {
         plain_lighting_batch(*u.material, *u.scene, u.eye, u.infinite_viewer, f, 0, 3, 14, out);
     }

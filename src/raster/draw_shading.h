@@ -36,9 +36,11 @@ class DrawShading {
                         std::vector<float>& varyings) const = 0;
     // Every fragment covers and writes depth: the draw can be shaded deferred.
     virtual bool opaque() const = 0;
-    // Colours the listed pixels (tile-local y · kMaxTileSize + x) of the triangle.
+    // Colours the listed pixels (tile-local y · kMaxTileSize + x) of the triangle, whose first
+    // two barycentrics are b0[pixel] and b1[pixel].
     virtual void shade(const TriangleEdges& t, const float* varyings_over_w, const uint16_t* pixels,
-                       int count, const Tile& tile, FrameBuffer& target) const = 0;
+                       int count, const float* b0, const float* b1, const Tile& tile,
+                       FrameBuffer& target) const = 0;
     // Draws the triangle's fragments inside the tile, tested, shaded and written in turn.
     virtual void forward(const TriangleEdges& t, const float* varyings_over_w, const Tile& tile,
                          FrameBuffer& target) const = 0;
@@ -74,15 +76,15 @@ class ShadingOf final : public DrawShading {
     }
     bool opaque() const override { return always_covers(shader_) && writes_depth(shader_); }
     void shade(const TriangleEdges& t, const float* varyings_over_w, const uint16_t* pixels,
-               int count, const Tile& tile, FrameBuffer& target) const override {
+               int count, const float* pixel_b0, const float* pixel_b1, const Tile& tile,
+               FrameBuffer& target) const override {
         const TrianglePixels p(t);
         const size_t width = size_t(target.width());
         auto pixel_at = [&](int i, float& b0, float& b1) {
             const int x = tile.x0 + pixels[i] % kMaxTileSize,
                       y = tile.y0 + pixels[i] / kMaxTileSize;
-            int64_t w[3];
-            p.edges_at(x, y, w);
-            p.inverse_w(w, b0, b1);
+            b0 = pixel_b0[pixels[i]];
+            b1 = pixel_b1[pixels[i]];
             return size_t(y) * width + size_t(x);
         };
         if constexpr (BatchShader<S>)
@@ -100,6 +102,7 @@ class ShadingOf final : public DrawShading {
                        const PixelAt& pixel_at, int count, FrameBuffer& target) const {
         FragmentBatch batch;
         batch.front_facing = t.front_facing;
+        const uint32_t used = shader_.batch_varyings();
         ColorBatch colors;
         alignas(64) float b0[kBatch], b1[kBatch];
         size_t at[kBatch];
@@ -113,7 +116,7 @@ class ShadingOf final : public DrawShading {
                     b1[i] = b1[0];
                 }
             }
-            interpolate_batch<S::kVaryings>(t, varyings_over_w, b0, b1, batch);
+            interpolate_batch<S::kVaryings>(t, varyings_over_w, b0, b1, used, batch);
             shader_.pixels(batch, colors);
             for (int i = 0; i < batch.count; ++i)
                 target.color.pixels[at[i]] = Color(colors.r[i], colors.g[i], colors.b[i]);

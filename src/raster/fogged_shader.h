@@ -42,6 +42,12 @@ struct FoggedShader {
     }
 
     bool shades_batches() const requires BatchShader<S> { return glint::shades_batches(inner); }
+    // The inner shader's, the position, and the carried factor or distance where it is read.
+    uint32_t batch_varyings() const requires BatchShader<S> {
+        const bool carried = fog->context.settings->mode != FogMode::kNone &&
+                             fog->context.settings->evaluation != FogEvaluation::kPixel;
+        return inner.batch_varyings() | varying_bits(S::kVaryings, carried ? 4 : 3);
+    }
     void pixels(const FragmentBatch& f, ColorBatch& out) const requires BatchShader<S> {
         inner.pixels(f, out);
         fog_batch(*fog, f, S::kVaryings, out);

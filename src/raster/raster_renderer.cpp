@@ -1,5 +1,7 @@
 #include "raster/raster_renderer.h"
 
+#include <tbb/parallel_for.h>
+
 #include "core/error.h"
 #include "raster/builtin_shaders.h"
 #include "raster/fogged_shader.h"
@@ -25,7 +27,7 @@ void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const TriangleBa
 void paint_background(FrameBuffer& target, const Mat4& clip_from_world, Vec3 eye,
                       const EnvironmentLight& environment, const SceneFog* fog) {
     const Mat4 world_from_clip = glm::inverse(clip_from_world);
-    for (int y = 0; y < target.height(); ++y)
+    tbb::parallel_for(0, target.height(), [&](int y) {
         for (int x = 0; x < target.width(); ++x) {
             if (target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x)] > 0.0f) continue;
             // The pixel's direction: its centre un-projected from the near plane.
@@ -37,6 +39,7 @@ void paint_background(FrameBuffer& target, const Mat4& clip_from_world, Vec3 eye
             if (environment.view().has_map()) c = environment.radiance(direction);
             if (fog) c = fog->on_background(c, eye, direction);
         }
+    });
 }
 
 Vec3 batch_center(const TriangleBatch& batch) {

@@ -89,7 +89,8 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
     auto shade_won = [&](uint32_t last) {
         depth.for_each_winner(first, last, [&](uint32_t k, const uint16_t* pixels, int count) {
             const auto [edges, varyings] = triangle(bin[k]);
-            shading(bin[k]).shade(edges, varyings, pixels, count, tile, *target_);
+            shading(bin[k]).shade(edges, varyings, pixels, count, depth.barycentric(0),
+                                  depth.barycentric(1), tile, *target_);
         });
         first = last;
     };

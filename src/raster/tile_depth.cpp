@@ -64,14 +64,16 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
             for (int y = by0; y <= by1; ++y) {
                 int64_t w[3] = {row[0], row[1], row[2]};
                 float* depth = &target.inverse_w[size_t(y) * size_t(width)];
-                uint32_t* won = &won_by_[size_t((y - tile.y0) * kMaxTileSize)];
                 for (int x = bx0; x <= bx1; ++x) {
                     if ((w[0] | w[1] | w[2]) >= 0) {
                         float b0, b1;
                         const float inv_w = p.inverse_w(w, b0, b1);
                         if (inv_w > depth[x]) {
                             depth[x] = inv_w;
-                            won[x - tile.x0] = entry;
+                            const size_t at = size_t((y - tile.y0) * kMaxTileSize + x - tile.x0);
+                            won_by_[at] = entry;
+                            barycentrics_[0][at] = b0;
+                            barycentrics_[1][at] = b1;
                             wrote = true;
                         }
                     }

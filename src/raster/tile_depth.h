@@ -31,6 +31,10 @@ class TileDepth {
     template <typename F>
     void for_each_winner(uint32_t first, uint32_t last, F&& f);
 
+    // The first two barycentrics at which each pixel was won (TrianglePixels::inverse_w's), by
+    // tile-local pixel: the pixel's shading needs them again.
+    const float* barycentric(int which) const { return barycentrics_[which].data(); }
+
   private:
     static constexpr int kBlock = 8, kBlocks = kMaxTileSize / kBlock;
     static constexpr uint32_t kNone = ~uint32_t(0);
@@ -41,6 +45,7 @@ class TileDepth {
     std::array<float, kBlocks * kBlocks> farthest_;
     std::vector<uint32_t> starts_, cursor_;
     std::array<uint16_t, kMaxTileSize * kMaxTileSize> pixels_;
+    std::array<float, kMaxTileSize * kMaxTileSize> barycentrics_[2];
 };
 
 template <typename F>
