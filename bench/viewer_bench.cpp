@@ -54,16 +54,18 @@ Timings play(const Scene& level, const RenderSettings& settings, const char* mod
     std::vector<uint8_t> rgb;
     for (int f = 0; f < frames; ++f) {
         const Clock::time_point begin = Clock::now();
+        // The frame and its bytes for the window (raster frames encode them tile by tile).
         const ViewFrame& frame = session.advance(f == 0 ? 0.0 : step);
+        t.frame.push_back(ms_since(begin));
+        // What encoding the finished frame in a pass of its own costs, for the breakdown.
         const Clock::time_point converted = Clock::now();
         encoder.encode(*frame.image, rgb);
         t.convert.push_back(ms_since(converted));
-        t.frame.push_back(ms_since(begin));
         t.cull.push_back(frame.cull->milliseconds);
         t.draw.push_back(frame.render_ms - frame.cull->milliseconds);
         if (window) {
             const Clock::time_point shown = Clock::now();
-            window->draw(rgb, frame.image->width, frame.image->height, {}, 0,
+            window->draw(*frame.display, frame.image->width, frame.image->height, {}, 0,
                          [&] { draw_panel(session, loop); });
             window->present();
             t.present.push_back(ms_since(shown));
@@ -109,7 +111,10 @@ int main(int argc, char** argv) {
     fmt::print("| raster (the unlit shader's draw) | {:.2f} |\n", percentile(unlit.draw, 0.5));
     fmt::print("| shading (phong's draw − unlit's) | {:.2f} |\n",
                percentile(phong.draw, 0.5) - percentile(unlit.draw, 0.5));
-    fmt::print("| to 8-bit sRGB for the window | {:.2f} |\n", percentile(phong.convert, 0.5));
+    fmt::print(
+        "| to 8-bit sRGB for the window, as a pass of its own (the frame does it tile by "
+        "tile) | {:.2f} |\n",
+        percentile(phong.convert, 0.5));
     fmt::print("| present (SDL software renderer, offscreen, panel off) | {:.2f} |\n",
                percentile(shown.present, 0.5));
     fmt::print("| whole frame with presentation | {:.2f} ({:.1f} fps) |\n",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -81,6 +82,11 @@ DisplayEncoder::DisplayEncoder(float exposure, ToneMap tone_map)
         starts_[k] = std::bit_cast<float>(lo);
     }
     for (uint32_t top = 0; top <= (one >> 16); ++top) first_[top] = byte_of(top << 16);
+    for (int k = 1; k < 256 && starts_[k + 1] < INFINITY; ++k)
+        if (std::bit_cast<uint32_t>(starts_[k]) >> 16 ==
+            std::bit_cast<uint32_t>(starts_[k + 1]) >> 16)
+            throw std::logic_error(
+                "DisplayEncoder: two bytes start among floats of the same top bits");
 }
 
 namespace {
@@ -93,12 +99,10 @@ uint8_t encoder_byte(float v, float scale, const uint8_t* first, const float* st
         return encoded_byte(t);                // NaN (an infinity through Reinhard's curve)
     const float in_range = std::min(t, 1.0f);  // the sRGB encoding clamps
     // The table's byte is that of the smallest float sharing t's top bits: raise it past the
-    // starts t has reached. A byte spans more than such a run of floats (0.9 % of its value at
-    // 1, more below), so one step is all it takes: without a branch, which mispredicts often.
-    int k = first[std::bit_cast<uint32_t>(in_range) >> 16];
-    k += int(in_range >= starts[k + 1]);
-    while (in_range >= starts[k + 1]) ++k;
-    return uint8_t(k);
+    // start t may have reached. A byte spans more than such a run of floats (0.9 % of its value
+    // at 1, more below; the constructor checks), so there is at most one: no loop, no branch.
+    const int k = first[std::bit_cast<uint32_t>(in_range) >> 16];
+    return uint8_t(k + int(in_range >= starts[k + 1]));
 }
 
 }  // namespace
@@ -123,13 +127,16 @@ void DisplayEncoder::encode(const Image& image, std::vector<uint8_t>& out) const
     static_assert(sizeof(Color) == 3 * sizeof(float));
     out.resize(image.pixels.size() * 3);
     const float* in = &image.pixels.data()->x;
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1 << 15),
+                      [&](const tbb::blocked_range<size_t>& r) {
+                          encode_radiance(in + r.begin(), r.size(), out.data() + r.begin());
+                      });
+}
+
+void DisplayEncoder::encode_radiance(const float* in, size_t count, uint8_t* out) const {
     auto encode_all = [&]<ToneMap kToneMap>() {
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, out.size(), 1 << 15),
-                          [&](const tbb::blocked_range<size_t>& r) {
-                              for (size_t i = r.begin(); i < r.end(); ++i)
-                                  out[i] =
-                                      encoder_byte<kToneMap>(in[i], scale_, first_.data(), starts_);
-                          });
+        for (size_t i = 0; i < count; ++i)
+            out[i] = encoder_byte<kToneMap>(in[i], scale_, first_.data(), starts_);
     };
     switch (tone_map_) {
         case ToneMap::kClamp:

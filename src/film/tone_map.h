@@ -34,6 +34,9 @@ class DisplayEncoder {
   public:
     DisplayEncoder(float exposure, ToneMap tone_map);
     void encode(const Image& image, std::vector<uint8_t>& out) const;
+    // `count` radiance floats (channels) to as many bytes, on the calling thread: for a renderer
+    // that encodes its tiles while they are in cache.
+    void encode_radiance(const float* in, size_t count, uint8_t* out) const;
 
   private:
     uint8_t byte(float v) const;

@@ -1,7 +1,5 @@
 #include "raster/raster_renderer.h"
 
-#include <tbb/parallel_for.h>
-
 #include "core/error.h"
 #include "raster/builtin_shaders.h"
 #include "raster/fogged_shader.h"
@@ -24,11 +22,10 @@ void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const TriangleBa
 // Background pixels (nothing drawn) show the environment map along their centre's direction,
 // when there is one, and get the fog of an infinitely distant point when the scene asks for fog
 // on the background.
-void paint_background(FrameBuffer& target, const Mat4& clip_from_world, Vec3 eye,
+void paint_background(FrameBuffer& target, const Tile& tile, const Mat4& world_from_clip, Vec3 eye,
                       const EnvironmentLight& environment, const SceneFog* fog) {
-    const Mat4 world_from_clip = glm::inverse(clip_from_world);
-    tbb::parallel_for(0, target.height(), [&](int y) {
-        for (int x = 0; x < target.width(); ++x) {
+    for (int y = tile.y0; y < tile.y1; ++y)
+        for (int x = tile.x0; x < tile.x1; ++x) {
             if (target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x)] > 0.0f) continue;
             // The pixel's direction: its centre un-projected from the near plane.
             Vec2 ndc(2.0f * (float(x) + 0.5f) / float(target.width()) - 1.0f,
@@ -39,7 +36,6 @@ void paint_background(FrameBuffer& target, const Mat4& clip_from_world, Vec3 eye
             if (environment.view().has_map()) c = environment.radiance(direction);
             if (fog) c = fog->on_background(c, eye, direction);
         }
-    });
 }
 
 Vec3 batch_center(const TriangleBatch& batch) {
@@ -117,7 +113,7 @@ std::vector<uint32_t> RasterRenderer::triangle_counts() const {
 }
 
 const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
-                                    const std::vector<uint8_t>* draw) {
+                                    const std::vector<uint8_t>* draw, DisplayOutput* display) {
     const RasterSettings& settings = settings_;
     const bool lit = shading == RasterShading::kPhong || shading == RasterShading::kGouraud ||
                      shading == RasterShading::kUnlit || shading == RasterShading::kAmbient;
@@ -170,9 +166,23 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     std::stable_sort(blended.begin(), blended.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
     for (const auto& [distance, batch] : blended) draw_batch(*batch, camera, shading, fog);
-    rasterizer_.finish(&clear);
-    if (fog || (lit && environment_.view().has_map()))
-        paint_background(target_, scene_fog.view.clip_from_world, camera.eye(), environment_, fog);
+    // Each tile, once drawn, gets its background and, when asked, its display bytes, while it is
+    // in cache.
+    const bool painted = fog || (lit && environment_.view().has_map());
+    const Mat4 world_from_clip = glm::inverse(scene_fog.view.clip_from_world);
+    const bool encoded = display && target_.color.content == ImageContent::kRadiance;
+    if (encoded) display->bytes->resize(target_.color.pixels.size() * 3);
+    rasterizer_.finish(&clear, [&](const Tile& tile) {
+        if (painted) paint_background(target_, tile, world_from_clip, eye, environment_, fog);
+        if (!encoded) return;
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            const size_t at = size_t(y) * size_t(target_.width()) + size_t(tile.x0);
+            display->encoder->encode_radiance(&target_.color.pixels[at].x,
+                                              size_t(tile.x1 - tile.x0) * 3,
+                                              display->bytes->data() + 3 * at);
+        }
+    });
+    if (display) display->encoded = encoded;
     return target_.color;
 }
 

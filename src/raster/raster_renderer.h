@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "film/image.h"
+#include "film/tone_map.h"
 #include "raster/frame_buffer.h"
 #include "raster/raster_settings.h"
 #include "raster/rasterizer.h"
@@ -17,6 +18,14 @@
 #include "shading/mip_texture.h"
 
 namespace glint {
+
+// The 8-bit display encoding of a frame, made while it is drawn: `encoded` says whether it was
+// (only radiance frames are; the others are left to DisplayEncoder::encode).
+struct DisplayOutput {
+    const DisplayEncoder* encoder;
+    std::vector<uint8_t>* bytes;
+    bool encoded = false;
+};
 
 // Draws every instance of a scene with the software rasterizer: one draw call per instance and
 // material, unlit materials with the unlit shader, one-sided materials back-face culled. No
@@ -31,9 +40,11 @@ class RasterRenderer {
     RasterRenderer(const Scene& scene, const RasterSettings& settings);
 
     // A frame of the scene seen from `camera`; valid until the next call. With `draw`, only the
-    // instances it marks (visibility culling's verdict, one entry per instance).
+    // instances it marks (visibility culling's verdict, one entry per instance). With `display`,
+    // a radiance frame is also encoded for a window, tile by tile as it is drawn.
     const Image& render(const Camera& camera, RasterShading shading,
-                        const std::vector<uint8_t>* draw = nullptr);
+                        const std::vector<uint8_t>* draw = nullptr,
+                        DisplayOutput* display = nullptr);
     // Frames of another size from now on (the placed triangles are kept).
     void resize(int width, int height);
     // The triangles each instance is drawn with (infinite planes: their grid around the eye).

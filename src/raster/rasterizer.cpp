@@ -51,35 +51,46 @@ void Rasterizer::bin() {
         }
 }
 
-void Rasterizer::finish(const Color* background) {
+void Rasterizer::finish(const Color* background,
+                        const std::function<void(const Tile&)>& tile_done) {
     set_up_chunks();
     bin();
-    tbb::parallel_for(size_t(0), bins_.size(), [&](size_t b) { draw_tile(b, background); });
+    tbb::parallel_for(size_t(0), bins_.size(), [&](size_t b) {
+        draw_tile(b, background);
+        if (tile_done) tile_done(tile(b));
+    });
     // The shaders may point at what the caller owns only until now.
     draws_.clear();
 }
 
-void Rasterizer::draw_tile(size_t b, const Color* background) {
+Tile Rasterizer::tile(size_t b) const {
     const int tx = int(b % size_t(tiles_x_)), ty = int(b / size_t(tiles_x_));
-    const Tile tile{tx * tile_size_, ty * tile_size_,
-                    std::min((tx + 1) * tile_size_, target_->width()),
-                    std::min((ty + 1) * tile_size_, target_->height())};
-    if (background) {
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            const size_t row = size_t(y) * size_t(target_->width());
-            std::fill_n(target_->color.pixels.begin() + ptrdiff_t(row + size_t(tile.x0)),
-                        tile.x1 - tile.x0, *background);
-            std::fill_n(target_->inverse_w.begin() + ptrdiff_t(row + size_t(tile.x0)),
-                        tile.x1 - tile.x0, 0.0f);
-        }
-    }
+    return {tx * tile_size_, ty * tile_size_, std::min((tx + 1) * tile_size_, target_->width()),
+            std::min((ty + 1) * tile_size_, target_->height())};
+}
+
+void Rasterizer::draw_tile(size_t b, const Color* background) {
+    const Tile tile = this->tile(b);
     const std::vector<TriangleRef>& bin = bins_[b];
-    if (bin.empty()) return;
-    thread_local TileDepth depth;
-    depth.start(*target_, tile);
     auto shading = [&](const TriangleRef& r) -> const DrawShading& {
         return *draws_[chunks_[r.chunk].draw].shading;
     };
+    // Where only opaque draws come, every pixel drawn is written once, by its shading: the
+    // background goes only where nothing was, afterwards, so the tile's colours are written
+    // once, not twice.
+    const bool all_opaque = std::all_of(bin.begin(), bin.end(),
+                                        [&](const TriangleRef& r) { return shading(r).opaque(); });
+    const size_t width = size_t(target_->width());
+    auto row = [&](int y) { return ptrdiff_t(size_t(y) * width + size_t(tile.x0)); };
+    if (background)
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            std::fill_n(target_->inverse_w.begin() + row(y), tile.x1 - tile.x0, 0.0f);
+            if (!all_opaque || bin.empty())
+                std::fill_n(target_->color.pixels.begin() + row(y), tile.x1 - tile.x0, *background);
+        }
+    if (bin.empty()) return;
+    thread_local TileDepth depth;
+    depth.start(*target_, tile);
     auto triangle = [&](const TriangleRef& r) -> std::pair<const TriangleEdges&, const float*> {
         const Chunk& c = chunks_[r.chunk];
         return {c.edges[r.index], &c.varyings[size_t(r.index) * 3 * size_t(shading(r).varyings())]};
@@ -107,6 +118,13 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
         depth.refresh(*target_, tile, edges);
     }
     shade_won(uint32_t(bin.size()));
+    if (background && all_opaque)
+        for (int y = tile.y0; y < tile.y1; ++y) {
+            const float* depth_row = &target_->inverse_w[size_t(row(y))];
+            Color* color_row = &target_->color.pixels[size_t(row(y))];
+            for (int x = 0; x < tile.x1 - tile.x0; ++x)
+                if (depth_row[x] == 0.0f) color_row[x] = *background;
+        }
 }
 
 }  // namespace glint

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -41,8 +42,10 @@ class Rasterizer {
         draws_.push_back({mesh, cull, std::make_unique<ShadingOf<S>>(shader)});
     }
     // Draws what was recorded into the target, which it first clears to `background` (and depth
-    // to nothing) when one is given.
-    void finish(const Color* background = nullptr);
+    // to nothing) when one is given. `tile_done`, when given, is called with each tile once it
+    // is drawn (in parallel, on the thread that drew it, which may write that tile's pixels).
+    void finish(const Color* background = nullptr,
+                const std::function<void(const Tile&)>& tile_done = {});
 
   private:
     struct RecordedDraw {
@@ -64,6 +67,7 @@ class Rasterizer {
     void set_up_chunks();
     void bin();
     void draw_tile(size_t bin, const Color* background);
+    Tile tile(size_t bin) const;
 
     FrameBuffer* target_;
     int tile_size_;

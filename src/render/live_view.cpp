@@ -14,13 +14,14 @@ const Accelerator& LiveView::accelerator(AcceleratorKind kind) {
     return *accelerator_;
 }
 
-LiveFrame LiveView::frame(const RenderSettings& settings) {
+LiveFrame LiveView::frame(const RenderSettings& settings, DisplayOutput* display) {
+    if (display) display->encoded = false;
     check_camera_supported(scene_.camera, settings.method);
     LiveFrame out;
     if (settings.method == Method::kRaster) {
         if (!raster_) raster_ = std::make_unique<RasterView>(scene_, settings);
         CullStats stats;
-        out.image = &raster_->draw(scene_.camera, settings, stats);
+        out.image = &raster_->draw(scene_.camera, settings, stats, display);
         out.cull = stats;
         return out;
     }

@@ -29,7 +29,8 @@ class LiveView {
   public:
     explicit LiveView(const Scene& scene) : scene_(scene) {}
 
-    LiveFrame frame(const RenderSettings& settings);
+    // With `display`, a raster frame's display bytes too, made as it is drawn, where it can be.
+    LiveFrame frame(const RenderSettings& settings, DisplayOutput* display = nullptr);
     // Progressive methods start over (the camera or what the image depends on changed).
     void restart() { film_.reset(); }
     // The rasterizer's prepared triangles are rebuilt (the fog's vertex tessellation changed).

@@ -10,7 +10,7 @@ RasterView::RasterView(const Scene& scene, const RenderSettings& settings)
       culler_(scene, renderer_.triangle_counts()) {}
 
 const Image& RasterView::draw(const Camera& camera, const RenderSettings& settings,
-                              CullStats& stats) {
+                              CullStats& stats, DisplayOutput* display) {
     renderer_.resize(settings.width, settings.height);
     const float aspect = float(settings.width) / float(settings.height);
     // The culler's portal, occluder and fog stages reason from an eye point.
@@ -23,7 +23,7 @@ const Image& RasterView::draw(const Camera& camera, const RenderSettings& settin
         draw_level_overlay(frame_, camera, scene_.level, culler_);
         return frame_;
     }
-    return renderer_.render(camera, settings.shading, &draw);
+    return renderer_.render(camera, settings.shading, &draw, display);
 }
 
 Image RasterView::map(const Camera& camera, float aspect, int size) const {

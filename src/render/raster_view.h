@@ -18,7 +18,10 @@ class RasterView {
 
     // The frame from `camera` at settings' size, shading and culling (with the level overlay
     // when settings ask for it); valid until the next call.
-    const Image& draw(const Camera& camera, const RenderSettings& settings, CullStats& stats);
+    // With `display`, the frame's display bytes too where they can be made as it is drawn (not
+    // with the overlay, drawn over the finished frame).
+    const Image& draw(const Camera& camera, const RenderSettings& settings, CullStats& stats,
+                      DisplayOutput* display = nullptr);
     // The top-down map of the last frame's culling.
     Image map(const Camera& camera, float aspect, int size) const;
 

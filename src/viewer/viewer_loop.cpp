@@ -65,9 +65,6 @@ int run_viewer(ViewerSession& session, const ViewerRun& run) {
     std::vector<CullStats> stats;  // of the raster frames
     std::vector<int> stats_frames;
     LoopTiming timing;
-    const ImageWriteOptions& write = session.write_options();
-    const DisplayEncoder encoder(write.exposure, write.tone_map);
-    std::vector<uint8_t> rgb;
     Clock::time_point last = Clock::now(), second = last;
     int frames_this_second = 0;
 
@@ -110,8 +107,7 @@ int run_viewer(ViewerSession& session, const ViewerRun& run) {
             if (Image map = session.map(kInsetSize); map.width > 0)
                 inset = to_display_rgb8(map, 0.0f, ToneMap::kClamp);
         const Clock::time_point present_begin = Clock::now();
-        encoder.encode(image, rgb);
-        window.draw(rgb, image.width, image.height, inset, kInsetSize,
+        window.draw(*shown.display, image.width, image.height, inset, kInsetSize,
                     [&] { draw_panel(session, timing); });
 
         write_shots(run.screenshots, frame,

@@ -47,6 +47,7 @@ bool same_image_settings(const RenderSettings& a, const RenderSettings& b) {
 ViewerSession::ViewerSession(Scene scene, const RenderSettings& settings, ViewerStart start)
     : scene_(std::move(scene)),
       start_(std::move(start)),
+      encoder_(start_.write.exposure, start_.write.tone_map),
       scene_fog_(scene_.fog),
       base_(settings),
       settings_(settings),
@@ -174,10 +175,13 @@ const ViewFrame& ViewerSession::advance(double seconds) {
     last_state_ = state_;
 
     const auto begin = std::chrono::steady_clock::now();
-    const LiveFrame live = live_.frame(settings_);
+    DisplayOutput display{&encoder_, &display_};
+    const LiveFrame live = live_.frame(settings_, &display);
     frame_.render_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count();
+    if (!display.encoded) encoder_.encode(*live.image, display_);
     frame_.image = live.image;
+    frame_.display = &display_;
     frame_.cull = live.cull;
     frame_.passes = live.passes;
     frame_.converged = live.converged;

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "film/tone_map.h"
 #include "io/image_io.h"
 #include "render/live_view.h"
 #include "render/render_options.h"
@@ -31,6 +32,9 @@ struct ViewerStart {
 // What the last frame showed and what it took (the panel's figures).
 struct ViewFrame {
     const Image* image = nullptr;
+    // The image for the window: 8-bit sRGB with the start's exposure and tone map (raster
+    // frames encode it as they are drawn).
+    const std::vector<uint8_t>* display = nullptr;
     std::optional<CullStats> cull;
     uint32_t passes = 0;
     bool converged = true;
@@ -76,6 +80,8 @@ class ViewerSession {
 
     Scene scene_;
     ViewerStart start_;
+    DisplayEncoder encoder_;
+    std::vector<uint8_t> display_;
     FogSettings scene_fog_;  // the fog as loaded, for the fog switch
     RenderSettings base_, settings_;
     LiveView live_;
