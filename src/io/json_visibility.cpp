@@ -24,8 +24,7 @@ std::vector<Vec3> read_convex_polygon(const JsonValue& v) {
     for (size_t i = 0; i < n; ++i)
         if (!(glm::length(p[i] - p[(i + n - 1) % n]) > 1e-6f * size))
             v.at(i).fail("this vertex repeats the one before it (a degenerate polygon)");
-    Vec3 normal(0.0f);  // Newell's normal
-    for (size_t i = 0; i < n; ++i) normal += glm::cross(p[i], p[(i + 1) % n]);
+    Vec3 normal = newell_vector(p);
     float length = glm::length(normal);
     if (!(length > 1e-6f * size * size)) v.fail("polygon has zero area");
     normal /= length;

@@ -14,13 +14,18 @@ struct Zone {
     std::vector<Bounds3> boxes;
 };
 
-// The unit normal of a planar polygon by Newell's method: every edge counts, so a collinear
-// first three vertices cannot make it zero (as the cross product of two edges would).
-inline Vec3 polygon_normal(const std::vector<Vec3>& p) {
+// Newell's vector of a polygon: twice its area along its normal. Every edge counts, so a
+// collinear first three vertices cannot make it zero (as the cross product of two edges
+// would); summed about the first vertex, so that a polygon far from the origin keeps its
+// precision (products of coordinates 1e5 would cancel to nothing in float).
+inline Vec3 newell_vector(const std::vector<Vec3>& p) {
     Vec3 normal(0.0f);
-    for (size_t i = 0; i < p.size(); ++i) normal += glm::cross(p[i], p[(i + 1) % p.size()]);
-    return glm::normalize(normal);
+    for (size_t i = 1; i + 1 < p.size(); ++i) normal += glm::cross(p[i] - p[0], p[i + 1] - p[0]);
+    return normal;
 }
+
+// The unit normal of a planar polygon.
+inline Vec3 polygon_normal(const std::vector<Vec3>& p) { return glm::normalize(newell_vector(p)); }
 
 // A convex planar window between two zones; a closed portal (a shut door) stops visibility.
 struct Portal {

@@ -3,38 +3,24 @@
 #include <cstring>
 
 #include "core/rng.h"
-#include "raster/raster_renderer.h"
+#include "support/culled_frames.h"
 #include "support/level_cameras.h"
-#include "support/test_support.h"
-#include "visibility/culler.h"
 #include "visibility/level_generator.h"
 
-// Culling is conservative: for hundreds of random cameras in generated levels — inside rooms,
-// in doorways, exactly on portal planes, outdoors, behind the buildings looking through them —
-// the rasterized image with culling equals the image without, pixel for pixel; and fog culling
-// removes only what the fog hides completely.
+// Culling is conservative: for over a thousand random cameras in generated levels of several
+// sizes and seeds — inside rooms, in doorways and on their planes, outdoors all around the
+// buildings, behind the outdoor block, above the roofs, below the ground, looking anywhere —
+// and with the levels scaled to 1e-3 and 1e3 and moved 1e5 from the origin, the rasterized
+// image with culling equals the image without, pixel for pixel; and fog culling removes only
+// what the fog hides completely.
 
 namespace glint {
 namespace {
 
-struct Frames {
-    test::SceneJob scene;
-    RasterRenderer renderer;
-    VisibilityCuller culler;
+using Frames = test::CulledFrames;
 
-    explicit Frames(test::SceneJob s)
-        : scene(std::move(s)),
-          renderer(scene, scene.settings.raster()),
-          culler(scene, renderer.triangle_counts()) {}
-
-    Image frame(const Camera& camera, CullLevel level) {
-        const auto& draw =
-            culler.cull(camera, float(scene.settings.width) / float(scene.settings.height), level);
-        return renderer.render(camera, RasterShading::kPhong, &draw);
-    }
-};
-
-test::SceneJob level_scene(int rooms, uint64_t seed, bool fog) {
+test::SceneJob level_scene(int rooms, uint64_t seed, bool fog, float scale = 1.0f,
+                           Vec3 offset = Vec3(0.0f)) {
     nlohmann::ordered_json json = generate_level(rooms, seed);
     json["render"]["width"] = 48;
     json["render"]["height"] = 32;
@@ -44,28 +30,46 @@ test::SceneJob level_scene(int rooms, uint64_t seed, bool fog) {
     } else {
         json.erase("fog");
     }
-    return test::scene_from_json(json.dump());
+    return test::scene_from_json(test::placed_level(json, scale, offset).dump());
 }
 
+struct LevelCase {
+    int rooms;
+    uint64_t seed;
+    float scale;
+    Vec3 offset;
+    int cameras;
+};
+
 TEST(Conservative, CullingNeverHidesAVisiblePixel) {
-    for (auto [rooms, seed] : {std::pair{12, 1ull}, std::pair{30, 7ull}}) {
-        Frames frames(level_scene(rooms, seed, false));
-        Rng rng(seed, 3);
+    const LevelCase cases[] = {
+        {12, 1, 1.0f, Vec3(0.0f), 200},  {30, 7, 1.0f, Vec3(0.0f), 200},
+        {100, 3, 1.0f, Vec3(0.0f), 200}, {30, 11, 1e-3f, Vec3(0.0f), 150},
+        {30, 13, 1e3f, Vec3(0.0f), 150}, {30, 17, 1.0f, Vec3(1e5f, 0.0f, 1e5f), 150},
+    };
+    int cameras = 0;
+    for (const LevelCase& c : cases) {
+        // The cameras are drawn in the level as generated, then placed with it.
+        const test::SceneJob unit = level_scene(c.rooms, c.seed, false);
+        Frames frames(level_scene(c.rooms, c.seed, false, c.scale, c.offset));
+        Rng rng(c.seed, 3);
         int culled_something = 0;
-        for (int i = 0; i < 150; ++i) {
-            Camera camera = test::random_level_camera(frames.scene, rng, i % 5);
-            Image all = frames.frame(camera, CullLevel::kOccluders);
+        for (int i = 0; i < c.cameras; ++i, ++cameras) {
+            const Camera camera =
+                test::placed_camera(test::random_level_camera(unit, rng, i), c.scale, c.offset);
             CullStats stats;
-            frames.culler.cull(camera, 1.5f, CullLevel::kOccluders, &stats);
+            Image all = frames.frame(camera, CullLevel::kAll, &stats);
             culled_something += stats.objects_drawn < frames.scene.instances.size();
             Image none = frames.frame(camera, CullLevel::kNone);
             ASSERT_EQ(0, std::memcmp(all.pixels.data(), none.pixels.data(),
                                      all.pixels.size() * sizeof(Color)))
-                << rooms << " rooms, camera " << i << " (kind " << i % 5 << ") at "
-                << camera.eye().x << ", " << camera.eye().y << ", " << camera.eye().z;
+                << c.rooms << " rooms, seed " << c.seed << ", scale " << c.scale << ", offset "
+                << c.offset.x << ": camera " << i << " (kind " << i % test::kLevelCameraKinds
+                << ") at " << camera.eye().x << ", " << camera.eye().y << ", " << camera.eye().z;
         }
-        EXPECT_GT(culled_something, 100);  // the test exercises culling
+        EXPECT_GT(culled_something, c.cameras / 2) << c.rooms << " rooms, scale " << c.scale;
     }
+    EXPECT_GE(cameras, 1000);
 }
 
 TEST(Conservative, FogCullingRemovesOnlyWhatTheFogHides) {
@@ -75,7 +79,7 @@ TEST(Conservative, FogCullingRemovesOnlyWhatTheFogHides) {
     for (int i = 0; i < 60; ++i) {
         Camera camera = test::random_level_camera(frames.scene, rng, 3 + i % 2);
         CullStats stats;
-        frames.culler.cull(camera, 1.5f, CullLevel::kAll, &stats);
+        frames.culler.cull(camera, frames.aspect(), CullLevel::kAll, &stats);
         fog_culled += stats.fog.objects_culled;
         Image all = frames.frame(camera, CullLevel::kAll);
         Image none = frames.frame(camera, CullLevel::kNone);

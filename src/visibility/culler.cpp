@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "visibility/convex.h"
 
 namespace glint {
 
@@ -15,9 +14,16 @@ namespace {
 constexpr uint32_t kMaxWalkSteps = 1 << 16;
 constexpr int kMaxWalkDepth = 256;
 
+// Grown by what float rounding of the transform could have moved the corners (and what the
+// rasterizer's own transform of the vertices could differ by): a few units in the last place.
 Bounds3 world_bounds(const Scene& scene, const Instance& inst) {
     Bounds3 local = scene.object_bounds(inst), world;
     for (int i = 0; i < 8; ++i) world.grow(inst.world_from_object.point(local.corner(i)));
+    if (world.empty()) return world;
+    const Vec3 magnitude = glm::max(glm::abs(world.min), glm::abs(world.max));
+    const Vec3 margin = Vec3(std::ldexp(max_component(magnitude), -20));
+    world.min -= margin;
+    world.max += margin;
     return world;
 }
 
@@ -58,9 +64,22 @@ bool background_is_fog(const Scene& scene) {
            (!scene.environment.has_map() && scene.background == scene.fog.color);
 }
 
-float distance_to_box(Vec3 p, const Bounds3& b) {
-    Vec3 nearest = glm::clamp(p, b.min, b.max);
-    return glm::length(nearest - p);
+double distance_to_box(const DBox& b) {  // from the eye, the origin
+    return glm::length(glm::clamp(DVec3(0.0), b.min, b.max));
+}
+
+// The least of the box's view depths along the unit view direction `forward`.
+double view_depth_to_box(const DBox& b, DVec3 forward) {
+    return signed_distance(HalfSpace(forward, 0.0), DVec3(forward.x >= 0.0 ? b.min.x : b.max.x,
+                                                          forward.y >= 0.0 ? b.min.y : b.max.y,
+                                                          forward.z >= 0.0 ? b.min.z : b.max.z));
+}
+
+std::vector<DVec3>& relative_polygon(const std::vector<Vec3>& v, DVec3 eye,
+                                     std::vector<DVec3>& out) {
+    out.resize(v.size());
+    for (size_t k = 0; k < v.size(); ++k) out[k] = relative_to(v[k], eye);
+    return out;
 }
 
 void count(CullStageStats& stage, uint32_t triangles, bool culled) {
@@ -125,19 +144,19 @@ VisibilityCuller::VisibilityCuller(const Scene& scene, std::vector<uint32_t> tri
         if (!placed) free_anti_portals_.push_back(a);
     }
     anti_portal_seen_.assign(level_.anti_portals.size(), 0);
+    for (const AntiPortal& a : level_.anti_portals) {
+        anti_portal_planes_.push_back(polygon_plane(a.vertices));
+        anti_portal_tolerance_.push_back(rounding_tolerance(a.vertices));
+    }
     zone_portals_.resize(level_.zones.size());
-    Bounds3 everything = scene.finite_bounds();
-    float size = everything.empty() ? 1.0f : glm::length(everything.extent());
     for (uint32_t p = 0; p < level_.portals.size(); ++p) {
         const Portal& portal = level_.portals[p];
         zone_portals_[size_t(portal.zones[0])].push_back(p);
         zone_portals_[size_t(portal.zones[1])].push_back(p);
-        const std::vector<Vec3>& v = portal.vertices;
-        const Vec3 normal = polygon_normal(v);
-        portal_planes_.push_back(Vec4(normal, -glm::dot(normal, v[0])));
+        portal_planes_.push_back(polygon_plane(portal.vertices));
+        portal_bounds_.push_back(polygon_bounds(portal.vertices));
+        portal_tolerance_.push_back(rounding_tolerance(portal.vertices));
     }
-    // Rounding of plane equations far from the origin: a margin no culling test comes within.
-    portal_epsilon_ = 1e-5f * size;
     zone_visible_.assign(level_.zones.size(), 0);
     portal_on_path_.assign(level_.portals.size(), 0);
     clip_a_.resize(kMaxWalkDepth + 1);
@@ -169,41 +188,53 @@ void VisibilityCuller::walk(int32_t zone, FrustumRef frustum, int depth, bool us
         const Portal& portal = level_.portals[p];
         if (!portal.open || portal_on_path_[p]) continue;
         const int32_t other = portal.zones[0] == zone ? portal.zones[1] : portal.zones[0];
-        if (use_occluders && polygon_occluded(portal.vertices)) continue;
-        const Vec4& plane = portal_planes_[p];
-        const float eye_distance = signed_distance(plane, eye_);
-        const bool near_plane = std::fabs(eye_distance) <= near_corner_;
-        const bool in_doorway = near_plane && eye_over_portal(p);
-        // An eye in the plane beside the portal sees it edge-on: nothing through it.
-        if (near_plane && !in_doorway && std::fabs(eye_distance) <= portal_epsilon_) continue;
+        if (use_occluders && occluded(relative_to(portal_bounds_[p], eye_))) continue;
+        const HalfSpace plane = relative_to(portal_planes_[p], eye_);
+        const double tolerance = portal_tolerance_[p];
+        const double eye_distance = plane.w;  // the eye is the origin
+        // An eye the near plane's reach from the portal's plane, over the portal (in the
+        // doorway) or in its plane within rounding: planes through the eye and the portal's
+        // edges would be degenerate, so the walk goes on through it with the frustum it has.
+        const bool unclipped =
+            std::fabs(eye_distance) <= near_corner_ + tolerance &&
+            (std::fabs(eye_distance) <= tolerance || eye_over_portal(p, near_corner_ + tolerance));
         FrustumRef next = frustum;
-        if (!in_doorway) {
+        if (unclipped) {
+            // Still, a portal wholly outside a plane that the eye is inside of (those through
+            // it, the far plane) shows nothing; the near plane and the planes beyond earlier
+            // portals are what may cut this one, so they do not count.
+            const DBox box = relative_to(portal_bounds_[p], eye_);
+            bool outside = false;
+            for (uint32_t k = 0; k < frustum.count && !outside; ++k) {
+                const HalfSpace& side = planes_[frustum.first + k];
+                outside = side.w >= 0.0 && box_outside(side, box);
+            }
+            if (outside) continue;
+        } else {
             // Clip the portal to the frustum; an empty or edge-on remainder shows nothing.
-            std::vector<Vec3>& clipped = clip_a_[size_t(depth)];
-            std::vector<Vec3>& scratch = clip_b_[size_t(depth)];
-            clipped = portal.vertices;
+            std::vector<DVec3>& clipped =
+                relative_polygon(portal.vertices, eye_, clip_a_[size_t(depth)]);
+            std::vector<DVec3>& scratch = clip_b_[size_t(depth)];
             for (uint32_t k = 0; k < frustum.count && clipped.size() >= 3; ++k) {
                 clip_polygon(clipped, planes_[frustum.first + k], scratch);
                 std::swap(clipped, scratch);
             }
-            if (clipped.size() < 3 || polygon_area(clipped) <= 0.0f) continue;
+            if (clipped.size() < 3 || polygon_area(clipped) <= 0.0) continue;
             next.first = uint32_t(planes_.size());
-            const Vec3 centre = polygon_centroid(clipped);
+            const DVec3 centre = polygon_centroid(clipped);
             for (size_t k = 0; k < clipped.size(); ++k) {
-                Vec4 side =
-                    plane_through(eye_, clipped[k], clipped[(k + 1) % clipped.size()], centre);
-                if (side == Vec4(0.0f)) continue;  // an edge pointing at the eye
+                HalfSpace side =
+                    plane_through_eye(clipped[k], clipped[(k + 1) % clipped.size()], centre);
+                if (side == HalfSpace(0.0)) continue;  // an edge pointing at the eye
                 planes_.push_back(side);
             }
             // Beyond the portal: the eye's side of its plane is not the next zone's.
-            Vec4 beyond = eye_distance > 0.0f ? -plane : plane;
-            beyond.w += portal_epsilon_;  // keep what touches the portal
+            HalfSpace beyond = eye_distance > 0.0 ? -plane : plane;
+            beyond.w += tolerance;  // keep what touches the portal
             planes_.push_back(beyond);
             next.count = uint32_t(planes_.size()) - next.first;
             if (next.count < 4) continue;
         }
-        // else: the eye is in the doorway; planes through it and the portal's edges would be
-        // degenerate, so the walk goes on with the frustum it has.
         if (stats_) ++stats_->portals_traversed;
         portal_on_path_[p] = 1;
         walk(other, next, depth + 1, use_occluders);
@@ -248,17 +279,19 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
     auto consider = [&](uint32_t a) {
         if (anti_portal_seen_[a] == frame_) return;
         anti_portal_seen_[a] = frame_;
-        const AntiPortal& occluder = level_.anti_portals[a];
-        const Bounds3 box = polygon_bounds(occluder.vertices);
+        const std::vector<DVec3>& v =
+            relative_polygon(level_.anti_portals[a].vertices, eye_, polygon_);
+        const DBox box = polygon_bounds(v);
         bool outside = false;
         for (int k = 0; k < 6 && !outside; ++k) outside = box_outside(planes_[size_t(k)], box);
         if (outside) return;
-        const std::vector<Vec3>& v = occluder.vertices;
-        const Vec3 normal = polygon_normal(v);
-        Vec3 to_centre = polygon_centroid(v) - eye_;
-        float d2 = glm::dot(to_centre, to_centre);
-        float facing = std::fabs(glm::dot(normal, to_centre)) / std::sqrt(d2);
-        if (std::fabs(glm::dot(normal, v[0] - eye_)) <= portal_epsilon_) return;  // edge-on
+        // Seen edge-on, or so near that the near plane may cut away the wall it stands for
+        // (a zero-thickness wall then hides nothing): not an occluder this frame.
+        const HalfSpace own = relative_to(anti_portal_planes_[a], eye_);
+        if (std::fabs(own.w) <= near_corner_ + anti_portal_tolerance_[a]) return;
+        const DVec3 to_centre = polygon_centroid(v);
+        const double d2 = glm::dot(to_centre, to_centre);
+        const double facing = std::fabs(glm::dot(DVec3(own), to_centre)) / std::sqrt(d2);
         candidates_.push_back({polygon_area(v) * facing / d2, a});
     };
     if (zones_known) {
@@ -275,24 +308,25 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
                       [](const auto& x, const auto& y) {
                           return x.first > y.first || (x.first == y.first && x.second < y.second);
                       });
-    auto add_pyramid = [&](const std::vector<Vec3>& polygon) {
-        const Vec3 centre = polygon_centroid(polygon);
+    auto add_pyramid = [&](const std::vector<Vec3>& world) {
+        const std::vector<DVec3>& polygon = relative_polygon(world, eye_, polygon_);
+        const DVec3 centre = polygon_centroid(polygon);
         for (size_t k = 0; k < polygon.size(); ++k) {
-            Vec4 side = plane_through(eye_, polygon[k], polygon[(k + 1) % polygon.size()], centre);
-            if (side != Vec4(0.0f)) occluder_planes_.push_back(side);
+            HalfSpace side =
+                plane_through_eye(polygon[k], polygon[(k + 1) % polygon.size()], centre);
+            if (side != HalfSpace(0.0)) occluder_planes_.push_back(side);
         }
     };
     for (size_t c = 0; c < keep; ++c) {
-        const AntiPortal& a = level_.anti_portals[candidates_[c].second];
-        chosen_.push_back(candidates_[c].second);
+        const uint32_t index = candidates_[c].second;
+        const AntiPortal& a = level_.anti_portals[index];
+        chosen_.push_back(index);
         Occluder o;
         o.first = uint32_t(occluder_planes_.size());
         add_pyramid(a.vertices);
-        const std::vector<Vec3>& v = a.vertices;
-        const Vec3 normal = polygon_normal(v);
-        Vec4 own(normal, -glm::dot(normal, v[0]));
-        if (signed_distance(own, eye_) > 0.0f) own = -own;  // inside: behind it, seen from the eye
-        own.w -= portal_epsilon_;  // and strictly behind: the occluder's own surface stays
+        HalfSpace own = relative_to(anti_portal_planes_[index], eye_);
+        if (own.w > 0.0) own = -own;             // inside: behind it, seen from the eye
+        own.w -= anti_portal_tolerance_[index];  // strictly behind: its own surface stays
         occluder_planes_.push_back(own);
         o.count = uint32_t(occluder_planes_.size()) - o.first;
         o.holes_first = uint32_t(hole_ranges_.size());
@@ -307,7 +341,7 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
     if (stats_) stats_->occluders_used = uint32_t(occluders_.size());
 }
 
-bool VisibilityCuller::occluded(const Bounds3& box) const {
+bool VisibilityCuller::occluded(const DBox& box) const {
     for (const Occluder& o : occluders_) {
         bool inside = true;
         for (uint32_t k = 0; k < o.count && inside; ++k)
@@ -326,26 +360,21 @@ bool VisibilityCuller::occluded(const Bounds3& box) const {
     return false;
 }
 
-// Through its bounding box: a box inside the (convex) volume has the polygon inside too.
-bool VisibilityCuller::polygon_occluded(const std::vector<Vec3>& polygon) const {
-    return occluded(polygon_bounds(polygon));
-}
-
-// Whether the eye, dropped onto the portal's plane, lies within the portal widened by the
-// near plane's reach.
-bool VisibilityCuller::eye_over_portal(uint32_t p) const {
+// Whether the eye, dropped onto the portal's plane, lies within the portal widened by
+// `margin`.
+bool VisibilityCuller::eye_over_portal(uint32_t p, double margin) const {
     const std::vector<Vec3>& v = level_.portals[p].vertices;
-    const Vec3 normal(portal_planes_[p]);
+    const DVec3 normal(portal_planes_[p]);
     for (size_t k = 0; k < v.size(); ++k) {
-        Vec3 edge = v[(k + 1) % v.size()] - v[k];
-        Vec3 inward = glm::normalize(glm::cross(normal, edge));  // the polygon winds about normal
-        if (glm::dot(eye_ - v[k], inward) < -near_corner_) return false;
+        const DVec3 from = relative_to(v[k], eye_);
+        const DVec3 edge = relative_to(v[(k + 1) % v.size()], eye_) - from;
+        const DVec3 inward = glm::normalize(glm::cross(normal, edge));  // winds about normal
+        if (glm::dot(-from, inward) < -margin) return false;
     }
     return true;
 }
 
-bool VisibilityCuller::in_visible_zone_frustum(size_t i) const {
-    const Bounds3& box = bounds_[i];
+bool VisibilityCuller::in_visible_zone_frustum(size_t i, const DBox& box) const {
     for (const auto& [zone, frustum] : zone_frustums_) {
         if (std::find(instance_zones_[i].begin(), instance_zones_[i].end(), zone) ==
             instance_zones_[i].end())
@@ -360,23 +389,20 @@ bool VisibilityCuller::in_visible_zone_frustum(size_t i) const {
 
 // One object's verdict for this frame, each stage counted in the statistics.
 void VisibilityCuller::evaluate(size_t i, bool through_zones) {
-    const Bounds3& box = bounds_[i];
+    const DBox box = relative_to(bounds_[i], eye_);
     const uint32_t tris = triangles_[i];
     bool culled = false;
     for (int k = 0; k < 6 && !culled; ++k) culled = box_outside(planes_[size_t(k)], box);
     count(stats_->frustum, tris, culled);
     if (!culled && std::isfinite(fog_horizon_)) {
-        float d = kInfinity;
-        if (scene_.fog.distance == FogDistance::kViewDepth)
-            for (int c = 0; c < 8; ++c)
-                d = std::min(d, -Vec3(view_from_world_ * Vec4(box.corner(c), 1.0f)).z);
-        else
-            d = distance_to_box(eye_, box);
-        culled = d >= fog_horizon_;
+        const double d = scene_.fog.distance == FogDistance::kViewDepth
+                             ? view_depth_to_box(box, DVec3(planes_[4]))  // the near plane's normal
+                             : distance_to_box(box);
+        culled = d >= double(fog_horizon_);
         count(stats_->fog, tris, culled);
     }
     if (!culled && through_zones) {
-        culled = !in_visible_zone_frustum(i);
+        culled = !in_visible_zone_frustum(i, box);
         count(stats_->portals, tris, culled);
     }
     if (!culled && !occluders_.empty()) {
@@ -396,21 +422,17 @@ const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float a
     chosen_.clear();
     occluders_.clear();
     std::fill(zone_visible_.begin(), zone_visible_.end(), uint8_t(1));
-    eye_ = camera.eye();
+    eye_ = DVec3(camera.eye());
     for (uint32_t i : dynamic_) assign_zones(i);
     draw_.assign(n, level == CullLevel::kNone ? 1 : 0);
     if (level != CullLevel::kNone) {
         ++frame_;
         for (uint32_t i : unbounded_list_) draw_[i] = 1;
-        view_from_world_ = camera.view_from_world();
-        const std::array<Vec4, 6> view =
-            frustum_planes(camera.clip_from_view(aspect) * view_from_world_);
+        const std::array<HalfSpace, 6> view = camera_frustum(camera, aspect);
         planes_.assign(view.begin(), view.end());
         // An eye nearer a portal's plane than the near plane's corners could see past a
         // clipped portal: such portals are passed through unclipped.
-        const float t = std::tan(0.5f * glm::radians(camera.vertical_fov_degrees));
-        near_corner_ =
-            camera.near_clip * std::sqrt(1.0f + t * t * (1.0f + aspect * aspect)) + portal_epsilon_;
+        near_corner_ = near_plane_reach(camera, aspect);
         const bool zones = level >= CullLevel::kPortals && !level_.zones.empty();
         if (zones) find_visible_zones(false);
         const bool through_zones = zones && stats_->camera_in_zone && !stats_->traversal_overflow;

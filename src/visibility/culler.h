@@ -8,6 +8,7 @@
 #include "core/named_values.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
+#include "visibility/convex.h"
 
 namespace glint {
 
@@ -48,12 +49,17 @@ struct CullStats {
 // is visible) and walks the portal graph from them: an open portal that survives the current
 // frustum (clipped to it) narrows it to the planes through the eye and the clipped edges plus
 // the portal's own plane, and the walk continues into the zone behind; a closed portal, a
-// portal already on the path (a loop) and one seen edge-on stop it, and an eye closer to a
-// portal's plane than to the corners of its near plane goes through without clipping (planes
-// through an eye in the portal's plane are degenerate). Then the `max_occluders` anti-portals
-// with the largest projected area among those in the view (and in a visible zone, if owned)
-// cast occlusion volumes — the planes through the eye and their edges plus their own plane,
-// minus the pyramids through their holes — that hide the objects and portals entirely inside.
+// portal already on the path (a loop) and one clipped to nothing stop it, and an eye over a
+// portal nearer its plane than the near plane's corners (or in its plane, within rounding)
+// goes through without clipping (planes through an eye in the portal's plane are degenerate).
+// Then the `max_occluders` anti-portals with the largest projected area among those in the
+// view (and in a visible zone, if owned) cast occlusion volumes — the planes through the eye
+// and their edges plus their own plane, minus the pyramids through their holes — that hide the
+// objects and portals entirely inside. An anti-portal nearer the eye than the near plane's
+// corners is not used: the near plane may cut away the wall it stands for.
+//
+// All of it is camera-relative and in double (convex.h); tolerances follow each polygon's own
+// size and magnitude (rounding_tolerance), never the scene's extent.
 // Fog that reaches full opacity (linear end; exp and exp² at transmittance 1/512) hides what
 // lies entirely beyond, by true distance from the eye (view depth for view-depth fog), where
 // the background shows the fog's colour (fogged, or of that colour) and not something else.
@@ -86,10 +92,9 @@ class VisibilityCuller {
     void walk(int32_t zone, FrustumRef frustum, int depth, bool use_occluders);
     void find_visible_zones(bool use_occluders);
     void choose_occluders(bool zones_known);
-    bool occluded(const Bounds3& box) const;
-    bool polygon_occluded(const std::vector<Vec3>& polygon) const;
-    bool in_visible_zone_frustum(size_t instance) const;
-    bool eye_over_portal(uint32_t portal) const;
+    bool occluded(const DBox& box) const;
+    bool in_visible_zone_frustum(size_t instance, const DBox& box) const;
+    bool eye_over_portal(uint32_t portal, double margin) const;
     void evaluate(size_t instance, bool through_zones);
 
     const Scene& scene_;
@@ -106,24 +111,26 @@ class VisibilityCuller {
     std::vector<std::vector<uint32_t>> zone_anti_portals_;
     std::vector<uint32_t> free_anti_portals_;
     std::vector<std::vector<uint32_t>> zone_portals_;
-    std::vector<Vec4> portal_planes_;
-    float portal_epsilon_ = 0.0f;
-    float near_corner_ = 0.0f;  // distance from the eye to its near plane's corners (+ margin)
+    // World planes, bounds and rounding tolerances (convex.h) of the portals and anti-portals.
+    std::vector<HalfSpace> portal_planes_, anti_portal_planes_;
+    std::vector<Bounds3> portal_bounds_;
+    std::vector<double> portal_tolerance_, anti_portal_tolerance_;
 
-    // Per frame, reused.
-    Vec3 eye_{0.0f};
+    // Per frame, reused. Everything geometric is relative to the eye (convex.h).
+    DVec3 eye_{0.0};
+    double near_corner_ = 0.0;  // distance from the eye to its near plane's corners
     std::vector<uint8_t> draw_, zone_visible_, portal_on_path_;
-    std::vector<Vec4> planes_;
+    std::vector<HalfSpace> planes_;
     std::vector<std::pair<int32_t, FrustumRef>> zone_frustums_;
-    std::vector<std::vector<Vec3>> clip_a_, clip_b_;  // per walk depth
-    std::vector<std::pair<float, uint32_t>> candidates_;
+    std::vector<std::vector<DVec3>> clip_a_, clip_b_;  // per walk depth
+    std::vector<DVec3> polygon_;
+    std::vector<std::pair<double, uint32_t>> candidates_;
     std::vector<uint32_t> chosen_;
     std::vector<Occluder> occluders_;
-    std::vector<Vec4> occluder_planes_;
+    std::vector<HalfSpace> occluder_planes_;
     std::vector<std::pair<uint32_t, uint32_t>> hole_ranges_;  // planes of each hole pyramid
     std::vector<uint32_t> seen_, anti_portal_seen_;           // the last frame that looked at each
     uint32_t frame_ = 0;
-    Mat4 view_from_world_{1.0f};
     float fog_horizon_ = kInfinity;
     uint32_t steps_ = 0;
     bool overflow_ = false;

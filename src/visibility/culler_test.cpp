@@ -65,10 +65,14 @@ TEST(Visibility, APortalBehindTheCameraShowsNothing) {
     EXPECT_EQ(level.zones_seen(Vec3(5, 1.5f, 1), Vec3(0, 1.5f, 1)), Names({"A"}));
 }
 
-TEST(Visibility, APortalSeenEdgeOnShowsNothing) {
+TEST(Visibility, APortalSeenEdgeOnIsPassedThroughConservatively) {
     Level level(kCorridor);
-    // The eye in the portal's plane (A's wall z = 2) beside it, looking along the wall.
-    EXPECT_EQ(level.zones_seen(Vec3(2, 1.5f, 2), Vec3(10, 1.5f, 2)), Names({"A"}));
+    // The eye in the portal's plane (A's wall z = 2) beside it, looking along the wall: planes
+    // through the eye and the portal's edges are degenerate, and within rounding of the plane
+    // (a tenth of a metre 1e5 from the origin) slivers of B do show, so B counts as visible.
+    EXPECT_EQ(level.zones_seen(Vec3(2, 1.5f, 2), Vec3(10, 1.5f, 2)), Names({"A", "B"}));
+    // Looking away from the portal, along the wall, B stays out of the frustum.
+    EXPECT_EQ(level.zones_seen(Vec3(2, 1.5f, 2), Vec3(-10, 1.5f, 2)), Names({"A"}));
     // A little off the plane the portal is a sliver, and B is seen through it.
     EXPECT_EQ(level.zones_seen(Vec3(2, 1.5f, 1.9f), Vec3(10, 1.5f, 2)), Names({"A", "B"}));
 }

@@ -312,6 +312,19 @@ class LevelWriter {
             {{"min", vec(0, float(floors_) * kRoomHeight + 0.5f * kWall, 0)},
              {"max", vec(width, top, depth)}},
         });
+        // The footprint's cells without a room, from the first floor that has none up: open
+        // air, walled by the rooms beside them. Left in no zone, their walls would belong only
+        // to rooms that the outdoors cannot see into, and vanish seen from outside.
+        for (int r = 0; r < rows_; ++r)
+            for (int c = 0; c < columns_; ++c) {
+                int f = 0;
+                while (f < floors_ && index(f, r, c) >= 0) ++f;
+                if (f == floors_) continue;
+                const float x0 = float(c) * kRoomWidth, z0 = float(r) * kRoomWidth;
+                const float y0 = f == 0 ? -1.0f : float(f) * kRoomHeight;
+                boxes.push_back({{"min", vec(x0, y0, z0)},
+                                 {"max", vec(x0 + kRoomWidth, top, z0 + kRoomWidth)}});
+            }
         zones_.push_back({{"name", "outdoors"}, {"boxes", boxes}});
         box("ground", Vec3(-margin, -0.6f, -margin), Vec3(width + margin, -0.5f * kWall, -0.01f),
             "ground");
