@@ -34,11 +34,12 @@ float tone_map_channel(float v, ToneMap tone_map) {
     return v;
 }
 
-// floor(v·255 + ½ + offset), clamped; offset is the dither's, in levels.
+// floor(v·255 + ½ + offset), clamped; offset is the dither's, in levels. In double: in float
+// the product rounds, and 0.7 (0.69999999) would land on 178.5 and give 179, not GL's 178.
 uint8_t quantize(float v, float offset = 0.0f) {
-    float level = v * 255.0f + 0.5f + offset;
-    if (!(level > 0.0f)) return 0;  // also NaN
-    return uint8_t(std::min(255.0f, level));
+    const double level = double(v) * 255.0 + 0.5 + double(offset);
+    if (!(level > 0.0)) return 0;  // also NaN
+    return uint8_t(std::min(255.0, level));
 }
 
 float dither_offset(bool dither, size_t pixel, int width) {
