@@ -10,13 +10,16 @@ add_executable(glint_tests
     obj_conformance_test.cpp
     library_test.cpp
     viewer_cli_test.cpp
+    mesa_fill_rule_test.cpp
 )
 target_compile_definitions(glint_tests PRIVATE
     GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GLINT_EXE="$<TARGET_FILE:glint>")
+# Mesa's llvmpipe (OSMesa), an independent rasterizer to compare against.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 target_link_libraries(glint_tests PRIVATE glint_app glint_api glint_fuzz_targets glint_test_support nlohmann_json::nlohmann_json OpenEXR::OpenEXR
-                                          PkgConfig::STB GTest::gtest_main)
+                                          PkgConfig::STB PkgConfig::OSMESA GTest::gtest_main)
 add_dependencies(glint_tests glint)
 include(GoogleTest)
 gtest_discover_tests(glint_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

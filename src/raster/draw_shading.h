@@ -31,9 +31,9 @@ class DrawShading {
     virtual int varyings() const = 0;
     // Triangles [first, first + count) of the mesh through the vertex stage, clipping, culling
     // and set-up, into `edges` and, 3 × varyings() floats each, `varyings` (both replaced).
-    virtual void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, int width,
-                        int height, std::vector<TriangleEdges>& edges,
-                        std::vector<float>& varyings) const = 0;
+    virtual void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull,
+                        FillRule fill_rule, int width, int height,
+                        std::vector<TriangleEdges>& edges, std::vector<float>& varyings) const = 0;
     // Every fragment covers and writes depth: the draw can be shaded deferred.
     virtual bool opaque() const = 0;
     // Colours the listed pixels (tile-local y · kMaxTileSize + x) of the triangle, whose first
@@ -51,8 +51,8 @@ class ShadingOf final : public DrawShading {
   public:
     explicit ShadingOf(const S& shader) : shader_(shader) {}
     int varyings() const override { return S::kVaryings; }
-    void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, int width,
-                int height, std::vector<TriangleEdges>& edges,
+    void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, FillRule fill_rule,
+                int width, int height, std::vector<TriangleEdges>& edges,
                 std::vector<float>& varyings) const override {
         static_assert(S::kVaryings <= kMaxVaryings);
         edges.clear();
@@ -66,7 +66,8 @@ class ShadingOf final : public DrawShading {
             ClipVertex spill[3];
             cache.corners(&indices[3 * t], corners, spill);
             ScreenTriangle out[kMaxSetupTriangles];
-            const int n = setup_triangles(corners, S::kVaryings, width, height, cull, out);
+            const int n =
+                setup_triangles(corners, S::kVaryings, width, height, cull, fill_rule, out);
             for (int i = 0; i < n; ++i) {
                 edges.push_back(out[i].edges);
                 varyings.insert(varyings.end(), out[i].varyings_over_w,

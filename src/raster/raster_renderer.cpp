@@ -51,7 +51,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
       settings_(settings),
       environment_(scene),
       target_(settings.width, settings.height, Color(0.0f)),
-      rasterizer_(target_) {
+      rasterizer_(target_, Rasterizer::kDefaultTileSize, settings.fill_rule) {
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
     if (environment_.view().has_map())

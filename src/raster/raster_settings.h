@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+
 #include "core/named_values.h"
 
 namespace glint {
@@ -16,6 +18,14 @@ inline constexpr NamedValue<RasterShading> kRasterShadingNames[] = {
     {"depth", RasterShading::kDepth},
     {"uv", RasterShading::kUv}};
 
+// Which triangle owns a pixel centre exactly on an edge (both rules give each such pixel of a
+// shared edge to exactly one of the triangles): Direct3D's top-left rule, or the rule Mesa's
+// llvmpipe follows in an OpenGL window, left and bottom edges.
+enum class FillRule : uint8_t { kTopLeft, kBottomLeft };
+
+inline constexpr NamedValue<FillRule> kFillRuleNames[] = {{"d3d", FillRule::kTopLeft},
+                                                          {"gl", FillRule::kBottomLeft}};
+
 struct RasterSettings {
     int width = 640;  // pixels
     int height = 480;
@@ -24,6 +34,7 @@ struct RasterSettings {
     // backward axis everywhere, OpenGL's default infinite viewer (GL_LIGHT_MODEL_LOCAL_VIEWER
     // false).
     bool local_viewer = true;
+    FillRule fill_rule = FillRule::kTopLeft;
 };
 
 }  // namespace glint

@@ -30,7 +30,9 @@ namespace glint {
 // allocate little.
 class Rasterizer {
   public:
-    explicit Rasterizer(FrameBuffer& target, int tile_size = 32);
+    static constexpr int kDefaultTileSize = 32;
+    explicit Rasterizer(FrameBuffer& target, int tile_size = kDefaultTileSize,
+                        FillRule fill_rule = FillRule::kTopLeft);
     ~Rasterizer();
     Rasterizer(const Rasterizer&) = delete;
     Rasterizer& operator=(const Rasterizer&) = delete;
@@ -71,6 +73,7 @@ class Rasterizer {
 
     FrameBuffer* target_;
     int tile_size_;
+    FillRule fill_rule_;
     int tiles_x_ = 0, tiles_y_ = 0;
     std::vector<RecordedDraw> draws_;
     std::vector<Chunk> chunks_;  // the first chunk_count_ are this frame's

@@ -29,7 +29,8 @@ struct PassThroughShader {
 
 // A grid of triangles over the screen, every edge shared. Drawn one by one, each covers a set
 // of pixel centres; the sets must partition the screen: no pixel twice, none left out.
-void expect_every_pixel_once(int width, int height, int nx, int ny, float margin, float jitter) {
+void expect_every_pixel_once(int width, int height, int nx, int ny, float margin, float jitter,
+                             FillRule fill_rule) {
     std::vector<Vec2> grid;
     Rng rng(3, 3);
     for (int j = 0; j <= ny; ++j)
@@ -54,7 +55,7 @@ void expect_every_pixel_once(int width, int height, int nx, int ny, float margin
             add(a, d, c);
         }
     FrameBuffer target(width, height, Color(0.0f));
-    Rasterizer rasterizer(target);
+    Rasterizer rasterizer(target, Rasterizer::kDefaultTileSize, fill_rule);
     std::vector<int> covered(size_t(width) * size_t(height), 0);
     const std::vector<uint32_t> one_triangle = {0, 1, 2};
     for (size_t t = 0; t < vertices.size(); t += 3) {
@@ -70,14 +71,39 @@ void expect_every_pixel_once(int width, int height, int nx, int ny, float margin
 }
 
 TEST(Rasterizer, SharedEdgesWriteEveryPixelExactlyOnce) {
-    // Cells of 4 × 4 pixels: every diagonal edge runs through pixel centres, the hard case that
-    // only the top-left rule decides.
-    expect_every_pixel_once(96, 64, 24, 16, 1.0f, 0.0f);
-    // Jittered vertices, past the screen's edges.
-    expect_every_pixel_once(97, 61, 23, 23, 1.1f, 0.04f);
-    // Past the guard band (±4): edges the two triangles beside them walk in opposite directions
-    // are clipped, and must be cut at one point.
-    expect_every_pixel_once(97, 61, 9, 7, 11.0f, 0.9f);
+    for (FillRule rule : {FillRule::kTopLeft, FillRule::kBottomLeft}) {
+        // Cells of 4 × 4 pixels: every edge runs through pixel centres, the hard case that only
+        // the fill rule decides.
+        expect_every_pixel_once(96, 64, 24, 16, 1.0f, 0.0f, rule);
+        // Jittered vertices, past the screen's edges.
+        expect_every_pixel_once(97, 61, 23, 23, 1.1f, 0.04f, rule);
+        // Past the guard band (±4): edges the two triangles beside them walk in opposite
+        // directions are clipped, and must be cut at one point.
+        expect_every_pixel_once(97, 61, 9, 7, 11.0f, 0.9f, rule);
+    }
+}
+
+// A rectangle whose horizontal edges run through pixel centres (rows 2½ and 5½ of 8) and whose
+// vertical ones do not: Direct3D's rule draws rows 2–4 (the top edge's centres, not the
+// bottom's), GL's (Mesa's) rows 3–5. Columns 1–5 either way.
+TEST(Rasterizer, TheFillRuleGivesHorizontalEdgesToTheTopOrTheBottom) {
+    const float top = 1.0f - 2.0f * 2.5f / 8.0f, bottom = 1.0f - 2.0f * 5.5f / 8.0f;
+    const float left = 2.0f * 1.0f / 8.0f - 1.0f, right = 2.0f * 6.0f / 8.0f - 1.0f;
+    std::vector<VertexInput> corners;
+    for (Vec2 p : {Vec2(left, top), Vec2(right, top), Vec2(right, bottom), Vec2(left, bottom)})
+        corners.push_back({Vec3(p, 0.5f), Vec3(0, 0, 1), Vec2(1.0f)});
+    const std::vector<uint32_t> indices = {0, 1, 2, 0, 2, 3};
+    for (auto [rule, first_row] : {std::pair{FillRule::kTopLeft, 2}, {FillRule::kBottomLeft, 3}}) {
+        FrameBuffer target(8, 8, Color(0.0f));
+        Rasterizer rasterizer(target, Rasterizer::kDefaultTileSize, rule);
+        rasterizer.draw(PassThroughShader{}, DrawMesh{&corners, &indices}, CullMode::kNone);
+        rasterizer.finish();
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 8; ++x)
+                EXPECT_EQ(target.color.pixels[size_t(y * 8 + x)].x,
+                          y >= first_row && y < first_row + 3 && x >= 1 && x <= 5 ? 1.0f : 0.0f)
+                    << "rule " << int(rule) << ", pixel " << x << ", " << y;
+    }
 }
 
 // Varies per vertex so that a corner read from the wrong cache entry changes the image.

@@ -34,7 +34,7 @@ struct TrianglePixels {
                     inv_area;
     }
 
-    // The edge functions, with their top-left bias, at pixel (x, y)'s centre: exact integers,
+    // The edge functions, with their fill-rule bias, at pixel (x, y)'s centre: exact integers,
     // so stepping them from one pixel to the next gives the same values.
     void edges_at(int x, int y, int64_t w[3]) const {
         const int64_t px = int64_t(x) * kSubpixel + kSubpixel / 2,
@@ -63,7 +63,7 @@ struct TrianglePixels {
     }
 
   private:
-    // A pixel centre exactly on an edge belongs to the triangles on the side the top-left rule
+    // A pixel centre exactly on an edge belongs to the triangles on the side the fill rule
     // picks, as if the sample sat an infinitesimal step inside them. Two triangles on the same
     // side of an edge they share — a box's hidden side face and the front face it folds from,
     // where two boxes abut — then both cover the centre at the same depth, and the draw order,

@@ -39,14 +39,16 @@ int64_t orient(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t px, int64
     return (bx - ax) * (py - ay) - (by - ay) * (px - ax);
 }
 
-// With y pointing down and the interior where the edge function is positive, a top edge is
-// horizontal with the interior below (b.x > a.x), a left edge goes up (b.y < a.y).
-bool is_top_left(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
-    return (ay == by && bx > ax) || by < ay;
+// Whether edge a → b owns the pixel centres on it. With y pointing down and the interior where
+// the edge function is positive, a left edge goes up (b.y < a.y); a horizontal edge is a top
+// edge, the interior below, when b.x > a.x, and a bottom edge when b.x < a.x.
+bool owns_its_pixels(FillRule rule, int64_t ax, int64_t ay, int64_t bx, int64_t by) {
+    if (ay == by) return rule == FillRule::kTopLeft ? bx > ax : bx < ax;
+    return by < ay;
 }
 
 bool setup(const ClipVertex* const v[3], int varying_count, int width, int height, CullMode cull,
-           ScreenTriangle& out) {
+           FillRule fill_rule, ScreenTriangle& out) {
     TriangleEdges& t = out.edges;
     float sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {
@@ -79,7 +81,7 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
     t.area = area;
     for (int e = 0; e < 3; ++e) {
         int a = (e + 1) % 3, b = (e + 2) % 3;  // edge e is opposite corner e
-        t.bias[e] = is_top_left(t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
+        t.bias[e] = owns_its_pixels(fill_rule, t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
     }
     int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
     int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
@@ -115,19 +117,19 @@ int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_
 }
 
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
-                    CullMode cull, ScreenTriangle out[kMaxSetupTriangles]) {
+                    CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles]) {
     bool inside = true;
     for (int k = 0; k < 6 && inside; ++k)
         for (int i = 0; i < 3; ++i)
             inside = inside && plane_distance(corners[i]->position, k) >= 0.0f;
     if (inside)  // the common case: no copies
-        return setup(corners, varying_count, width, height, cull, out[0]) ? 1 : 0;
+        return setup(corners, varying_count, width, height, cull, fill_rule, out[0]) ? 1 : 0;
     ClipVertex polygon[kMaxClippedPolygon] = {*corners[0], *corners[1], *corners[2]};
     int count = clip_polygon(polygon, 3, varying_count);
     int written = 0;
     for (int i = 1; i + 1 < count && written < kMaxSetupTriangles; ++i) {
         const ClipVertex* fan[3] = {&polygon[0], &polygon[i], &polygon[i + 1]};
-        if (setup(fan, varying_count, width, height, cull, out[written])) ++written;
+        if (setup(fan, varying_count, width, height, cull, fill_rule, out[written])) ++written;
     }
     return written;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "raster/raster_settings.h"
 #include "raster/shader.h"
 
 namespace glint {
@@ -10,18 +11,18 @@ enum class CullMode { kNone, kBack };
 
 // Screen positions are snapped to 1/256 pixel (like GPUs' 8 sub-pixel bits) so that the edge
 // functions are exact integers: pixels on an edge shared by two triangles go to exactly one of
-// them by the top-left rule.
+// them by the fill rule.
 inline constexpr int kSubpixelBits = 8;
 inline constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 
 // A triangle ready to rasterize: snapped screen corners ordered so that its area is positive,
 // 1/w (the depth test's quantity, and with varyings/w for perspective-correct interpolation),
-// its clamped pixel bounds, and the top-left bias of each edge.
+// its clamped pixel bounds, and the fill rule's bias of each edge.
 struct TriangleEdges {
     int64_t x[3], y[3];
     float inv_w[3];
     int min_x, min_y, max_x, max_y;  // inclusive pixel bounds inside the viewport
-    int64_t bias[3];                 // 0 for top-left edges, −1 otherwise
+    int64_t bias[3];                 // 0 for the edges that own their pixels, −1 otherwise
     int64_t area;                    // twice the area, in subpixel² units
     bool front_facing;               // counter-clockwise in normalised device coordinates
 };
@@ -45,6 +46,6 @@ int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_
 // resulting triangles. Returns how many were written to `out` (at most kMaxSetupTriangles).
 inline constexpr int kMaxSetupTriangles = 8;
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
-                    CullMode cull, ScreenTriangle out[kMaxSetupTriangles]);
+                    CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles]);
 
 }  // namespace glint

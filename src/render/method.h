@@ -45,7 +45,7 @@ enum OptionGroup : uint32_t {
     kNextEventOption = 1u << 5,    // next_event
     kFilterOption = 1u << 6,       // filter
     kSamplerOption = 1u << 7,      // sampler
-    kRasterOptions = 1u << 8,      // shading, local_viewer
+    kRasterOptions = 1u << 8,      // shading, local_viewer, fill_rule
     kCullOptions = 1u << 9,        // cull
     kMltOptions = 1u << 10,        // mlt/*
     kRadiosityOptions = 1u << 11,  // radiosity/*

@@ -44,6 +44,7 @@ uint64_t job_fingerprint(const Scene& scene, const RenderSettings& s) {
     h.value(s.accelerator);  // hits agree to within rounding, not bit for bit
     h.value(s.shading);
     h.value(s.local_viewer);
+    h.value(s.fill_rule);
     h.value(s.cull);
     h.value(s.level_overlay);
     h.value(s.mlt);

@@ -175,6 +175,12 @@ const std::vector<RenderOption>& table() {
             "Rasterizer specular towards the eye (true) or along the view axis", kRasterOptions,
             [](RenderSettings& s) -> bool& { return s.local_viewer; }, true));
         o.push_back(choice(
+            "fill_rule", "--fill-rule",
+            "Rasterizer: which triangle owns a pixel centre on an edge, d3d (top-left) or gl "
+            "(left and bottom, as Mesa's llvmpipe)",
+            kRasterOptions, [](RenderSettings& s) -> FillRule& { return s.fill_rule; },
+            kFillRuleNames, "fill rule"));
+        o.push_back(choice(
             "cull", "--cull", "raster: visibility culling (cumulative levels)", kCullOptions,
             [](RenderSettings& s) -> CullLevel& { return s.cull; }, kCullLevelNames, "culling"));
         o.push_back(number(

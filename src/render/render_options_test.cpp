@@ -24,6 +24,7 @@ std::pair<std::string, std::string> valid_value(const RenderOption& o) {
     if (key == "accel") return {"\"bvh\"", "bvh"};
     if (key == "shading") return {"\"uv\"", "uv"};
     if (key == "cull") return {"\"portals\"", "portals"};
+    if (key == "fill_rule") return {"\"gl\"", "gl"};
     if (key == "radiosity/view") return {"\"raycast\"", "raycast"};
     if (key == "tonemap") return {"\"aces\"", "aces"};
     if (key == "crop") return {"\"1,2,30,40\"", "1,2,30,40"};
@@ -62,6 +63,7 @@ TEST(RenderOptions, SceneFileAndCommandLineGiveTheSameSettings) {
         EXPECT_EQ(from_file.accelerator, from_flag.accelerator);
         EXPECT_EQ(from_file.shading, from_flag.shading);
         EXPECT_EQ(from_file.cull, from_flag.cull);
+        EXPECT_EQ(from_file.fill_rule, from_flag.fill_rule);
         EXPECT_EQ(from_file.radiosity_view, from_flag.radiosity_view);
         EXPECT_EQ(from_file.radiosity.patch_size, from_flag.radiosity.patch_size);
         EXPECT_EQ(from_file.exposure, from_flag.exposure);

@@ -37,6 +37,7 @@ struct RenderSettings {
     AcceleratorKind accelerator = AcceleratorKind::kEmbree;
     RasterShading shading = RasterShading::kPhong;
     bool local_viewer = true;
+    FillRule fill_rule = FillRule::kTopLeft;
     CullLevel cull = CullLevel::kAll;
     bool level_overlay = false;  // raster: portals and anti-portals blended over the frame
     bool level_map = false;      // raster: also make a top-down map of the level (RenderStatus)
@@ -52,7 +53,7 @@ struct RenderSettings {
         return {width,      height, samples_per_pixel, seed, max_depth, light_samples,
                 next_event, filter, sampler,           mlt,  crop};
     }
-    RasterSettings raster() const { return {width, height, local_viewer}; }
+    RasterSettings raster() const { return {width, height, local_viewer, fill_rule}; }
 };
 
 }  // namespace glint
