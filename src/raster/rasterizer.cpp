@@ -93,7 +93,9 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
     depth.start(*target_, tile);
     auto triangle = [&](const TriangleRef& r) -> std::pair<const TriangleEdges&, const float*> {
         const Chunk& c = chunks_[r.chunk];
-        return {c.edges[r.index], &c.varyings[size_t(r.index) * 3 * size_t(shading(r).varyings())]};
+        // data() + offset, not &varyings[offset]: a shader without varyings leaves it empty.
+        return {c.edges[r.index],
+                c.varyings.data() + size_t(r.index) * 3 * size_t(shading(r).varyings())};
     };
     // Shades the pixels the deferred triangles bin[first, last) won since the last time.
     uint32_t first = 0;
