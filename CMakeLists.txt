@@ -40,6 +40,10 @@ add_compile_options(-Wall -Wextra -Wpedantic -Wshadow)
 # both the compiler may turn loops of square roots, divisions and selects (the rasterizer's
 # fragment batches) into SIMD instructions. Neither changes a result.
 add_compile_options(-fno-math-errno -fno-trapping-math)
+# a·b + c stays two roundings, never one fused multiply-add: the hot loops are compiled for
+# several vector widths (core/vector_clones.h), and FMA exists only in some, so fusing would
+# make images depend on the CPU.
+add_compile_options(-ffp-contract=off)
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 add_subdirectory(src)

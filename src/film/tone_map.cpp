@@ -61,7 +61,7 @@ uint8_t radiance_byte(float v, float scale, ToneMap tone_map, float offset = 0.0
 }  // namespace
 
 DisplayEncoder::DisplayEncoder(float exposure, ToneMap tone_map)
-    : exposure_(exposure), scale_(std::exp2(exposure)), tone_map_(tone_map), first_(1 << 16) {
+    : exposure_(exposure), scale_(std::exp2(exposure)), tone_map_(tone_map) {
     // Byte k starts at the smallest tone-mapped t in [0, 1] that reaches it, by bisection over
     // the bit patterns, which order non-negative floats as their values.
     const auto byte_of = [](uint32_t bits) { return encoded_byte(std::bit_cast<float>(bits)); };
@@ -82,6 +82,7 @@ DisplayEncoder::DisplayEncoder(float exposure, ToneMap tone_map)
         }
         starts_[k] = std::bit_cast<float>(lo);
     }
+    first_.resize((one >> 16) + 1);
     for (uint32_t top = 0; top <= (one >> 16); ++top) first_[top] = byte_of(top << 16);
     for (int k = 1; k < 256 && starts_[k + 1] < INFINITY; ++k)
         if (std::bit_cast<uint32_t>(starts_[k]) >> 16 ==
@@ -96,9 +97,9 @@ namespace {
 template <ToneMap kToneMap>
 uint8_t encoder_byte(float v, float scale, const uint8_t* first, const float* starts) {
     const float t = tone_mapped(v, scale, kToneMap);
-    if (!(t >= 0.0f)) [[unlikely]]
-        return encoded_byte(t);                // NaN (an infinity through Reinhard's curve)
-    const float in_range = std::min(t, 1.0f);  // the sRGB encoding clamps
+    // The sRGB encoding clamps; NaN (an infinity through Reinhard's curve) gives 0 there too:
+    // selects, not a branch to the slow path.
+    const float in_range = t >= 0.0f ? std::min(t, 1.0f) : 0.0f;
     // The table's byte is that of the smallest float sharing t's top bits: raise it past the
     // start t may have reached. A byte spans more than such a run of floats (0.9 % of its value
     // at 1, more below; the constructor checks), so there is at most one: no loop, no branch.
@@ -134,18 +135,28 @@ void DisplayEncoder::encode(const Image& image, std::vector<uint8_t>& out) const
                       });
 }
 
+namespace {
+
+// A frame's channels to bytes. Arguments by value, the bytes written restrict-qualified: as far
+// as the compiler knew, they could alias the encoder's members, which it then reloaded for
+// every channel.
+template <ToneMap kToneMap>
+void encode_channels(const float* in, size_t count, uint8_t* __restrict out, float scale,
+                     const uint8_t* first, const float* starts) {
+    for (size_t i = 0; i < count; ++i) out[i] = encoder_byte<kToneMap>(in[i], scale, first, starts);
+}
+
+}  // namespace
+
 void DisplayEncoder::encode_radiance(const float* in, size_t count, uint8_t* out) const {
-    auto encode_all = [&]<ToneMap kToneMap>() {
-        for (size_t i = 0; i < count; ++i)
-            out[i] = encoder_byte<kToneMap>(in[i], scale_, first_.data(), starts_);
-    };
     switch (tone_map_) {
         case ToneMap::kClamp:
-            return encode_all.template operator()<ToneMap::kClamp>();
+            return encode_channels<ToneMap::kClamp>(in, count, out, scale_, first_.data(), starts_);
         case ToneMap::kReinhard:
-            return encode_all.template operator()<ToneMap::kReinhard>();
+            return encode_channels<ToneMap::kReinhard>(in, count, out, scale_, first_.data(),
+                                                       starts_);
         case ToneMap::kAces:
-            return encode_all.template operator()<ToneMap::kAces>();
+            return encode_channels<ToneMap::kAces>(in, count, out, scale_, first_.data(), starts_);
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/vector_clones.h"
 #include "raster/fragment_batch.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
@@ -31,9 +32,10 @@ struct Color3 {
 // PhongShader's plain_lighting for every lane: normal at varying `normal` (normalised here),
 // world position at `position`, vertex colour at `color`; `infinite_viewer` as ShaderUniforms
 // has it. Lanes are computed in local arrays, which the compiler knows alias nothing.
-inline void plain_lighting_batch(const Material& m, const Scene& scene, Vec3 eye,
-                                 Vec3 infinite_viewer, const FragmentBatch& f, int position,
-                                 int normal, int color, ColorBatch& out) {
+GLINT_VECTOR_CLONES inline void plain_lighting_batch(const Material& m, const Scene& scene,
+                                                     Vec3 eye, Vec3 infinite_viewer,
+                                                     const FragmentBatch& f, int position,
+                                                     int normal, int color, ColorBatch& out) {
     alignas(64) float n[3][kBatch], c[3][kBatch];
     for (int k = 0; k < 3; ++k)
         for (int i = 0; i < kBatch; ++i) {
@@ -64,21 +66,24 @@ inline void plain_lighting_batch(const Material& m, const Scene& scene, Vec3 eye
     const bool specular = m.shininess > 0.0f && max_component(m.specular) > 0.0f;
     for (const Light& light : scene.lights) {
         // Every lane's sample of the light: one for all from a directional light.
-        const bool shared = light.type == LightType::kDirectional;
-        const LightSample everywhere = shared ? sample_light(light, Vec3(0.0f)) : LightSample{};
-        LightSample lane_sample[kBatch];
-        if (!shared)
-            for (int i = 0; i < kBatch; ++i)
-                lane_sample[i] = sample_light(
-                    light, Vec3(f.v[position][i], f.v[position + 1][i], f.v[position + 2][i]));
-        alignas(64) float to_light[3][kBatch], intensity[3][kBatch], light_ambient[3][kBatch];
-        for (int i = 0; i < kBatch; ++i) {
-            const LightSample& s = shared ? everywhere : lane_sample[i];
+        alignas(64) float to_light[3][kBatch], intensity[3][kBatch], light_ambient[3][kBatch],
+            light_specular[3][kBatch];
+        auto store = [&](const LightSample& sample, int i) {
             for (int k = 0; k < 3; ++k) {
-                to_light[k][i] = Color3(s.to_light).c[k];
-                intensity[k][i] = Color3(s.intensity).c[k];
-                light_ambient[k][i] = Color3(s.ambient).c[k];
+                to_light[k][i] = Color3(sample.to_light).c[k];
+                intensity[k][i] = Color3(sample.intensity).c[k];
+                light_ambient[k][i] = Color3(sample.ambient).c[k];
+                light_specular[k][i] = Color3(sample.specular).c[k];
             }
+        };
+        if (light.type == LightType::kDirectional) {
+            const LightSample everywhere = sample_light(light, Vec3(0.0f));
+            for (int i = 0; i < kBatch; ++i) store(everywhere, i);
+        } else {
+            for (int i = 0; i < kBatch; ++i)
+                store(sample_light(light, Vec3(f.v[position][i], f.v[position + 1][i],
+                                               f.v[position + 2][i])),
+                      i);
         }
         alignas(64) float n_dot_l[kBatch], term[3][kBatch];
         for (int i = 0; i < kBatch; ++i)
@@ -93,13 +98,14 @@ inline void plain_lighting_batch(const Material& m, const Scene& scene, Vec3 eye
         if (specular)
             for (int i = 0; i < f.count; ++i) {
                 if (n_dot_l[i] <= 0.0f) continue;
-                const LightSample& sample = shared ? everywhere : lane_sample[i];
                 const Vec3 at(f.v[position][i], f.v[position + 1][i], f.v[position + 2][i]);
                 const Vec3 to_eye =
                     infinite_viewer == Vec3(0.0f) ? glm::normalize(eye - at) : infinite_viewer;
-                const Vec3 h = glm::normalize(sample.to_light + to_eye);
+                const Vec3 h =
+                    glm::normalize(Vec3(to_light[0][i], to_light[1][i], to_light[2][i]) + to_eye);
                 const Color s =
-                    m.specular * sample.specular *
+                    m.specular *
+                    Color(light_specular[0][i], light_specular[1][i], light_specular[2][i]) *
                     std::pow(std::max(0.0f, glm::dot(Vec3(n[0][i], n[1][i], n[2][i]), h)),
                              m.shininess);
                 for (int k = 0; k < 3; ++k) term[k][i] += s[k];
@@ -115,7 +121,8 @@ inline void plain_lighting_batch(const Material& m, const Scene& scene, Vec3 eye
 }
 
 // fog_factor of each lane's distance; linear fog without a call per lane.
-inline void fog_factors(const FogSettings& fog, const float* distance, float* factor) {
+GLINT_VECTOR_CLONES inline void fog_factors(const FogSettings& fog, const float* distance,
+                                            float* factor) {
     if (fog.mode != FogMode::kLinear) {
         for (int i = 0; i < kBatch; ++i) factor[i] = fog_factor(fog, distance[i]);
         return;
@@ -130,7 +137,8 @@ inline void fog_factors(const FogSettings& fog, const float* distance, float* fa
 
 // FoggedShader's fog for every lane, over the colours `out` the inner shader gave: world
 // position at varying `position`, the carried factor or distance after it.
-inline void fog_batch(const SceneFog& fog, const FragmentBatch& f, int position, ColorBatch& out) {
+GLINT_VECTOR_CLONES inline void fog_batch(const SceneFog& fog, const FragmentBatch& f, int position,
+                                          ColorBatch& out) {
     const FogSettings& settings = *fog.context.settings;
     const BatchVec3 p(f, position);
     const float* carried = f.v[position + 3];

@@ -102,6 +102,39 @@ Soup random_soup(uint64_t seed, int draws, int per_draw) {
     return soup;
 }
 
+// Two layers of quads whose corners are pixel centres, each split along a diagonal, with a
+// different w at every corner: every shared edge and every diagonal runs through a row, column
+// or line of pixel centres, where the depth pass takes 1/w a step inside the triangle instead
+// of the plane's value (TrianglePixels::inverse_w_inside_edges).
+Soup centre_grid(uint64_t seed) {
+    Soup soup;
+    Rng rng(seed, 11);
+    const int width = 97, height = 61;
+    auto centre = [](int pixel, int size) {
+        return (float(pixel) + 0.5f) / float(size) * 2.0f - 1.0f;
+    };
+    for (int layer = 0; layer < 2; ++layer) {
+        std::vector<uint32_t>& indices = soup.draws.emplace_back();
+        const int step = 5 + layer * 2;
+        for (int y = 0; y + step < height; y += step)
+            for (int x = 0; x + step < width; x += step) {
+                const uint32_t first = uint32_t(soup.vertices.size());
+                for (const auto& [dx, dy] : {std::pair{0, 0}, {step, 0}, {step, step}, {0, step}})
+                    soup.vertices.push_back(
+                        {Vec3(centre(x + dx, width), centre(y + dy, height), 0.1f * float(layer)),
+                         Vec3(0.5f + 3.0f * rng.next_float(), 0, 0),
+                         Vec2(rng.next_float(), rng.next_float()), Color(rng.next_float())});
+                if ((x + y) % 2 == 0)
+                    indices.insert(indices.end(),
+                                   {first, first + 1, first + 2, first, first + 2, first + 3});
+                else
+                    indices.insert(indices.end(),
+                                   {first, first + 1, first + 3, first + 1, first + 2, first + 3});
+            }
+    }
+    return soup;
+}
+
 // Draws the soup (with the glass and the fence between its draws when `mixed`) in one frame.
 FrameBuffer draw_soup(const Soup& soup, bool forward, bool mixed, int tile_size,
                       std::atomic<int>* shaded = nullptr) {
@@ -137,6 +170,15 @@ TEST(DeferredShading, GivesExactlyTheImageOfDrawingEveryFragmentInOrder) {
             size_t drawn = 0;
             for (float inv_w : forward.inverse_w) drawn += inv_w > 0.0f;
             ASSERT_GT(drawn, forward.inverse_w.size() * 3 / 4);
+        }
+}
+
+TEST(DeferredShading, PixelCentresOnEdgesGetTheDepthOfDrawingForward) {
+    for (uint64_t seed = 1; seed <= 3; ++seed)
+        for (int tile_size : {8, 32, 64}) {
+            const Soup grid = centre_grid(seed);
+            expect_same(draw_soup(grid, false, false, tile_size),
+                        draw_soup(grid, true, false, tile_size));
         }
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/parallel.h"
+#include "core/vector_clones.h"
 #include "raster/fragment_batch.h"
 #include "raster/frame_buffer.h"
 #include "raster/post_transform_cache.h"
@@ -99,8 +100,9 @@ class ShadingOf final : public DrawShading {
     }
     // The pixels kBatch at a time; pixel_at(i, b0, b1) gives pixel i's place and barycentrics.
     template <typename PixelAt>
-    void shade_batches(const TriangleEdges& t, const float* varyings_over_w,
-                       const PixelAt& pixel_at, int count, FrameBuffer& target) const {
+    GLINT_VECTOR_CLONES void shade_batches(const TriangleEdges& t, const float* varyings_over_w,
+                                           const PixelAt& pixel_at, int count,
+                                           FrameBuffer& target) const {
         FragmentBatch batch;
         batch.front_facing = t.front_facing;
         const uint32_t used = shader_.batch_varyings();

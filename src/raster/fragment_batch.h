@@ -2,6 +2,7 @@
 
 #include <cstdint>
 
+#include "core/vector_clones.h"
 #include "raster/shader.h"
 #include "raster/triangle_pixels.h"
 
@@ -54,8 +55,9 @@ bool shades_batches(const S& shader) {
 // The varyings in `used` (bit k: varying k) at barycentrics (b0, b1) of each lane, as
 // shade_pixel interpolates them; the others are left as they are.
 template <int kVaryings>
-void interpolate_batch(const TriangleEdges& t, const float* varyings_over_w, const float* b0,
-                       const float* b1, uint32_t used, FragmentBatch& out) {
+GLINT_VECTOR_CLONES void interpolate_batch(const TriangleEdges& t, const float* varyings_over_w,
+                                           const float* b0, const float* b1, uint32_t used,
+                                           FragmentBatch& out) {
     alignas(64) float b2[kBatch], to_perspective[kBatch];
     for (int i = 0; i < kBatch; ++i) {
         b2[i] = 1.0f - b0[i] - b1[i];

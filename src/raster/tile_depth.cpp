@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/vector_clones.h"
 #include "raster/triangle_pixels.h"
 
 namespace glint {
@@ -15,13 +16,26 @@ void TileDepth::start(const FrameBuffer& target, const Tile& tile) {
         for (int bx = 0; bx * kBlock < width_; ++bx) update_block(target, tile, bx, by);
 }
 
+GLINT_VECTOR_CLONES
 void TileDepth::update_block(const FrameBuffer& target, const Tile& tile, int bx, int by) {
     const int x0 = tile.x0 + bx * kBlock, x1 = std::min(x0 + kBlock, tile.x1);
     const int y0 = tile.y0 + by * kBlock, y1 = std::min(y0 + kBlock, tile.y1);
     float farthest = target.inverse_w[size_t(y0) * size_t(target.width()) + size_t(x0)];
-    for (int y = y0; y < y1; ++y) {
-        const float* row = &target.inverse_w[size_t(y) * size_t(target.width())];
-        for (int x = x0; x < x1; ++x) farthest = std::min(farthest, row[x]);
+    if (x1 - x0 == kBlock) {
+        // Column by column first, as vector lanes (depths are never NaN: the minimum is the
+        // same in any order).
+        float column[kBlock];
+        std::fill_n(column, kBlock, farthest);
+        for (int y = y0; y < y1; ++y) {
+            const float* row = &target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x0)];
+            for (int i = 0; i < kBlock; ++i) column[i] = row[i] < column[i] ? row[i] : column[i];
+        }
+        for (int i = 0; i < kBlock; ++i) farthest = std::min(farthest, column[i]);
+    } else {
+        for (int y = y0; y < y1; ++y) {
+            const float* row = &target.inverse_w[size_t(y) * size_t(target.width())];
+            for (int x = x0; x < x1; ++x) farthest = std::min(farthest, row[x]);
+        }
     }
     farthest_[size_t(by * kBlocks + bx)] = farthest;
 }
@@ -32,6 +46,55 @@ void TileDepth::refresh(const FrameBuffer& target, const Tile& tile, const Trian
     for (int by = (y0 - tile.y0) / kBlock; by <= (y1 - tile.y0) / kBlock; ++by)
         for (int bx = (x0 - tile.x0) / kBlock; bx <= (x1 - tile.x0) / kBlock; ++bx)
             update_block(target, tile, bx, by);
+}
+
+// The depth test of one row of a block, the kBlock pixels from column x0 at once: every lane
+// computes what inverse_w gives its pixel, branch-free, so that the loops become vector
+// instructions; the rare pixels exactly on an edge are redone one by one. `w`: the edge
+// functions at x0; `depth`: the target's 1/w at x0; `tile_row`: x0's tile-local index. Lanes
+// outside columns [first, last] are not covered. Returns whether a pixel was won.
+GLINT_VECTOR_CLONES
+bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, int first, int last,
+                         float* depth, int tile_row, uint32_t entry) {
+    const TriangleEdges& t = p.t;
+    alignas(32) float b0[kBlock], b1[kBlock], inv_w[kBlock];
+    alignas(32) int32_t covered[kBlock], on_edge[kBlock];
+    for (int i = 0; i < kBlock; ++i) {
+        const int64_t w0 = w[0] + i * p.step_x[0], w1 = w[1] + i * p.step_x[1],
+                      w2 = w[2] + i * p.step_x[2];
+        const int x = x0 + i;
+        covered[i] = ((w0 | w1 | w2) >= 0) & (x >= first) & (x <= last);
+        on_edge[i] = covered[i] & ((w0 == 0) | (w1 == 0) | (w2 == 0));
+        b0[i] = float(w0 - t.bias[0]) * p.inv_area;
+        b1[i] = float(w1 - t.bias[1]) * p.inv_area;
+        const float b2 = 1.0f - b0[i] - b1[i];
+        inv_w[i] = b0[i] * t.inv_w[0] + b1[i] * t.inv_w[1] + b2 * t.inv_w[2];
+    }
+    int32_t any_on_edge = 0;
+    for (int i = 0; i < kBlock; ++i) any_on_edge |= on_edge[i];
+    if (any_on_edge) [[unlikely]]
+        for (int i = 0; i < kBlock; ++i)
+            if (on_edge[i]) {
+                const int64_t lane[3] = {w[0] + i * p.step_x[0], w[1] + i * p.step_x[1],
+                                         w[2] + i * p.step_x[2]};
+                inv_w[i] = p.inverse_w_inside_edges(inv_w[i], lane);
+            }
+    uint32_t* won = &won_by_[size_t(tile_row)];
+    float* won_b0 = &barycentrics_[0][size_t(tile_row)];
+    float* won_b1 = &barycentrics_[1][size_t(tile_row)];
+    int32_t wrote = 0;
+    // Stores of every lane, the old value where the pixel is not won: the block lies wholly in
+    // this thread's tile (the caller checks), and a select and a store vectorize where a
+    // branch would not.
+    for (int i = 0; i < kBlock; ++i) {
+        const bool wins = covered[i] && inv_w[i] > depth[i];
+        depth[i] = wins ? inv_w[i] : depth[i];
+        won[i] = wins ? entry : won[i];
+        won_b0[i] = wins ? b0[i] : won_b0[i];
+        won_b1[i] = wins ? b1[i] : won_b1[i];
+        wrote |= int32_t(wins);
+    }
+    return wrote != 0;
 }
 
 void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& tile,
@@ -46,8 +109,8 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
         for (int bx = (x0 - tile.x0) / kBlock; bx <= (x1 - tile.x0) / kBlock; ++bx) {
             // Hidden: every pixel of the triangle would fail the depth test here.
             if (nearest <= farthest_[size_t(by * kBlocks + bx)]) continue;
-            const int bx0 = std::max(x0, tile.x0 + bx * kBlock),
-                      bx1 = std::min(x1, tile.x0 + bx * kBlock + kBlock - 1);
+            const int block_x0 = tile.x0 + bx * kBlock;
+            const int bx0 = std::max(x0, block_x0), bx1 = std::min(x1, block_x0 + kBlock - 1);
             const int by0 = std::max(y0, tile.y0 + by * kBlock),
                       by1 = std::min(y1, tile.y0 + by * kBlock + kBlock - 1);
             int64_t row[3];
@@ -61,25 +124,38 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
             }
             if (outside) continue;
             bool wrote = false;
-            for (int y = by0; y <= by1; ++y) {
-                int64_t w[3] = {row[0], row[1], row[2]};
-                float* depth = &target.inverse_w[size_t(y) * size_t(width)];
-                for (int x = bx0; x <= bx1; ++x) {
-                    if ((w[0] | w[1] | w[2]) >= 0) {
-                        float b0, b1;
-                        const float inv_w = p.inverse_w(w, b0, b1);
-                        if (inv_w > depth[x]) {
-                            depth[x] = inv_w;
-                            const size_t at = size_t((y - tile.y0) * kMaxTileSize + x - tile.x0);
-                            won_by_[at] = entry;
-                            barycentrics_[0][at] = b0;
-                            barycentrics_[1][at] = b1;
-                            wrote = true;
-                        }
-                    }
-                    for (int e = 0; e < 3; ++e) w[e] += p.step_x[e];
+            if (block_x0 + kBlock <= tile.x1) {
+                for (int e = 0; e < 3; ++e) row[e] -= p.step_x[e] * (bx0 - block_x0);
+                for (int y = by0; y <= by1; ++y) {
+                    wrote |=
+                        draw_row(p, row, block_x0, bx0, bx1,
+                                 &target.inverse_w[size_t(y) * size_t(width) + size_t(block_x0)],
+                                 (y - tile.y0) * kMaxTileSize + block_x0 - tile.x0, entry);
+                    for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
                 }
-                for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
+            } else {
+                // A block cut by the image's right edge: past it lie other tiles' pixels.
+                for (int y = by0; y <= by1; ++y) {
+                    int64_t w[3] = {row[0], row[1], row[2]};
+                    float* depth = &target.inverse_w[size_t(y) * size_t(width)];
+                    for (int x = bx0; x <= bx1; ++x) {
+                        if ((w[0] | w[1] | w[2]) >= 0) {
+                            float b0, b1;
+                            const float inv_w = p.inverse_w(w, b0, b1);
+                            if (inv_w > depth[x]) {
+                                depth[x] = inv_w;
+                                const size_t at =
+                                    size_t((y - tile.y0) * kMaxTileSize + x - tile.x0);
+                                won_by_[at] = entry;
+                                barycentrics_[0][at] = b0;
+                                barycentrics_[1][at] = b1;
+                                wrote = true;
+                            }
+                        }
+                        for (int e = 0; e < 3; ++e) w[e] += p.step_x[e];
+                    }
+                    for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
+                }
             }
             if (wrote) update_block(target, tile, bx, by);
         }

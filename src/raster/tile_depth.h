@@ -12,6 +12,8 @@ namespace glint {
 
 inline constexpr int kMaxTileSize = 64;
 
+struct TrianglePixels;
+
 // The deferred depth pass of one tile: which triangle (its entry in the tile's bin) won each
 // pixel so far, and per 8×8 block the farthest depth stored (the smallest 1/w), so that a
 // triangle wholly behind a block, or outside it, skips the block without testing its pixels.
@@ -39,6 +41,8 @@ class TileDepth {
     static constexpr int kBlock = 8, kBlocks = kMaxTileSize / kBlock;
     static constexpr uint32_t kNone = ~uint32_t(0);
     void update_block(const FrameBuffer& target, const Tile& tile, int bx, int by);
+    bool draw_row(const TrianglePixels& p, const int64_t w[3], int x0, int first, int last,
+                  float* depth, int tile_row, uint32_t entry);
 
     int width_ = 0, height_ = 0;  // the tile's
     std::array<uint32_t, kMaxTileSize * kMaxTileSize> won_by_;

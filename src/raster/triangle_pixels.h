@@ -62,7 +62,7 @@ struct TrianglePixels {
         return std::max({t.inv_w[0], t.inv_w[1], t.inv_w[2]}) * (1.0f + 1.0f / 65536.0f);
     }
 
-  private:
+    // inverse_w's result for a pixel with some w[e] == 0, from the plane's value `inv_w` there.
     // A pixel centre exactly on an edge belongs to the triangles on the side the fill rule
     // picks, as if the sample sat an infinitesimal step inside them. Two triangles on the same
     // side of an edge they share — a box's hidden side face and the front face it folds from,
