@@ -34,7 +34,7 @@ HeightFogLayer read_layer(const JsonValue& v, HeightFogLayer layer) {
 HeightFog read_height_fog(const JsonValue& v) {
     v.only_keys({"density", "falloff", "height", "start_distance", "max_opacity", "cutoff_distance",
                  "inscattering", "directional_inscattering", "directional_exponent",
-                 "second_layer"});
+                 "directional_start_distance", "second_layer"});
     HeightFog h;
     h.enabled = true;
     h.layers[0] = read_layer(v, h.layers[0]);
@@ -51,6 +51,8 @@ HeightFog read_height_fog(const JsonValue& v) {
     h.directional_inscattering =
         v.get_color("directional_inscattering", h.directional_inscattering);
     h.directional_exponent = non_negative(v, "directional_exponent", h.directional_exponent);
+    h.directional_start_distance =
+        non_negative(v, "directional_start_distance", h.directional_start_distance);
     return h;
 }
 

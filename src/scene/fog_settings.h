@@ -37,9 +37,10 @@ struct HeightFogLayer {
 
 // Exponential height fog after Unreal's: up to two layers integrated analytically along the view
 // segment, starting `start_distance` from the eye, capped at `max_opacity`, not applied beyond
-// `cutoff_distance` (0: everywhere); its colour is `inscattering` plus `directional_inscattering`
-// × max(0, view·(−light direction))^`directional_exponent` towards the scene's first directional
-// light.
+// `cutoff_distance` (0: everywhere), in the colour `inscattering`. On top of it, the light it
+// scatters from the scene's first directional light: `directional_inscattering` ×
+// max(0, view·(−light direction))^`directional_exponent` × the fogged share of the segment from
+// `directional_start_distance`, not capped.
 struct HeightFog {
     bool enabled = false;
     HeightFogLayer layers[2];
@@ -50,6 +51,7 @@ struct HeightFog {
     Color inscattering{0.5f, 0.6f, 0.7f};
     Color directional_inscattering{0.0f};
     float directional_exponent = 4.0f;
+    float directional_start_distance = 0.0f;
 };
 
 struct FogSettings {

@@ -49,7 +49,7 @@ void add_fog(Fnv1a& h, const FogSettings& f) {
     for (const HeightFogLayer& layer : height.layers)
         for (float v : {layer.density, layer.falloff, layer.height}) h.value(v);
     for (float v : {height.start_distance, height.max_opacity, height.cutoff_distance,
-                    height.directional_exponent})
+                    height.directional_exponent, height.directional_start_distance})
         h.value(v);
     h.value(height.inscattering);
     h.value(height.directional_inscattering);

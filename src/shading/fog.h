@@ -74,35 +74,49 @@ GLINT_HD inline float height_fog_optical_depth(const HeightFogLayer& layer, Vec3
     return at_origin * std::exp(-k * t0) * integral;
 }
 
+// The optical depth of every layer over the segment from `origin` along unit `direction`
+// between distances `from` and `to` (∞ for the background): ∞ where it does not converge.
+GLINT_HD inline float height_fog_optical_depth(const HeightFog& fog, Vec3 origin, Vec3 direction,
+                                               float from, float to) {
+    float optical = 0.0f;
+    for (int i = 0; i < fog.layer_count && i < 2; ++i) {
+        const HeightFogLayer& layer = fog.layers[i];
+        if (layer.density <= 0.0f) continue;
+        // Looking up at infinity the integral converges; level or downwards it does not.
+        float end = to;
+        if (!std::isfinite(end)) {
+            if (!(layer.falloff * direction.y > 0.0f)) return kInfinity;
+            end = from + 80.0f / (layer.falloff * direction.y);  // e^−80: nothing left
+        }
+        optical += height_fog_optical_depth(layer, origin, direction, from, end);
+    }
+    return optical;
+}
+
 // How much of the segment from `origin` along unit `direction` to distance `distance` (∞ for
-// the background) is height fog, in [0, max_opacity].
+// the background) is height fog, in [0, max_opacity]: the share that hides the surface and
+// takes the `inscattering` colour.
 GLINT_HD inline float height_fog_amount(const HeightFog& fog, Vec3 origin, Vec3 direction,
                                         float distance) {
     if (!fog.enabled) return 0.0f;
     if (fog.cutoff_distance > 0.0f && distance > fog.cutoff_distance) return 0.0f;
-    float optical = 0.0f;
-    for (int i = 0; i < fog.layer_count && i < 2; ++i) {
-        const HeightFogLayer& layer = fog.layers[i];
-        // Looking up at infinity the integral converges; level or downwards it may not.
-        float end = distance;
-        if (!std::isfinite(end)) {
-            if (!(layer.falloff * direction.y > 0.0f)) return fog.max_opacity;
-            end =
-                fog.start_distance + 80.0f / (layer.falloff * direction.y);  // e^−80: nothing left
-        }
-        optical += height_fog_optical_depth(layer, origin, direction, fog.start_distance, end);
-    }
+    const float optical =
+        height_fog_optical_depth(fog, origin, direction, fog.start_distance, distance);
     return glm::clamp(1.0f - std::exp(-optical), 0.0f, fog.max_opacity);
 }
 
-GLINT_HD inline Color height_fog_color(const HeightFog& fog, Vec3 view_direction,
-                                       Vec3 light_direction, bool has_light) {
-    Color c = fog.inscattering;
-    if (has_light) {
-        float cos_angle = glm::max(0.0f, glm::dot(view_direction, -light_direction));
-        c += fog.directional_inscattering * std::pow(cos_angle, fog.directional_exponent);
-    }
-    return c;
+// The light the fog scatters towards the eye from the directional light, added on top (Unreal's
+// directional inscattering): the lobe around the light, times the fogged share of the segment
+// beyond `directional_start_distance` — its own start, and not capped at max_opacity.
+GLINT_HD inline Color height_fog_directional(const HeightFog& fog, Vec3 origin, Vec3 direction,
+                                             float distance, Vec3 light_direction) {
+    if (!fog.enabled || max_component(fog.directional_inscattering) <= 0.0f) return Color(0.0f);
+    if (fog.cutoff_distance > 0.0f && distance > fog.cutoff_distance) return Color(0.0f);
+    const float cos_angle = glm::max(0.0f, glm::dot(direction, -light_direction));
+    const float optical =
+        height_fog_optical_depth(fog, origin, direction, fog.directional_start_distance, distance);
+    return fog.directional_inscattering * std::pow(cos_angle, fog.directional_exponent) *
+           (1.0f - std::exp(-optical));
 }
 
 // Everything fog does to a surface colour seen at distance measure `d` (already computed) and
@@ -116,10 +130,11 @@ struct FogContext {
 GLINT_HD inline Color apply_height_fog(const FogContext& ctx, Color surface, Vec3 origin,
                                        Vec3 direction, float segment_length) {
     const HeightFog& h = ctx.settings->height;
-    float amount = height_fog_amount(h, origin, direction, segment_length);
-    if (amount <= 0.0f) return surface;
-    return surface * (1.0f - amount) +
-           height_fog_color(h, direction, ctx.light_direction, ctx.has_light) * amount;
+    const float amount = height_fog_amount(h, origin, direction, segment_length);
+    Color c = amount > 0.0f ? surface * (1.0f - amount) + h.inscattering * amount : surface;
+    if (ctx.has_light)
+        c += height_fog_directional(h, origin, direction, segment_length, ctx.light_direction);
+    return c;
 }
 
 }  // namespace glint

@@ -119,5 +119,46 @@ TEST(HeightFog, LevelRaysUseTheLimitAndOpacityIsCapped) {
                 1.0f - std::exp(-0.2f / 0.5f), 1e-5f);
 }
 
+// Unreal's directional inscattering: added on top of the capped fog, from its own start
+// distance, not capped at max_opacity. Level rays through a layer at the eye's height see a
+// constant density, so every optical depth is density × length.
+TEST(HeightFog, DirectionalInscatteringHasItsOwnStartAndNoCap) {
+    FogSettings settings;
+    HeightFog& fog = settings.height;
+    fog.enabled = true;
+    fog.layers[0] = {0.01f, 0.5f, 0.0f};
+    fog.max_opacity = 0.3f;
+    fog.start_distance = 10.0f;
+    fog.inscattering = Color(0.2f, 0.4f, 0.6f);
+    fog.directional_inscattering = Color(1.0f, 0.5f, 0.25f);
+    fog.directional_exponent = 1.0f;
+    fog.directional_start_distance = 50.0f;
+    // The light shines towards −x: looking along +x the lobe is 1, along −x it is 0.
+    const FogContext context{&settings, Vec3(-1, 0, 0), true};
+    const Color surface(1.0f);
+    auto expect_near = [](Color got, Color want, const char* what) {
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(got[c], want[c], 1e-5f) << what << ", channel " << c;
+    };
+    // 40 m: the main fog over [10, 40] (optical 0.3), no directional light before 50 m.
+    const float main_40 = 1.0f - std::exp(-0.3f);
+    expect_near(apply_height_fog(context, surface, Vec3(0), Vec3(1, 0, 0), 40.0f),
+                surface * (1.0f - main_40) + fog.inscattering * main_40, "40 m");
+    // 150 m: the main fog capped at 0.3; the directional share over [50, 150] (optical 1),
+    // uncapped, on top.
+    const float directional_150 = 1.0f - std::exp(-1.0f);
+    expect_near(
+        apply_height_fog(context, surface, Vec3(0), Vec3(1, 0, 0), 150.0f),
+        surface * 0.7f + fog.inscattering * 0.3f + fog.directional_inscattering * directional_150,
+        "150 m");
+    // Looking away from the light only the main fog shows.
+    expect_near(apply_height_fog(context, surface, Vec3(0), Vec3(-1, 0, 0), 150.0f),
+                surface * 0.7f + fog.inscattering * 0.3f, "away from the light");
+    // Beyond the cutoff, neither.
+    fog.cutoff_distance = 100.0f;
+    expect_near(apply_height_fog(context, surface, Vec3(0), Vec3(1, 0, 0), 150.0f), surface,
+                "beyond the cutoff");
+}
+
 }  // namespace
 }  // namespace glint

@@ -119,5 +119,25 @@ TEST(Conservative, FogCullsNothingInFrontOfABackgroundOfAnotherColour) {
         ASSERT_LE(max_component(glm::abs(culled.pixels[p] - drawn.pixels[p])), 1.0f / 512.0f);
 }
 
+// Height fog over the distance fog: a wall beyond the distance fog's horizon shows as the fog
+// colour with height fog over it, at its own distance, not as the background does.
+TEST(Conservative, FogCullsNothingUnderHeightFog) {
+    const char* scene = R"({"render": {"integrator": "raster", "width": 64, "height": 48,
+                   "background": [0.6, 0.6, 0.6]},
+        "camera": {"eye": [0, 1, 0], "look_at": [0, 1, -1], "fov": 60},
+        "fog": {"mode": "exp", "density": 0.05, "color": [0.6, 0.6, 0.6], "background": true,
+                "height": {"density": 0.002, "falloff": 0.05, "inscattering": [0.1, 0.3, 0.9]}},
+        "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+        "objects": [{"type": "box", "min": [-400, -300, -201], "max": [400, 300, -200]}]})";
+    Frames frames(test::scene_from_json(scene));
+    const Camera& camera = frames.scene.camera;
+    CullStats stats;
+    frames.culler.cull(camera, 64.0f / 48.0f, CullLevel::kAll, &stats);
+    EXPECT_EQ(stats.fog.objects_culled, 0u);
+    const Image all = frames.frame(camera, CullLevel::kAll);
+    const Image none = frames.frame(camera, CullLevel::kNone);
+    EXPECT_EQ(all.pixels, none.pixels);
+}
+
 }  // namespace
 }  // namespace glint

@@ -38,8 +38,11 @@ bool contains(const Bounds3& b, Vec3 p) {
 }
 
 // The distance beyond which the scene's fog hides everything, in its own measure (range or
-// view depth); infinite when it never does or measures something else.
+// view depth); infinite when it never does or measures something else. Height fog goes over
+// the distance fog's colour by an amount that depends on the distance (and differs for the
+// background, infinitely far): nothing is hidden completely then.
 float fog_horizon(const FogSettings& fog) {
+    if (fog.height.enabled) return kInfinity;
     if (fog.distance != FogDistance::kRange && fog.distance != FogDistance::kViewDepth)
         return kInfinity;
     const float ln512 = std::log(512.0f);
