@@ -4,6 +4,7 @@
 
 #include "core/vector_clones.h"
 #include "raster/fragment_batch.h"
+#include "raster/vertex_fog.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
 #include "shading/fog_context.h"
@@ -141,9 +142,12 @@ GLINT_VECTOR_CLONES inline void fog_batch(const SceneFog& fog, const FragmentBat
                                           ColorBatch& out) {
     const FogSettings& settings = *fog.context.settings;
     const BatchVec3 p(f, position);
-    const float* carried = f.v[position + 3];
     if (settings.mode != FogMode::kNone) {
-        alignas(64) float factor[kBatch];
+        alignas(64) float carried[kBatch], factor[kBatch];
+        if (settings.evaluation != FogEvaluation::kPixel)
+            for (int i = 0; i < kBatch; ++i)
+                carried[i] =
+                    screen_fog(settings, fog.view, f.v[position + 3][i], p.x[i], p.y[i], p.z[i]);
         if (settings.evaluation == FogEvaluation::kVertex) {
             for (int i = 0; i < kBatch; ++i) factor[i] = glm::clamp(carried[i], 0.0f, 1.0f);
         } else if (settings.evaluation == FogEvaluation::kCoordinate) {

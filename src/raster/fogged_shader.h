@@ -1,14 +1,15 @@
 #pragma once
 
 #include "raster/builtin_shaders.h"
+#include "raster/vertex_fog.h"
 #include "shading/fog_context.h"
 
 namespace glint {
 
 // Adds the scene's fog to any built-in shader, evaluated where FogSettings::evaluation says:
 // the factor per vertex (interpolated), the distance per vertex (interpolated, factor per
-// pixel), or both per pixel from the interpolated world position. Height fog is integrated per
-// pixel along the eye segment in every mode.
+// pixel; vertex_fog.h), or both per pixel from the interpolated world position. Height fog is
+// integrated per pixel along the eye segment in every mode.
 template <Shader S>
 struct FoggedShader {
     static constexpr int kVaryings =
@@ -23,10 +24,7 @@ struct FoggedShader {
         out.varyings.v[S::kVaryings + 0] = p.x;
         out.varyings.v[S::kVaryings + 1] = p.y;
         out.varyings.v[S::kVaryings + 2] = p.z;
-        const FogSettings& settings = *fog->context.settings;
-        float d = fog_distance(settings, fog->view, p);
-        out.varyings.v[S::kVaryings + 3] =
-            settings.evaluation == FogEvaluation::kVertex ? fog_factor(settings, d) : d;
+        out.varyings.v[S::kVaryings + 3] = carried_fog(*fog->context.settings, fog->view, p);
         return out;
     }
 
@@ -58,7 +56,8 @@ struct FoggedShader {
         const FogSettings& settings = *fog->context.settings;
         Vec3 p(v.v[S::kVaryings + 0], v.v[S::kVaryings + 1], v.v[S::kVaryings + 2]);
         if (settings.mode != FogMode::kNone) {
-            float carried = v.v[S::kVaryings + 3];
+            const float carried =
+                screen_fog(settings, fog->view, v.v[S::kVaryings + 3], p.x, p.y, p.z);
             float f = settings.evaluation == FogEvaluation::kVertex
                           ? glm::clamp(carried, 0.0f, 1.0f)
                       : settings.evaluation == FogEvaluation::kCoordinate

@@ -12,8 +12,8 @@ namespace glint {
 namespace {
 
 // A lit ground quad seen at an angle, under one attenuated point light with GL-style material
-// terms; each test gives the fog.
-test::SceneJob grid_scene(const std::string& fog_json) {
+// terms; each test gives the fog. The quad runs from z = −50 to `near_z` (the eye is at z = 6).
+test::SceneJob grid_scene(const std::string& fog_json, int near_z = 10) {
     std::string json = R"({
         "render": {"width": 96, "height": 64, "integrator": "raster", "shading": "phong"},
         "camera": {"eye": [0, 2, 6], "look_at": [0, 0, -4], "fov": 50, "near": 0.1, "far": 100},
@@ -25,7 +25,9 @@ test::SceneJob grid_scene(const std::string& fog_json) {
         "fog": )" + fog_json +
                        R"(,
         "objects": [{"type": "polygon", "material": "ground",
-                     "vertices": [[-30, 0, 10], [30, 0, 10], [30, 0, -50], [-30, 0, -50]]}]})";
+                     "vertices": [[-30, 0, )" +
+                       std::to_string(near_z) + R"(], [30, 0, )" + std::to_string(near_z) +
+                       R"(], [30, 0, -50], [-30, 0, -50]]}]})";
     return test::scene_from_json(json);
 }
 
@@ -97,6 +99,32 @@ TEST(RasterFog, VertexFogWithTessellationConvergesToPixelFog) {
         previous = difference;
     }
     EXPECT_LT(previous, 0.01);
+}
+
+double max_difference(const Image& a, const Image& b) {
+    double most = 0.0;
+    for (size_t i = 0; i < a.pixels.size(); ++i)
+        most = std::max(most, double(max_component(glm::abs(a.pixels[i] - b.pixels[i]))));
+    return most;
+}
+
+// Linear fog of the depth buffer's z (Direct3D's Z fog) is affine in screen space, as the depth
+// is: evaluated per vertex and interpolated in screen space it is the per-pixel fog exactly,
+// whether the quad lies wholly in front of the camera or reaches behind the eye (where a
+// vertex's own depth means nothing and only its homogeneous form interpolates right).
+TEST(RasterFog, LinearZFogPerVertexIsPixelFog) {
+    for (int near_z : {-2, 10}) {
+        SCOPED_TRACE("the quad's near side at z = " + std::to_string(near_z));
+        test::SceneJob scene = grid_scene(
+            R"({"mode": "linear", "distance": "depth", "start": 0.9, "end": 1.0, "color": [1, 1, 1]})",
+            near_z);
+        const Image pixel = render(scene, 0, nullptr);
+        for (FogEvaluation evaluation : {FogEvaluation::kVertex, FogEvaluation::kCoordinate}) {
+            scene.fog.evaluation = evaluation;
+            EXPECT_LT(max_difference(render(scene, 0, nullptr), pixel), 1e-5)
+                << name_of(kFogEvaluationNames, evaluation);
+        }
+    }
 }
 
 TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {
