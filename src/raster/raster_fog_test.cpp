@@ -109,22 +109,27 @@ double max_difference(const Image& a, const Image& b) {
 }
 
 // Linear fog of the depth buffer's z (Direct3D's Z fog) is affine in screen space, as the depth
-// is: evaluated per vertex and interpolated in screen space it is the per-pixel fog exactly,
-// whether the quad lies wholly in front of the camera or reaches behind the eye (where a
-// vertex's own depth means nothing and only its homogeneous form interpolates right).
-TEST(RasterFog, LinearZFogPerVertexIsPixelFog) {
-    for (int near_z : {-2, 10}) {
-        SCOPED_TRACE("the quad's near side at z = " + std::to_string(near_z));
-        test::SceneJob scene = grid_scene(
-            R"({"mode": "linear", "distance": "depth", "start": 0.9, "end": 1.0, "color": [1, 1, 1]})",
-            near_z);
-        const Image pixel = render(scene, 0, nullptr);
-        for (FogEvaluation evaluation : {FogEvaluation::kVertex, FogEvaluation::kCoordinate}) {
-            scene.fog.evaluation = evaluation;
-            EXPECT_LT(max_difference(render(scene, 0, nullptr), pixel), 1e-5)
-                << name_of(kFogEvaluationNames, evaluation);
+// is, and linear fog of the view depth (W fog) is affine in world space: evaluated per vertex
+// and interpolated each its way, both are the per-pixel fog exactly, whether the quad lies
+// wholly in front of the camera or reaches behind the eye (where a vertex's own depth means
+// nothing and only its homogeneous form interpolates right, and its factor is far outside
+// [0, 1]).
+TEST(RasterFog, LinearZAndWFogPerVertexIsPixelFog) {
+    for (
+        const char* fog_json :
+        {R"({"mode": "linear", "distance": "depth", "start": 0.9, "end": 1.0, "color": [1, 1, 1]})",
+         R"({"mode": "linear", "distance": "view", "start": 3, "end": 40, "color": [1, 1, 1]})"})
+        for (int near_z : {-2, 10}) {
+            SCOPED_TRACE(std::string(fog_json) +
+                         ", the quad's near side at z = " + std::to_string(near_z));
+            test::SceneJob scene = grid_scene(fog_json, near_z);
+            const Image pixel = render(scene, 0, nullptr);
+            for (FogEvaluation evaluation : {FogEvaluation::kVertex, FogEvaluation::kCoordinate}) {
+                scene.fog.evaluation = evaluation;
+                EXPECT_LT(max_difference(render(scene, 0, nullptr), pixel), 1e-5)
+                    << name_of(kFogEvaluationNames, evaluation);
+            }
         }
-    }
 }
 
 TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {

@@ -11,9 +11,12 @@ namespace glint {
 // affine in world space (view depth) or close to it. The depth buffer's z is affine in screen
 // space instead, so for Z fog a vertex carries its value times its clip w — homogeneous, so
 // that clipping at the near plane interpolates it right even from a vertex behind the eye —
-// and the pixel divides by its own w: the value interpolated in screen space. Linear Z fog's
-// factor is affine in the depth, so it is carried unclamped, and per-vertex linear Z fog is
-// the per-pixel fog exactly.
+// and the pixel divides by its own w: the value interpolated in screen space.
+//
+// A linear fog factor is carried unclamped and clamped at the pixel: it is affine in its
+// distance, so per-vertex linear fog of the view depth (W fog) and of the depth buffer's z is
+// the per-pixel fog exactly — clamped at the vertices, a triangle from inside the fog's range
+// to far beyond it would interpolate between the clamped ends instead.
 
 // The clip-space w of world point p: the view depth, as `clip_from_world` gives it.
 inline float fog_clip_w(const FogView& view, float x, float y, float z) {
@@ -22,14 +25,16 @@ inline float fog_clip_w(const FogView& view, float x, float y, float z) {
 }
 
 inline float carried_fog(const FogSettings& fog, const FogView& view, Vec3 p) {
+    const bool linear = fog.mode == FogMode::kLinear && fog.end != fog.start;
     const float d = fog_distance(fog, view, p);
-    if (fog.distance != FogDistance::kDeviceDepth)
-        return fog.evaluation == FogEvaluation::kVertex ? fog_factor(fog, d) : d;
+    if (fog.distance != FogDistance::kDeviceDepth) {
+        if (fog.evaluation == FogEvaluation::kCoordinate) return d;
+        return linear ? (fog.end - d) / (fog.end - fog.start) : fog_factor(fog, d);
+    }
     const Vec4 clip = view.clip_from_world * Vec4(p, 1.0f);
     const float depth_times_w = clip.z * 0.5f + clip.w * 0.5f;
     if (fog.evaluation == FogEvaluation::kCoordinate) return depth_times_w;
-    if (fog.mode == FogMode::kLinear && fog.end != fog.start)
-        return (fog.end * clip.w - depth_times_w) / (fog.end - fog.start);
+    if (linear) return (fog.end * clip.w - depth_times_w) / (fog.end - fog.start);
     return fog_factor(fog, d) * clip.w;
 }
 
