@@ -60,7 +60,7 @@ HeightFog read_height_fog(const JsonValue& v) {
 
 FogSettings read_fog(const JsonValue& v) {
     v.only_keys({"mode", "distance", "evaluation", "start", "end", "density", "plane", "color",
-                 "vertex_tessellation", "height", "background"});
+                 "vertex_tessellation", "vertex_tolerance", "height", "background"});
     FogSettings fog;
     static const std::pair<const char*, FogMode> kModes[] = {{"none", FogMode::kNone},
                                                              {"linear", FogMode::kLinear},
@@ -89,6 +89,10 @@ FogSettings read_fog(const JsonValue& v) {
     }
     fog.color = v.get_color("color", fog.color);
     if (auto t = v.find("vertex_tessellation")) fog.vertex_tessellation = int(t->as_integer(0, 6));
+    fog.vertex_tolerance = non_negative(v, "vertex_tolerance", fog.vertex_tolerance);
+    // Below a ten-thousandth of a level the split would run to the length floor everywhere.
+    if (fog.vertex_tolerance > 0.0f && fog.vertex_tolerance < 1e-4f)
+        v.at("vertex_tolerance").fail("must be 0 (off) or at least 0.0001");
     if (auto h = v.find("height")) fog.height = read_height_fog(*h);
     fog.apply_to_background = v.get_bool("background", fog.apply_to_background);
     return fog;

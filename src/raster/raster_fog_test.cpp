@@ -132,6 +132,36 @@ TEST(RasterFog, LinearZAndWFogPerVertexIsPixelFog) {
         }
 }
 
+// A 3 km ground quad of two triangles under exp² fog: the uniform split at its maximum (4⁶
+// triangles each) still leaves the per-vertex fog far off near the eye; the split by distance
+// brings it within a level or two everywhere, and leaves no crack (a red background would show
+// through one).
+TEST(RasterFog, VertexFogSplitByDistanceIsWithinItsToleranceOnAHugeQuad) {
+    const std::string json = R"({
+        "render": {"width": 160, "height": 90, "integrator": "raster", "shading": "unlit",
+                   "background": [1, 0, 0]},
+        "camera": {"eye": [0, 1.7, 0], "look_at": [0, 0.5, -20], "fov": 70, "near": 0.1,
+                   "far": 5000},
+        "materials": {"ground": {"base_color": [0.3, 0.5, 0.2]}},
+        "fog": {"mode": "exp2", "density": 0.01, "color": [0.7, 0.75, 0.8]},
+        "objects": [{"type": "polygon", "material": "ground",
+                     "vertices": [[-1500, 0, 1500], [1500, 0, 1500], [1500, 0, -1500],
+                                  [-1500, 0, -1500]]}]})";
+    test::SceneJob scene = test::scene_from_json(json);
+    const Image pixel = render(scene, 0, nullptr);
+    scene.fog.evaluation = FogEvaluation::kVertex;
+    scene.fog.vertex_tessellation = 6;
+    const double uniform = max_difference(render(scene, 0, nullptr), pixel);
+    EXPECT_GT(uniform, 0.05);
+    scene.fog.vertex_tessellation = 0;
+    scene.fog.vertex_tolerance = 1.0f / 255.0f;
+    const Image split = render(scene, 0, nullptr);
+    EXPECT_LT(max_difference(split, pixel), 2.0 / 255.0) << "the uniform split: " << uniform;
+    for (size_t i = 0; i < pixel.pixels.size(); ++i)
+        ASSERT_EQ(split.pixels[i] == Color(1, 0, 0), pixel.pixels[i] == Color(1, 0, 0))
+            << "pixel " << i % 160 << ", " << i / 160;
+}
+
 TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {
     test::SceneJob scene =
         grid_scene(R"({"mode": "exp", "density": 0.05, "color": [0.5, 0.6, 0.7], "background": true,

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "raster/builtin_shaders.h"
+#include "raster/fog_tessellation.h"
 #include "raster/fogged_shader.h"
 #include "scene/t_junctions.h"
 
@@ -140,13 +141,23 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     }
     std::stable_sort(order_.begin(), order_.end(),
                      [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Per-vertex fog split for this eye, where the scene asks (the copies live for the frame).
+    const bool refined = fog && scene_.fog.mode != FogMode::kNone &&
+                         scene_.fog.evaluation != FogEvaluation::kPixel &&
+                         scene_.fog.vertex_tolerance > 0.0f;
+    auto for_fog = [&](const TriangleBatch& batch) -> const TriangleBatch& {
+        if (!refined) return batch;
+        return frame_batches_.emplace_back(
+            refine_for_vertex_fog(batch, scene_.fog, fog->view, scene_.fog.vertex_tolerance));
+    };
     for (const auto& [distance, i] : order_) {
         PreparedInstance& prepared = instances_[i];
         if (prepared.instance->kind != ShapeKind::kPlane) {
             // An instance moved since it was placed is placed again.
             if (prepared.instance->world_from_object.matrix != prepared.placed_with)
                 place(prepared);
-            for (TriangleBatch& batch : prepared.batches) {
+            for (const TriangleBatch& placed : prepared.batches) {
+                const TriangleBatch& batch = for_fog(placed);
                 if (scene_.materials[size_t(batch.material)].alpha_mode == AlphaMode::kBlend) {
                     blended.emplace_back(glm::length(batch_center(batch) - eye), &batch);
                     continue;
@@ -160,7 +171,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
              tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
             place_in_world(batch, prepared.instance->world_from_object);
             subdivide_for_fog(batch);
-            draw_batch(frame_batches_.emplace_back(std::move(batch)), camera, shading, fog);
+            const TriangleBatch& placed = frame_batches_.emplace_back(std::move(batch));
+            draw_batch(for_fog(placed), camera, shading, fog);
         }
     }
     std::stable_sort(blended.begin(), blended.end(),

@@ -64,6 +64,9 @@ struct FogSettings {
     Vec4 plane{0.0f, 1.0f, 0.0f, 0.0f};  // kPlane: distance |n·p + w|, n unit
     Color color{0.5f, 0.5f, 0.5f};
     int vertex_tessellation = 0;  // per-vertex fog: split each triangle into 4^n before drawing
+    // Per-vertex fog: split triangles by distance until the fog at every edge's midpoint is
+    // within this of the per-pixel fog (0: not).
+    float vertex_tolerance = 0.0f;
     HeightFog height;
     bool apply_to_background = false;
 

@@ -42,6 +42,7 @@ void add_fog(Fnv1a& h, const FogSettings& f) {
     h.value(f.plane);
     h.value(f.color);
     h.value(f.vertex_tessellation);
+    h.value(f.vertex_tolerance);
     h.value(f.apply_to_background);
     const HeightFog& height = f.height;
     h.value(height.enabled);

@@ -92,14 +92,16 @@ TEST(Conservative, FogCullingRemovesOnlyWhatTheFogHides) {
 
 // Issue 16, defect 5: exp fog over a black, unfogged background culled a wall 200 m away that
 // shows as fog colour, so the background showed instead (8,792 pixels changed by 0.6).
+// A wall 200 m away under exp fog that hides it completely, over a black background.
+constexpr const char* kWallInFog = R"({"render": {"integrator": "raster", "width": 64,
+        "height": 48, "background": [0, 0, 0]},
+    "camera": {"eye": [0, 1, 0], "look_at": [0, 1, -1], "fov": 60},
+    "fog": {"mode": "exp", "density": 0.05, "color": [0.6, 0.6, 0.6]},
+    "lights": [{"type": "directional", "direction": [0, -1, 0]}],
+    "objects": [{"type": "box", "min": [-400, -300, -201], "max": [400, 300, -200]}]})";
+
 TEST(Conservative, FogCullsNothingInFrontOfABackgroundOfAnotherColour) {
-    const char* scene = R"({"render": {"integrator": "raster", "width": 64, "height": 48,
-                   "background": [0, 0, 0]},
-        "camera": {"eye": [0, 1, 0], "look_at": [0, 1, -1], "fov": 60},
-        "fog": {"mode": "exp", "density": 0.05, "color": [0.6, 0.6, 0.6]},
-        "lights": [{"type": "directional", "direction": [0, -1, 0]}],
-        "objects": [{"type": "box", "min": [-400, -300, -201], "max": [400, 300, -200]}]})";
-    Frames frames(test::scene_from_json(scene));
+    Frames frames(test::scene_from_json(kWallInFog));
     const Camera& camera = frames.scene.camera;
     CullStats stats;
     frames.culler.cull(camera, 64.0f / 48.0f, CullLevel::kAll, &stats);
@@ -119,24 +121,21 @@ TEST(Conservative, FogCullsNothingInFrontOfABackgroundOfAnotherColour) {
         ASSERT_LE(max_component(glm::abs(culled.pixels[p] - drawn.pixels[p])), 1.0f / 512.0f);
 }
 
-// Height fog over the distance fog: a wall beyond the distance fog's horizon shows as the fog
+// Height fog over the distance fog: the wall beyond the distance fog's horizon shows as the fog
 // colour with height fog over it, at its own distance, not as the background does.
 TEST(Conservative, FogCullsNothingUnderHeightFog) {
-    const char* scene = R"({"render": {"integrator": "raster", "width": 64, "height": 48,
-                   "background": [0.6, 0.6, 0.6]},
-        "camera": {"eye": [0, 1, 0], "look_at": [0, 1, -1], "fov": 60},
-        "fog": {"mode": "exp", "density": 0.05, "color": [0.6, 0.6, 0.6], "background": true,
-                "height": {"density": 0.002, "falloff": 0.05, "inscattering": [0.1, 0.3, 0.9]}},
-        "lights": [{"type": "directional", "direction": [0, -1, 0]}],
-        "objects": [{"type": "box", "min": [-400, -300, -201], "max": [400, 300, -200]}]})";
-    Frames frames(test::scene_from_json(scene));
-    const Camera& camera = frames.scene.camera;
+    test::SceneJob scene = test::scene_from_json(kWallInFog);
+    scene.background = scene.fog.color;
+    scene.fog.apply_to_background = true;
+    scene.fog.height.enabled = true;
+    scene.fog.height.layers[0] = {0.002f, 0.05f, 0.0f};
+    scene.fog.height.inscattering = Color(0.1f, 0.3f, 0.9f);
+    Frames frames(scene);
     CullStats stats;
-    frames.culler.cull(camera, 64.0f / 48.0f, CullLevel::kAll, &stats);
+    frames.culler.cull(scene.camera, frames.aspect(), CullLevel::kAll, &stats);
     EXPECT_EQ(stats.fog.objects_culled, 0u);
-    const Image all = frames.frame(camera, CullLevel::kAll);
-    const Image none = frames.frame(camera, CullLevel::kNone);
-    EXPECT_EQ(all.pixels, none.pixels);
+    EXPECT_EQ(frames.frame(scene.camera, CullLevel::kAll).pixels,
+              frames.frame(scene.camera, CullLevel::kNone).pixels);
 }
 
 }  // namespace
