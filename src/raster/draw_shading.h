@@ -33,7 +33,7 @@ class DrawShading {
     // Triangles [first, first + count) of the mesh through the vertex stage, clipping, culling
     // and set-up, into `edges` and, 3 × varyings() floats each, `varyings` (both replaced).
     virtual void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull,
-                        FillRule fill_rule, int width, int height,
+                        FillRule fill_rule, DepthKey depth, int width, int height,
                         std::vector<TriangleEdges>& edges, std::vector<float>& varyings) const = 0;
     // Every fragment covers and writes depth: the draw can be shaded deferred.
     virtual bool opaque() const = 0;
@@ -53,7 +53,7 @@ class ShadingOf final : public DrawShading {
     explicit ShadingOf(const S& shader) : shader_(shader) {}
     int varyings() const override { return S::kVaryings; }
     void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, FillRule fill_rule,
-                int width, int height, std::vector<TriangleEdges>& edges,
+                DepthKey depth, int width, int height, std::vector<TriangleEdges>& edges,
                 std::vector<float>& varyings) const override {
         static_assert(S::kVaryings <= kMaxVaryings);
         edges.clear();
@@ -68,7 +68,7 @@ class ShadingOf final : public DrawShading {
             cache.corners(&indices[3 * t], corners, spill);
             ScreenTriangle out[kMaxSetupTriangles];
             const int n =
-                setup_triangles(corners, S::kVaryings, width, height, cull, fill_rule, out);
+                setup_triangles(corners, S::kVaryings, width, height, cull, fill_rule, out, depth);
             for (int i = 0; i < n; ++i) {
                 edges.push_back(out[i].edges);
                 varyings.insert(varyings.end(), out[i].varyings_over_w,

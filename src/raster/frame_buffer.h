@@ -10,7 +10,8 @@ namespace glint {
 // The rasterizer's render target: linear colour and, per pixel, 1/w of the nearest fragment so
 // far (0: nothing drawn). 1/w is affine in screen space like a z buffer's depth, and a float of
 // it keeps the same relative precision at every distance, where [0, 1] depth keeps almost none
-// far from the near plane — the reversed-Z buffer with its far plane at infinity.
+// far from the near plane — the reversed-Z buffer with its far plane at infinity. Orthographic
+// frames, where w is 1, hold their depth key instead (DepthKey: larger is nearer, 0 nothing).
 struct FrameBuffer {
     Image color;
     std::vector<float> inverse_w;

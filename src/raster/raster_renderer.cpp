@@ -124,6 +124,7 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
                                                                : ImageContent::kRadiance;
     const float aspect = float(settings.width) / float(settings.height);
     SceneFog scene_fog(scene_, camera, aspect);
+    rasterizer_.set_projection(camera.projection == Projection::kOrthographic);
     const SceneFog* fog = lit && scene_fog.enabled() ? &scene_fog : nullptr;
     // Blended batches wait until everything opaque is drawn, then go back to front by their
     // centres' distance (the order within a batch is its own).

@@ -32,8 +32,8 @@ void Rasterizer::set_up_chunks() {
     tbb::parallel_for(size_t(0), chunk_count_, [&](size_t c) {
         Chunk& chunk = chunks_[c];
         const RecordedDraw& draw = draws_[chunk.draw];
-        draw.shading->set_up(draw.mesh, chunk.first, chunk.count, draw.cull, fill_rule_, width,
-                             height, chunk.edges, chunk.varyings);
+        draw.shading->set_up(draw.mesh, chunk.first, chunk.count, draw.cull, fill_rule_, depth_,
+                             width, height, chunk.edges, chunk.varyings);
     });
 }
 

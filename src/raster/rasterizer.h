@@ -37,6 +37,11 @@ class Rasterizer {
     Rasterizer(const Rasterizer&) = delete;
     Rasterizer& operator=(const Rasterizer&) = delete;
 
+    // The projection of the draws from now on: orthographic ones have w = 1 everywhere, and are
+    // depth-tested by their z (DepthKey).
+    void set_projection(bool orthographic) {
+        depth_ = orthographic ? DepthKey::kOrthographicZ : DepthKey::kInverseW;
+    }
     // Records a draw: the shader is copied; the mesh is read, and the target touched, only in
     // finish(), so the mesh must stay as it is until then.
     template <Shader S>
@@ -74,6 +79,7 @@ class Rasterizer {
     FrameBuffer* target_;
     int tile_size_;
     FillRule fill_rule_;
+    DepthKey depth_ = DepthKey::kInverseW;
     int tiles_x_ = 0, tiles_y_ = 0;
     std::vector<RecordedDraw> draws_;
     std::vector<Chunk> chunks_;  // the first chunk_count_ are this frame's

@@ -170,6 +170,33 @@ TEST(RasterScene, NearPlaneClippingAndDepthMatchTheRayTracer) {
     EXPECT_GT(compared, 1500);
 }
 
+// Under an orthographic camera w is 1 everywhere, so 1/w cannot order fragments: the depth test
+// takes z (DepthKey). Two spheres that pass through each other, the first in the scene farther at
+// the overlap: the normals drawn are the ray tracer's (they were the first sphere's, by draw
+// order, wherever both covered a pixel).
+TEST(RasterScene, OrthographicDepthTestKeepsTheNearerSurface) {
+    test::SceneJob scene = test::scene_from_json(R"({
+        "render": {"width": 64, "height": 64, "filter": "point"},
+        "camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "projection": "orthographic",
+                   "ortho_height": 4, "near": 0.1, "far": 20},
+        "objects": [{"type": "sphere", "center": [-0.25, 0, 0], "radius": 1},
+                    {"type": "sphere", "center": [0.5, 0.1, 0.2], "radius": 1}]})");
+    scene.settings.method = Method::kNormals;
+    const Image traced = render(scene, 1, nullptr);
+    scene.settings.method = Method::kRaster;
+    scene.settings.shading = RasterShading::kNormals;
+    const Image drawn = render(scene, 1, nullptr);
+    int hits = 0, agree = 0;
+    for (size_t i = 0; i < traced.pixels.size(); ++i) {
+        if (traced.pixels[i] == Color(0.0f)) continue;
+        ++hits;
+        agree += glm::dot(traced.pixels[i], drawn.pixels[i]) > 0.97f;
+    }
+    EXPECT_GT(hits, 1000);
+    // Tessellated spheres: a few pixels along the curve where they meet may go either way.
+    EXPECT_GE(agree, hits - 40);
+}
+
 TEST(RasterScene, TextureCoordinatesArePerspectiveCorrectAtAGrazingAngle) {
     // A long floor quad with uv = its (x, z) mapped to [0, 1]², seen nearly edge-on: the
     // interpolated uv at each pixel must equal the uv of the point the pixel's ray hits.

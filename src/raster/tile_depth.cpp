@@ -68,7 +68,7 @@ bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, in
         b0[i] = float(w0 - t.bias[0]) * p.inv_area;
         b1[i] = float(w1 - t.bias[1]) * p.inv_area;
         const float b2 = 1.0f - b0[i] - b1[i];
-        inv_w[i] = b0[i] * t.inv_w[0] + b1[i] * t.inv_w[1] + b2 * t.inv_w[2];
+        inv_w[i] = b0[i] * t.depth[0] + b1[i] * t.depth[1] + b2 * t.depth[2];
     }
     int32_t any_on_edge = 0;
     for (int i = 0; i < kBlock; ++i) any_on_edge |= on_edge[i];

@@ -10,14 +10,15 @@
 namespace glint {
 
 // What every pixel of one set-up triangle is computed from: the edge functions' steps per pixel
-// (edge e is opposite corner e; positive inside) and the planes of the barycentrics and of 1/w.
+// (edge e is opposite corner e; positive inside) and the planes of the barycentrics and of the
+// depth key (1/w in perspective; called inverse_w below for that case).
 // Every stage that touches the triangle's pixels — depth, shading, forward drawing — evaluates
 // them the same way, so a pixel gets the same bits whichever stage computes it.
 struct TrianglePixels {
     const TriangleEdges& t;
     int64_t step_x[3], step_y[3];
     float inv_area;
-    float dinv_w_dx, dinv_w_dy;  // the change of 1/w per pixel (it is affine in screen space)
+    float dinv_w_dx, dinv_w_dy;  // the depth key's change per pixel (it is affine in screen space)
 
     explicit TrianglePixels(const TriangleEdges& triangle) : t(triangle) {
         for (int e = 0; e < 3; ++e) {
@@ -26,11 +27,11 @@ struct TrianglePixels {
             step_y[e] = (t.x[b] - t.x[a]) * kSubpixel;
         }
         inv_area = 1.0f / float(t.area);
-        dinv_w_dx = (float(step_x[0]) * (t.inv_w[0] - t.inv_w[2]) +
-                     float(step_x[1]) * (t.inv_w[1] - t.inv_w[2])) *
+        dinv_w_dx = (float(step_x[0]) * (t.depth[0] - t.depth[2]) +
+                     float(step_x[1]) * (t.depth[1] - t.depth[2])) *
                     inv_area;
-        dinv_w_dy = (float(step_y[0]) * (t.inv_w[0] - t.inv_w[2]) +
-                     float(step_y[1]) * (t.inv_w[1] - t.inv_w[2])) *
+        dinv_w_dy = (float(step_y[0]) * (t.depth[0] - t.depth[2]) +
+                     float(step_y[1]) * (t.depth[1] - t.depth[2])) *
                     inv_area;
     }
 
@@ -47,19 +48,19 @@ struct TrianglePixels {
     }
 
     // The first two barycentrics of a covered pixel (without the bias, which only decides ties
-    // on edges) and its 1/w.
+    // on edges) and its depth key.
     float inverse_w(const int64_t w[3], float& b0, float& b1) const {
         b0 = float(w[0] - t.bias[0]) * inv_area;
         b1 = float(w[1] - t.bias[1]) * inv_area;
         const float b2 = 1.0f - b0 - b1;
-        const float inv_w = b0 * t.inv_w[0] + b1 * t.inv_w[1] + b2 * t.inv_w[2];
+        const float inv_w = b0 * t.depth[0] + b1 * t.depth[1] + b2 * t.depth[2];
         return (w[0] == 0) | (w[1] == 0) | (w[2] == 0) ? inverse_w_inside_edges(inv_w, w) : inv_w;
     }
 
     // The largest 1/w any pixel of the triangle can get: its corners' (inverse_w stays within
     // them up to a few rounding steps), with a margin far above those.
     float nearest_inverse_w() const {
-        return std::max({t.inv_w[0], t.inv_w[1], t.inv_w[2]}) * (1.0f + 1.0f / 65536.0f);
+        return std::max({t.depth[0], t.depth[1], t.depth[2]}) * (1.0f + 1.0f / 65536.0f);
     }
 
     // inverse_w's result for a pixel with some w[e] == 0, from the plane's value `inv_w` there.
@@ -79,8 +80,8 @@ struct TrianglePixels {
             const float nx = float(step_x[e]), ny = float(step_y[e]);
             inv_w += kStep * (dinv_w_dx * nx + dinv_w_dy * ny) / std::sqrt(nx * nx + ny * ny);
         }
-        return std::clamp(inv_w, std::min({t.inv_w[0], t.inv_w[1], t.inv_w[2]}),
-                          std::max({t.inv_w[0], t.inv_w[1], t.inv_w[2]}));
+        return std::clamp(inv_w, std::min({t.depth[0], t.depth[1], t.depth[2]}),
+                          std::max({t.depth[0], t.depth[1], t.depth[2]}));
     }
 };
 

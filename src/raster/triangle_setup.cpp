@@ -48,7 +48,7 @@ bool owns_its_pixels(FillRule rule, int64_t ax, int64_t ay, int64_t bx, int64_t 
 }
 
 bool setup(const ClipVertex* const v[3], int varying_count, int width, int height, CullMode cull,
-           FillRule fill_rule, ScreenTriangle& out) {
+           FillRule fill_rule, DepthKey depth, ScreenTriangle& out) {
     TriangleEdges& t = out.edges;
     float sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {
@@ -61,6 +61,7 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
         t.x[k] = int64_t(std::llround(double(sx[k]) * double(kSubpixel)));
         t.y[k] = int64_t(std::llround(double(sy[k]) * double(kSubpixel)));
         t.inv_w[k] = inv_w;
+        t.depth[k] = depth == DepthKey::kInverseW ? inv_w : 0.75f - 0.25f * p.z * inv_w;
         for (int i = 0; i < varying_count; ++i)
             out.varyings_over_w[k * varying_count + i] = v[k]->varyings.v[i] * inv_w;
     }
@@ -73,6 +74,7 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
         std::swap(t.x[1], t.x[2]);
         std::swap(t.y[1], t.y[2]);
         std::swap(t.inv_w[1], t.inv_w[2]);
+        std::swap(t.depth[1], t.depth[2]);
         std::swap_ranges(out.varyings_over_w + varying_count,
                          out.varyings_over_w + 2 * varying_count,
                          out.varyings_over_w + 2 * varying_count);
@@ -117,19 +119,21 @@ int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_
 }
 
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
-                    CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles]) {
+                    CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles],
+                    DepthKey depth) {
     bool inside = true;
     for (int k = 0; k < 6 && inside; ++k)
         for (int i = 0; i < 3; ++i)
             inside = inside && plane_distance(corners[i]->position, k) >= 0.0f;
     if (inside)  // the common case: no copies
-        return setup(corners, varying_count, width, height, cull, fill_rule, out[0]) ? 1 : 0;
+        return setup(corners, varying_count, width, height, cull, fill_rule, depth, out[0]) ? 1 : 0;
     ClipVertex polygon[kMaxClippedPolygon] = {*corners[0], *corners[1], *corners[2]};
     int count = clip_polygon(polygon, 3, varying_count);
     int written = 0;
     for (int i = 1; i + 1 < count && written < kMaxSetupTriangles; ++i) {
         const ClipVertex* fan[3] = {&polygon[0], &polygon[i], &polygon[i + 1]};
-        if (setup(fan, varying_count, width, height, cull, fill_rule, out[written])) ++written;
+        if (setup(fan, varying_count, width, height, cull, fill_rule, depth, out[written]))
+            ++written;
     }
     return written;
 }

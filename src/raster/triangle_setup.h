@@ -9,6 +9,12 @@ namespace glint {
 
 enum class CullMode { kNone, kBack };
 
+// What the depth test compares, nearer being larger: 1/w under a perspective projection (affine
+// in screen space, and as precise far away as near), and under an orthographic one, where w is 1
+// everywhere, 0.75 − z/4 of the normalised device z, which then is affine (the near plane 1, the
+// far plane 0.5; 0 stays "nothing drawn").
+enum class DepthKey : uint8_t { kInverseW, kOrthographicZ };
+
 // Screen positions are snapped to 1/256 pixel (like GPUs' 8 sub-pixel bits) so that the edge
 // functions are exact integers: pixels on an edge shared by two triangles go to exactly one of
 // them by the fill rule.
@@ -16,11 +22,12 @@ inline constexpr int kSubpixelBits = 8;
 inline constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 
 // A triangle ready to rasterize: snapped screen corners ordered so that its area is positive,
-// 1/w (the depth test's quantity, and with varyings/w for perspective-correct interpolation),
+// 1/w (with varyings/w for perspective-correct interpolation), the depth test's key,
 // its clamped pixel bounds, and the fill rule's bias of each edge.
 struct TriangleEdges {
     int64_t x[3], y[3];
-    float inv_w[3];
+    float inv_w[3];                  // for perspective-correct interpolation
+    float depth[3];                  // the depth test's key (DepthKey)
     int min_x, min_y, max_x, max_y;  // inclusive pixel bounds inside the viewport
     int64_t bias[3];                 // 0 for the edges that own their pixels, −1 otherwise
     int64_t area;                    // twice the area, in subpixel² units
@@ -46,6 +53,7 @@ int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_
 // resulting triangles. Returns how many were written to `out` (at most kMaxSetupTriangles).
 inline constexpr int kMaxSetupTriangles = 8;
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
-                    CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles]);
+                    CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles],
+                    DepthKey depth = DepthKey::kInverseW);
 
 }  // namespace glint

@@ -76,6 +76,7 @@ Image draw_radiosity(const Scene& scene, int width, int height, const PatchMesh&
     }
     FrameBuffer target(width, height, scene.background);
     Rasterizer rasterizer(target);
+    rasterizer.set_projection(scene.camera.projection == Projection::kOrthographic);
     const float aspect = float(width) / float(height);
     const Mat4 clip_from_world =
         scene.camera.clip_from_view(aspect) * scene.camera.view_from_world();
