@@ -4,6 +4,7 @@
 
 #include "core/vector_clones.h"
 #include "raster/fragment_batch.h"
+#include "raster/shadow_maps.h"
 #include "raster/vertex_fog.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
@@ -31,12 +32,14 @@ struct Color3 {
 };
 
 // PhongShader's plain_lighting for every lane: normal at varying `normal` (normalised here),
-// world position at `position`, vertex colour at `color`; `infinite_viewer` as ShaderUniforms
-// has it. Lanes are computed in local arrays, which the compiler knows alias nothing.
+// world position at `position`, vertex colour at `color`; `shadows` and `infinite_viewer` as
+// ShaderUniforms has them. Lanes are computed in local arrays, which the compiler knows alias
+// nothing.
 GLINT_VECTOR_CLONES inline void plain_lighting_batch(const Material& m, const Scene& scene,
-                                                     Vec3 eye, Vec3 infinite_viewer,
-                                                     const FragmentBatch& f, int position,
-                                                     int normal, int color, ColorBatch& out) {
+                                                     const ShadowMaps* shadows, Vec3 eye,
+                                                     Vec3 infinite_viewer, const FragmentBatch& f,
+                                                     int position, int normal, int color,
+                                                     ColorBatch& out) {
     alignas(64) float n[3][kBatch], c[3][kBatch];
     for (int k = 0; k < 3; ++k)
         for (int i = 0; i < kBatch; ++i) {
@@ -65,8 +68,9 @@ GLINT_VECTOR_CLONES inline void plain_lighting_batch(const Material& m, const Sc
             result[k][i] = ambient[k][i] * global_ambient.c[k];
         }
     const bool specular = m.shininess > 0.0f && max_component(m.specular) > 0.0f;
-    for (const Light& light : scene.lights) {
-        // Every lane's sample of the light: one for all from a directional light.
+    for (size_t l = 0; l < scene.lights.size(); ++l) {
+        const Light& light = scene.lights[l];
+        // Every lane's sample of the light: one for all from a directional light (unshadowed).
         alignas(64) float to_light[3][kBatch], intensity[3][kBatch], light_ambient[3][kBatch],
             light_specular[3][kBatch];
         auto store = [&](const LightSample& sample, int i) {
@@ -77,14 +81,16 @@ GLINT_VECTOR_CLONES inline void plain_lighting_batch(const Material& m, const Sc
                 light_specular[k][i] = Color3(sample.specular).c[k];
             }
         };
-        if (light.type == LightType::kDirectional) {
+        if (light.type == LightType::kDirectional && !shadows) {
             const LightSample everywhere = sample_light(light, Vec3(0.0f));
             for (int i = 0; i < kBatch; ++i) store(everywhere, i);
         } else {
-            for (int i = 0; i < kBatch; ++i)
-                store(sample_light(light, Vec3(f.v[position][i], f.v[position + 1][i],
-                                               f.v[position + 2][i])),
-                      i);
+            for (int i = 0; i < kBatch; ++i) {
+                const Vec3 at(f.v[position][i], f.v[position + 1][i], f.v[position + 2][i]);
+                LightSample sample = sample_light(light, at);
+                cast_shadow(shadows, l, at, Vec3(n[0][i], n[1][i], n[2][i]), sample);
+                store(sample, i);
+            }
         }
         alignas(64) float n_dot_l[kBatch], term[3][kBatch];
         for (int i = 0; i < kBatch; ++i)

@@ -2,6 +2,7 @@
 
 #include "raster/batched_lighting.h"
 #include "raster/shader.h"
+#include "raster/shadow_maps.h"
 #include "scene/scene.h"
 #include "shading/classic_shading.h"
 #include "shading/direct_reflection.h"
@@ -29,6 +30,7 @@ struct ShaderUniforms {
     bool untextured = false;  // the material has no texture of any kind (has_textures)
     // Untextured, classic (not metallic-roughness), lit, and no environment map.
     bool plain = false;
+    const ShadowMaps* shadows = nullptr;  // the punctual lights' shadows; null: none
 
     Vec3 world_position(const VertexInput& in) const { return in.position; }
     Vec3 world_normal(const VertexInput& in) const { return in.normal; }
@@ -159,21 +161,22 @@ inline Color environment_lighting(const ShaderUniforms& u, Vec3 p, const Surface
     return out;
 }
 
-// The fixed-function lighting equation at one point with unit normal n, without shadows
-// (rasterizers have none) and without emission: global ambient·ambient + Σ attenuation·(light
-// ambient·ambient + N·L·diffuse + specular) — for metallic-roughness materials the glTF BRDF in
-// place of the last two (direct_light_term) — plus the environment map's light; the ambient and
-// environment terms scaled by the occlusion texture. The caller picks the side: two-sided
-// materials light back faces with the reversed normal, as OpenGL's two-sided lighting model
-// does.
+// The fixed-function lighting equation at one point with unit normal n, without emission, the
+// direct light shadowed where the uniforms have shadow maps: global ambient·ambient + Σ
+// attenuation·(light ambient·ambient + N·L·diffuse + specular) — for metallic-roughness materials
+// the glTF BRDF in place of the last two (direct_light_term) — plus the environment map's light;
+// the ambient and environment terms scaled by the occlusion texture. The caller picks the side:
+// two-sided materials light back faces with the reversed normal, as OpenGL's two-sided lighting
+// model does.
 inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, const SurfaceNormals& normals,
                                 const SurfaceTexels& t) {
     ClassicSurface s = u.surface(t.base);
     const Vec3 to_eye =
         u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
     Color out = t.occlusion * s.ambient * u.scene->ambient_light;
-    for (const Light& light : u.scene->lights) {
-        LightSample sample = sample_light(light, p);
+    for (size_t i = 0; i < u.scene->lights.size(); ++i) {
+        LightSample sample = sample_light(u.scene->lights[i], p);
+        cast_shadow(u.shadows, i, p, normals.shading, sample);
         sample.ambient *= t.occlusion;
         out += direct_light_term(*u.material, t, s, normals, to_eye, sample);
     }
@@ -312,7 +315,8 @@ struct PhongShader {
     // Position, normal and the vertex colour (not its alpha: the batches are opaque).
     uint32_t batch_varyings() const { return varying_bits(0, 6) | varying_bits(14, 3); }
     void pixels(const FragmentBatch& f, ColorBatch& out) const {
-        plain_lighting_batch(*u.material, *u.scene, u.eye, u.infinite_viewer, f, 0, 3, 14, out);
+        plain_lighting_batch(*u.material, *u.scene, u.shadows, u.eye, u.infinite_viewer, f, 0, 3,
+                             14, out);
     }
 
   private:
@@ -328,8 +332,11 @@ struct PhongShader {
         const Vec3 to_eye =
             u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
         Color out = s.ambient * u.scene->ambient_light;
-        for (const Light& light : u.scene->lights)
-            out += classic_light_term(s, normal, to_eye, sample_light(light, p));
+        for (size_t i = 0; i < u.scene->lights.size(); ++i) {
+            LightSample sample = sample_light(u.scene->lights[i], p);
+            cast_shadow(u.shadows, i, p, normal, sample);
+            out += classic_light_term(s, normal, to_eye, sample);
+        }
         return Vec4(u.material->emission + out, coverage(*u.material, vertex_color.w));
     }
 };

@@ -1,6 +1,7 @@
 #include "raster/raster_renderer.h"
 
 #include "core/error.h"
+#include "core/fnv1a.h"
 #include "raster/builtin_shaders.h"
 #include "raster/fog_tessellation.h"
 #include "raster/fogged_shader.h"
@@ -130,10 +131,15 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     // centres' distance (the order within a batch is its own).
     std::vector<std::pair<float, const TriangleBatch*>> blended;
     const Vec3 eye = camera.eye();
-    // Opaque instances go nearest first, so that the depth test rejects what they hide before
-    // it is shaded (by the distance from the eye to their bounds; ties keep the scene's order).
     order_.clear();
     frame_batches_.clear();
+    const bool shadowed = settings.shadows != ShadowFilter::kOff && !scene_.lights.empty() &&
+                          (shading == RasterShading::kPhong || shading == RasterShading::kGouraud);
+    prepare_frame(camera, draw, shadowed);
+    if (shadowed) update_shadows(camera);
+    frame_shadows_ = shadowed ? &shadows_ : nullptr;
+    // Opaque instances go nearest first, so that the depth test rejects what they hide before
+    // it is shaded (by the distance from the eye to their bounds; ties keep the scene's order).
     for (size_t i = 0; i < instances_.size(); ++i) {
         if (draw && !(*draw)[i]) continue;
         const Bounds3& b = instances_[i].bounds;
@@ -152,11 +158,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
             refine_for_vertex_fog(batch, scene_.fog, fog->view, scene_.fog.vertex_tolerance));
     };
     for (const auto& [distance, i] : order_) {
-        PreparedInstance& prepared = instances_[i];
+        const PreparedInstance& prepared = instances_[i];
         if (prepared.instance->kind != ShapeKind::kPlane) {
-            // An instance moved since it was placed is placed again.
-            if (prepared.instance->world_from_object.matrix != prepared.placed_with)
-                place(prepared);
             for (const TriangleBatch& placed : prepared.batches) {
                 const TriangleBatch& batch = for_fog(placed);
                 if (scene_.materials[size_t(batch.material)].alpha_mode == AlphaMode::kBlend) {
@@ -167,14 +170,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
             }
             continue;
         }
-        // The rasterizer reads a draw's triangles when the frame is finished.
-        for (TriangleBatch& batch :
-             tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
-            place_in_world(batch, prepared.instance->world_from_object);
-            subdivide_for_fog(batch);
-            const TriangleBatch& placed = frame_batches_.emplace_back(std::move(batch));
-            draw_batch(for_fog(placed), camera, shading, fog);
-        }
+        for (size_t b = prepared.frame_first; b < prepared.frame_first + prepared.frame_count; ++b)
+            draw_batch(for_fog(frame_batches_[b]), camera, shading, fog);
     }
     std::stable_sort(blended.begin(), blended.end(),
                      [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -199,6 +196,58 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     return target_.color;
 }
 
+void RasterRenderer::prepare_frame(const Camera& camera, const std::vector<uint8_t>* draw,
+                                   bool all) {
+    for (size_t i = 0; i < instances_.size(); ++i) {
+        if (!all && draw && !(*draw)[i]) continue;
+        PreparedInstance& prepared = instances_[i];
+        if (prepared.instance->kind != ShapeKind::kPlane) {
+            if (prepared.instance->world_from_object.matrix != prepared.placed_with) {
+                place(prepared);
+                ++placements_;
+            }
+            continue;
+        }
+        // The rasterizer reads a draw's triangles when the frame is finished: they stay in
+        // frame_batches_ until the next frame.
+        prepared.frame_first = frame_batches_.size();
+        for (TriangleBatch& batch :
+             tessellate_instance(scene_, *prepared.instance, camera.eye(), camera.far_clip)) {
+            place_in_world(batch, prepared.instance->world_from_object);
+            subdivide_for_fog(batch);
+            frame_batches_.emplace_back(std::move(batch));
+        }
+        prepared.frame_count = frame_batches_.size() - prepared.frame_first;
+    }
+}
+
+void RasterRenderer::update_shadows(const Camera& camera) {
+    std::vector<ShadowCaster> casters;
+    Bounds3 bounds;
+    bool unbounded = false;
+    // The casters' state: what was placed, and the planes' triangles around this eye.
+    Fnv1a state;
+    state.value(placements_);
+    auto casts = [&](const TriangleBatch& batch) {
+        return scene_.materials[size_t(batch.material)].alpha_mode != AlphaMode::kBlend;
+    };
+    for (const PreparedInstance& prepared : instances_) {
+        for (const TriangleBatch& batch : prepared.batches)
+            if (casts(batch)) casters.push_back({&batch, prepared.bounds});
+        bounds.grow(prepared.bounds);
+        for (size_t b = prepared.frame_first; b < prepared.frame_first + prepared.frame_count;
+             ++b) {
+            const TriangleBatch& batch = frame_batches_[b];
+            unbounded = true;
+            state.values(batch.vertices);
+            if (casts(batch)) casters.push_back({&batch, Bounds3{}});
+        }
+    }
+    shadows_.update(scene_.lights, casters, state.hash(), bounds, unbounded, camera,
+                    float(settings_.width) / float(settings_.height), settings_.shadows,
+                    settings_.shadow_map_size);
+}
+
 void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera,
                                 RasterShading shading, const SceneFog* fog) {
     const float aspect = float(settings_.width) / float(settings_.height);
@@ -212,6 +261,7 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
         settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2])),
         image_based_lighting_.get(),
         !has_textures(material)};
+    u.shadows = frame_shadows_;
     u.plain =
         u.untextured && !material.metallic_roughness && !material.unlit && !image_based_lighting_;
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;

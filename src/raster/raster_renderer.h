@@ -10,6 +10,7 @@
 #include "raster/frame_buffer.h"
 #include "raster/raster_settings.h"
 #include "raster/rasterizer.h"
+#include "raster/shadow_maps.h"
 #include "scene/scene.h"
 #include "scene/tessellation.h"
 #include "shading/environment_light.h"
@@ -28,8 +29,9 @@ struct DisplayOutput {
 };
 
 // Draws every instance of a scene with the software rasterizer: one draw call per instance and
-// material, unlit materials with the unlit shader, one-sided materials back-face culled. No
-// shadows, reflections or area-light illumination (emissive surfaces show their emission).
+// material, unlit materials with the unlit shader, one-sided materials back-face culled. The
+// punctual lights cast shadows from shadow maps when the settings ask (blended surfaces cast
+// none); no reflections or area-light illumination (emissive surfaces show their emission).
 // What does not depend on the camera — the shapes' triangles placed in world space (mirrored
 // instances re-wound, T-junctions between the instances that do not move split, subdivided for
 // vertex fog) and the textures' mipmaps — is built once, so a real-time loop pays per frame
@@ -49,6 +51,8 @@ class RasterRenderer {
     void resize(int width, int height);
     // The triangles each instance is drawn with (infinite planes: their grid around the eye).
     std::vector<uint32_t> triangle_counts() const;
+    // The last frame's shadow maps.
+    const ShadowMaps& shadow_maps() const { return shadows_; }
 
   private:
     struct PreparedInstance {
@@ -56,7 +60,13 @@ class RasterRenderer {
         std::vector<TriangleBatch> batches;  // in world space; empty for planes
         Mat4 placed_with;                    // the transform `batches` were placed with
         Bounds3 bounds;                      // of `batches`; empty for planes
+        // Planes: this frame's triangles, frame_batches_[first, first + count).
+        size_t frame_first = 0, frame_count = 0;
     };
+    // Places again what moved, and tessellates the planes around this frame's eye: those drawn,
+    // or with shadows all of them.
+    void prepare_frame(const Camera& camera, const std::vector<uint8_t>* draw, bool all);
+    void update_shadows(const Camera& camera);
     void draw_batch(const TriangleBatch& batch, const Camera& camera, RasterShading shading,
                     const SceneFog* fog);
     // Tessellates an instance and places it in world space with its current transform (one
@@ -72,6 +82,11 @@ class RasterRenderer {
     std::vector<PreparedInstance> instances_;
     std::vector<std::pair<float, uint32_t>> order_;  // per frame: squared distance, instance
     std::deque<TriangleBatch> frame_batches_;  // per frame: the planes' (a deque: they stay put)
+    // Counts placements since construction: with the planes' triangles, the shadow casters'
+    // state.
+    uint64_t placements_ = 0;
+    ShadowMaps shadows_;
+    const ShadowMaps* frame_shadows_ = nullptr;  // this frame's: null without shadows
     FrameBuffer target_;
     Rasterizer rasterizer_;
 };

@@ -26,6 +26,14 @@ enum class FillRule : uint8_t { kTopLeft, kBottomLeft };
 inline constexpr NamedValue<FillRule> kFillRuleNames[] = {{"d3d", FillRule::kTopLeft},
                                                           {"gl", FillRule::kBottomLeft}};
 
+// Shadows of the punctual lights from shadow maps (shadow_maps.h): none, one texel's test
+// (hard, as the ray tracer's shadow rays give), or percentage-closer filtering over 3 × 3
+// bilinear taps (edges softened over about three texels).
+enum class ShadowFilter : uint8_t { kOff, kHard, kPcf };
+
+inline constexpr NamedValue<ShadowFilter> kShadowFilterNames[] = {
+    {"off", ShadowFilter::kOff}, {"hard", ShadowFilter::kHard}, {"pcf", ShadowFilter::kPcf}};
+
 struct RasterSettings {
     int width = 640;  // pixels
     int height = 480;
@@ -35,6 +43,8 @@ struct RasterSettings {
     // false).
     bool local_viewer = true;
     FillRule fill_rule = FillRule::kTopLeft;
+    ShadowFilter shadows = ShadowFilter::kOff;
+    int shadow_map_size = 2048;  // texels on a side of every map
 };
 
 }  // namespace glint

@@ -45,6 +45,8 @@ uint64_t job_fingerprint(const Scene& scene, const RenderSettings& s) {
     h.value(s.shading);
     h.value(s.local_viewer);
     h.value(s.fill_rule);
+    h.value(s.shadows);
+    h.value(s.shadow_map_size);
     h.value(s.cull);
     h.value(s.level_overlay);
     h.value(s.mlt);

@@ -181,6 +181,16 @@ const std::vector<RenderOption>& table() {
             kRasterOptions, [](RenderSettings& s) -> FillRule& { return s.fill_rule; },
             kFillRuleNames, "fill rule"));
         o.push_back(choice(
+            "shadows", "--shadows",
+            "Rasterizer: the punctual lights' shadows from shadow maps, hard (one texel) or pcf "
+            "(filtered); lit shadings only",
+            kRasterOptions, [](RenderSettings& s) -> ShadowFilter& { return s.shadows; },
+            kShadowFilterNames, "shadow filter"));
+        o.push_back(integer(
+            "shadow_map_size", "--shadow-map-size",
+            "Rasterizer: texels on a side of each shadow map, default 2048", kRasterOptions,
+            [](RenderSettings& s) -> int& { return s.shadow_map_size; }, 64, 16384));
+        o.push_back(choice(
             "cull", "--cull", "raster: visibility culling (cumulative levels)", kCullOptions,
             [](RenderSettings& s) -> CullLevel& { return s.cull; }, kCullLevelNames, "culling"));
         o.push_back(number(

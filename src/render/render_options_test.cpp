@@ -25,6 +25,8 @@ std::pair<std::string, std::string> valid_value(const RenderOption& o) {
     if (key == "shading") return {"\"uv\"", "uv"};
     if (key == "cull") return {"\"portals\"", "portals"};
     if (key == "fill_rule") return {"\"gl\"", "gl"};
+    if (key == "shadows") return {"\"pcf\"", "pcf"};
+    if (key == "shadow_map_size") return {"512", "512"};
     if (key == "radiosity/view") return {"\"raycast\"", "raycast"};
     if (key == "tonemap") return {"\"aces\"", "aces"};
     if (key == "crop") return {"\"1,2,30,40\"", "1,2,30,40"};
@@ -64,6 +66,8 @@ TEST(RenderOptions, SceneFileAndCommandLineGiveTheSameSettings) {
         EXPECT_EQ(from_file.shading, from_flag.shading);
         EXPECT_EQ(from_file.cull, from_flag.cull);
         EXPECT_EQ(from_file.fill_rule, from_flag.fill_rule);
+        EXPECT_EQ(from_file.shadows, from_flag.shadows);
+        EXPECT_EQ(from_file.shadow_map_size, from_flag.shadow_map_size);
         EXPECT_EQ(from_file.radiosity_view, from_flag.radiosity_view);
         EXPECT_EQ(from_file.radiosity.patch_size, from_flag.radiosity.patch_size);
         EXPECT_EQ(from_file.exposure, from_flag.exposure);

@@ -38,6 +38,8 @@ struct RenderSettings {
     RasterShading shading = RasterShading::kPhong;
     bool local_viewer = true;
     FillRule fill_rule = FillRule::kTopLeft;
+    ShadowFilter shadows = ShadowFilter::kOff;
+    int shadow_map_size = 2048;
     CullLevel cull = CullLevel::kAll;
     bool level_overlay = false;  // raster: portals and anti-portals blended over the frame
     bool level_map = false;      // raster: also make a top-down map of the level (RenderStatus)
@@ -53,7 +55,9 @@ struct RenderSettings {
         return {width,      height, samples_per_pixel, seed, max_depth, light_samples,
                 next_event, filter, sampler,           mlt,  crop};
     }
-    RasterSettings raster() const { return {width, height, local_viewer, fill_rule}; }
+    RasterSettings raster() const {
+        return {width, height, local_viewer, fill_rule, shadows, shadow_map_size};
+    }
 };
 
 }  // namespace glint
