@@ -1,5 +1,6 @@
 #pragma once
 
+#include "raster/area_light_shading.h"
 #include "raster/batched_lighting.h"
 #include "raster/shader.h"
 #include "raster/shadow_maps.h"
@@ -30,7 +31,9 @@ struct ShaderUniforms {
     bool untextured = false;  // the material has no texture of any kind (has_textures)
     // Untextured, classic (not metallic-roughness), lit, and no environment map.
     bool plain = false;
-    const ShadowMaps* shadows = nullptr;  // the punctual lights' shadows; null: none
+    const ShadowMaps* shadows = nullptr;  // the lights' shadows; null: none
+    // The emissive triangles as lights (their shadows follow the punctual lights' in `shadows`).
+    const std::vector<RasterAreaLight>* area_lights = nullptr;
 
     Vec3 world_position(const VertexInput& in) const { return in.position; }
     Vec3 world_normal(const VertexInput& in) const { return in.normal; }
@@ -179,6 +182,28 @@ inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, const SurfaceNo
         cast_shadow(u.shadows, i, p, normals.shading, sample);
         sample.ambient *= t.occlusion;
         out += direct_light_term(*u.material, t, s, normals, to_eye, sample);
+    }
+    if (u.area_lights && !u.area_lights->empty()) {
+        // Lambertian reflection of the area lights' irradiance, as the ray tracers' classic
+        // shading has it (no glossy term from area lights); metallic-roughness materials their
+        // diffuse base.
+        const Material& m = *u.material;
+        const Color reflectance = m.metallic_roughness
+                                      ? glm::clamp(m.base_color * t.base, 0.0f, 1.0f) *
+                                            (1.0f - std::clamp(m.metallic * t.metallic, 0.0f, 1.0f))
+                                      : s.diffuse;
+        Color irradiance(0.0f);
+        const size_t first_shadow = u.scene->lights.size();
+        for (size_t k = 0; k < u.area_lights->size(); ++k) {
+            const RasterAreaLight& light = (*u.area_lights)[k];
+            const Color e = area_light_irradiance(light, p, normals.shading);
+            if (max_component(e) <= 0.0f) continue;
+            irradiance += u.shadows
+                              ? e * u.shadows->visibility(first_shadow + k, p, normals.shading,
+                                                          glm::normalize(light.center - p))
+                              : e;
+        }
+        out += reflectance / kPi * irradiance;
     }
     if (u.environment) out += t.occlusion * environment_lighting(u, p, normals, t);
     return out;

@@ -56,6 +56,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
       rasterizer_(target_, Rasterizer::kDefaultTileSize, settings.fill_rule) {
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
+    area_lights_ = raster_area_lights(collect_emissive_triangles(scene), mips_);
     if (environment_.view().has_map())
         image_based_lighting_ = std::make_unique<ImageBasedLighting>(environment_.view());
     instances_.reserve(scene.instances.size());
@@ -133,7 +134,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     const Vec3 eye = camera.eye();
     order_.clear();
     frame_batches_.clear();
-    const bool shadowed = settings.shadows != ShadowFilter::kOff && !scene_.lights.empty() &&
+    const bool shadowed = settings.shadows != ShadowFilter::kOff &&
+                          (!scene_.lights.empty() || !area_lights_.empty()) &&
                           (shading == RasterShading::kPhong || shading == RasterShading::kGouraud);
     prepare_frame(camera, draw, shadowed);
     if (shadowed) update_shadows(camera);
@@ -243,7 +245,13 @@ void RasterRenderer::update_shadows(const Camera& camera) {
             if (casts(batch)) casters.push_back({&batch, Bounds3{}});
         }
     }
-    shadows_.update(scene_.lights, casters, state.hash(), bounds, unbounded, camera,
+    // An area light's maps from just in front of its centre: its own surface, edge-on there,
+    // stays behind them.
+    std::vector<SoftShadowSource> soft;
+    for (const RasterAreaLight& light : area_lights_)
+        soft.push_back({light.center + light.normal * (1e-3f * light.radius), light.radius,
+                        light.two_sided ? Vec3(0.0f) : light.normal});
+    shadows_.update(scene_.lights, soft, casters, state.hash(), bounds, unbounded, camera,
                     float(settings_.width) / float(settings_.height), settings_.shadows,
                     settings_.shadow_map_size);
 }
@@ -262,8 +270,9 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
         image_based_lighting_.get(),
         !has_textures(material)};
     u.shadows = frame_shadows_;
-    u.plain =
-        u.untextured && !material.metallic_roughness && !material.unlit && !image_based_lighting_;
+    u.area_lights = &area_lights_;
+    u.plain = u.untextured && !material.metallic_roughness && !material.unlit &&
+              !image_based_lighting_ && area_lights_.empty();
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;

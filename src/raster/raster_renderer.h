@@ -7,6 +7,7 @@
 
 #include "film/image.h"
 #include "film/tone_map.h"
+#include "raster/area_light_shading.h"
 #include "raster/frame_buffer.h"
 #include "raster/raster_settings.h"
 #include "raster/rasterizer.h"
@@ -30,8 +31,9 @@ struct DisplayOutput {
 
 // Draws every instance of a scene with the software rasterizer: one draw call per instance and
 // material, unlit materials with the unlit shader, one-sided materials back-face culled. The
-// punctual lights cast shadows from shadow maps when the settings ask (blended surfaces cast
-// none); no reflections or area-light illumination (emissive surfaces show their emission).
+// emissive triangles light the scene as area lights (diffuse reflection, in closed form), and
+// every light casts shadows from shadow maps when the settings ask (blended surfaces cast
+// none); no reflections.
 // What does not depend on the camera — the shapes' triangles placed in world space (mirrored
 // instances re-wound, T-junctions between the instances that do not move split, subdivided for
 // vertex fog) and the textures' mipmaps — is built once, so a real-time loop pays per frame
@@ -77,6 +79,7 @@ class RasterRenderer {
     const Scene& scene_;
     RasterSettings settings_;
     std::vector<MipTexture> mips_;
+    std::vector<RasterAreaLight> area_lights_;
     EnvironmentLight environment_;
     std::unique_ptr<ImageBasedLighting> image_based_lighting_;  // with an environment map
     std::vector<PreparedInstance> instances_;

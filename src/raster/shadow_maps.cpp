@@ -28,6 +28,25 @@ constexpr float kConstantBias = 1.0f;  // texels
 // widened by this margin (and two texels more) where their edge would otherwise cut a kernel.
 constexpr int kPcfReach = 2;
 constexpr int kMargin = kPcfReach + 2;
+// Soft shadows: the normal offset's reach, the widest search and penumbra (texels), and the
+// taps, a Vogel spiral over the unit disc (evenly spread at every count).
+constexpr int kSoftReach = 2;
+constexpr int kMaxSoftTexels = 256;
+constexpr int kSoftTapCount = 32;
+struct SoftTaps {
+    Vec2 taps[kSoftTapCount];
+    SoftTaps() {
+        constexpr float kGoldenAngle = 2.39996323f;
+        for (int i = 0; i < kSoftTapCount; ++i) {
+            const float r = std::sqrt((float(i) + 0.5f) / float(kSoftTapCount));
+            taps[i] =
+                r * Vec2(std::cos(kGoldenAngle * float(i)), std::sin(kGoldenAngle * float(i)));
+        }
+    }
+    const Vec2* begin() const { return taps; }
+    const Vec2* end() const { return taps + kSoftTapCount; }
+};
+const SoftTaps kSoftTaps;
 
 // Writes depth only: the colour it gives is discarded.
 struct ShadowDepthShader {
@@ -46,8 +65,10 @@ ShadowView perspective_view(Vec3 eye, Vec3 forward, Vec3 up, float half_tan, flo
                             int size) {
     ShadowView v;
     const float widened = half_tan * float(size) / float(size - 2 * kMargin);
-    v.clip_from_offset = glm::perspectiveRH_NO(2.0f * std::atan(widened), 1.0f, near, far) *
-                         Mat4(Mat3(glm::lookAtRH(Vec3(0.0f), forward, up)));
+    const Mat3 rotation(glm::lookAtRH(Vec3(0.0f), forward, up));
+    v.clip_from_offset =
+        glm::perspectiveRH_NO(2.0f * std::atan(widened), 1.0f, near, far) * Mat4(rotation);
+    v.world_from_view = glm::transpose(rotation);
     v.origin = eye;
     v.texel_scale = 2.0f * widened / float(size);
     v.near = near;
@@ -210,9 +231,10 @@ ShadowMaps::~ShadowMaps() = default;
 ShadowMaps::ShadowMaps(ShadowMaps&&) noexcept = default;
 ShadowMaps& ShadowMaps::operator=(ShadowMaps&&) noexcept = default;
 
-void ShadowMaps::update(const std::vector<Light>& lights, const std::vector<ShadowCaster>& casters,
-                        uint64_t geometry, const Bounds3& casters_bounds, bool unbounded_casters,
-                        const Camera& camera, float aspect, ShadowFilter filter, int map_size) {
+void ShadowMaps::update(const std::vector<Light>& lights, const std::vector<SoftShadowSource>& soft,
+                        const std::vector<ShadowCaster>& casters, uint64_t geometry,
+                        const Bounds3& casters_bounds, bool unbounded_casters, const Camera& camera,
+                        float aspect, ShadowFilter filter, int map_size) {
     filter_ = filter;
     views_drawn_ = 0;
     if (filter == ShadowFilter::kOff) {
@@ -221,18 +243,27 @@ void ShadowMaps::update(const std::vector<Light>& lights, const std::vector<Shad
     }
     eye_ = camera.eye();
     forward_ = -glm::normalize(Vec3(camera.world_from_view[2]));
-    lights_.resize(lights.size());
-    for (size_t i = 0; i < lights.size(); ++i) {
+    lights_.resize(lights.size() + soft.size());
+    for (size_t i = 0; i < lights_.size(); ++i) {
+        Light light;
+        if (i < lights.size()) {
+            light = lights[i];
+        } else {
+            light.type = LightType::kPoint;
+            light.position = soft[i - lights.size()].position;
+        }
         LightMaps& maps = lights_[i];
-        maps.type = lights[i].type;
-        maps.position = lights[i].position;
+        maps.type = light.type;
+        maps.position = light.position;
+        maps.radius = i < lights.size() ? 0.0f : soft[i - lights.size()].radius;
+        maps.emitting = i < lights.size() ? Vec3(0.0f) : soft[i - lights.size()].normal;
         if (maps.type == LightType::kDirectional) {
-            const LightFrame frame = light_frame(lights[i]);
+            const LightFrame frame = light_frame(light);
             maps.axis_x = frame.x;
             maps.axis_y = frame.y;
         }
         std::vector<ShadowView> wanted =
-            views_for(lights[i], casters_bounds, unbounded_casters, camera, aspect, map_size);
+            views_for(light, casters_bounds, unbounded_casters, camera, aspect, map_size);
         if (maps.views.size() != wanted.size()) maps.views.resize(wanted.size());
         for (size_t v = 0; v < wanted.size(); ++v) {
             ShadowView& view = maps.views[v];
@@ -283,21 +314,25 @@ float ShadowMaps::visibility(size_t light, Vec3 p, Vec3 n, Vec3 to_light) const 
             const float inside = view.half_extent - float(kMargin + 1) * view.texel_scale;
             if (depth <= view.slice_end && std::abs(at.x - view.center.x) <= inside &&
                 std::abs(at.y - view.center.y) <= inside)
-                return sample(view, p, n);
+                return sample(view, p, n, 0.0f, Vec3(0.0f));
         }
         return 1.0f;
     }
     if (maps.views.size() == 6)
-        return sample(maps.views[size_t(cube_face(p - maps.position))], p, n);
-    return sample(maps.views[0], p, n);
+        return sample(maps.views[size_t(cube_face(p - maps.position))], p, n, maps.radius,
+                      maps.emitting);
+    return sample(maps.views[0], p, n, 0.0f, Vec3(0.0f));
 }
 
-float ShadowMaps::sample(const ShadowView& view, Vec3 p, Vec3 n) const {
+float ShadowMaps::sample(const ShadowView& view, Vec3 p, Vec3 n, float radius,
+                         Vec3 emitting) const {
     const Vec4 at = view.clip_from_offset * Vec4(p - view.origin, 1.0f);
     // The texel's width where p is.
     const float texel = view.orthographic ? view.texel_scale : view.texel_scale * at.w;
     if (!(texel > 0.0f)) return 1.0f;
-    const float reach = filter_ == ShadowFilter::kPcf ? float(kPcfReach) + 0.5f : 0.5f;
+    const float reach = radius > 0.0f                   ? float(kSoftReach) + 0.5f
+                        : filter_ == ShadowFilter::kPcf ? float(kPcfReach) + 0.5f
+                                                        : 0.5f;
     const Vec4 c =
         view.clip_from_offset * Vec4(p + n * ((kNormalOffset + reach) * texel) - view.origin, 1.0f);
     if (!(c.w > 0.0f)) return 1.0f;
@@ -316,8 +351,62 @@ float ShadowMaps::sample(const ShadowView& view, Vec3 p, Vec3 n) const {
         const float occluder = view.orthographic ? linear_depth((0.75f - key) * 4.0f) : 1.0f / key;
         return occluder >= limit;
     };
-    const float x = (c.x * inv_w * 0.5f + 0.5f) * float(size);
-    const float y = (0.5f - c.y * inv_w * 0.5f) * float(size);
+    // Outside the map (a spot light's back, past its cone) the edge's texels are read; kept
+    // near the map so that the conversions to texel indices stay in range.
+    const float x =
+        std::clamp((c.x * inv_w * 0.5f + 0.5f) * float(size), -float(size), 2.0f * float(size));
+    const float y =
+        std::clamp((0.5f - c.y * inv_w * 0.5f) * float(size), -float(size), 2.0f * float(size));
+    if (radius > 0.0f) {
+        // A wide kernel on a receiver sloped to the light would find the receiver itself nearer
+        // than p at its far taps: each tap is held to where its texel's ray meets p's plane
+        // (receiver-plane depth), not to p's depth. Taps past the map's edge read the edge.
+        const float tan_half = 0.5f * view.texel_scale * float(size);
+        struct Tap {
+            float occluder;  // 0: none
+            float limit;
+        };
+        auto tap = [&](float dx, float dy) {
+            const int tx = std::clamp(int(std::floor(x + dx)), 0, size - 1);
+            const int ty = std::clamp(int(std::floor(y + dy)), 0, size - 1);
+            const float key = view.keys[size_t(ty) * size_t(size) + size_t(tx)];
+            const Vec3 ray =
+                view.world_from_view *
+                Vec3((2.0f * (float(tx) + 0.5f) / float(size) - 1.0f) * tan_half,
+                     (1.0f - 2.0f * (float(ty) + 0.5f) / float(size)) * tan_half, -1.0f);
+            const float facing = glm::dot(ray, n);
+            float plane = depth;
+            if (facing < 0.0f) plane = std::min(glm::dot(p - view.origin, n) / facing, view.far);
+            float occluder = key > 0.0f ? 1.0f / key : 0.0f;
+            // What is behind a one-sided light's plane blocks none of its light.
+            if (glm::dot(ray * occluder, emitting) < 0.0f) occluder = 0.0f;
+            return Tap{occluder, plane - view.texel_scale * plane * (kConstantBias + 1.0f)};
+        };
+        // Blockers: the map over the cone from p to the light, taken where it is a third of the
+        // way from the light (a texel spans texel_scale radians).
+        const float search =
+            std::min(2.0f * radius / (depth * view.texel_scale), float(kMaxSoftTexels));
+        float blockers = 0.0f;
+        int found = 0;
+        for (const Vec2& d : kSoftTaps) {
+            const Tap t = tap(d.x * search, d.y * search);
+            if (t.occluder > 0.0f && t.occluder < t.limit) {
+                blockers += t.occluder;
+                ++found;
+            }
+        }
+        if (found == 0) return 1.0f;
+        const float blocker = blockers / float(found);
+        // The penumbra's half-width at p, in texels there: the disc seen past the blockers.
+        const float penumbra =
+            std::clamp(radius * (depth - blocker) / blocker / texel, 1.0f, float(kMaxSoftTexels));
+        int lit_taps = 0;
+        for (const Vec2& d : kSoftTaps) {
+            const Tap t = tap(d.x * penumbra, d.y * penumbra);
+            lit_taps += t.occluder == 0.0f || t.occluder >= t.limit;
+        }
+        return float(lit_taps) / float(kSoftTapCount);
+    }
     if (filter_ == ShadowFilter::kHard)
         return lit(int(std::floor(x)), int(std::floor(y))) ? 1.0f : 0.0f;
     // Three by three bilinear taps, one texel apart: four by four texels, weighted.

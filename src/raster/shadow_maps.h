@@ -26,6 +26,7 @@ struct ShadowView {
     // A texel's width in scene units: per unit of depth in perspective, flat in orthographic.
     float texel_scale = 0.0f;
     float near = 0.0f, far = 0.0f;  // the clip range along the view axis
+    Mat3 world_from_view{1.0f};     // the light's rotation, back to world axes
     int size = 0;
     std::vector<float> keys;  // size × size, row 0 at the top
     // A directional light's cascade: the square it covers, in the light's (x, y) frame, and
@@ -34,6 +35,17 @@ struct ShadowView {
     float half_extent = 0.0f;
     float slice_end = 0.0f;
     uint64_t geometry = ~uint64_t(0);  // the casters' state it was drawn from
+};
+
+// A light with a size, shadowed from its centre: a cube of maps there, softened by
+// percentage-closer soft shadows (Fernando 2005): the blockers found around the point give
+// the penumbra's width for a disc of this radius, over which the map is then filtered.
+struct SoftShadowSource {
+    Vec3 position{0.0f};
+    float radius = 0.0f;
+    // A one-sided light's emitting side (zero for two-sided): what lies behind its plane blocks
+    // none of its light, however near the map sees it.
+    Vec3 normal{0.0f};
 };
 
 // What casts shadows: one batch of world-space triangles with bounds that contain it (empty:
@@ -59,13 +71,15 @@ class ShadowMaps {
     // Brings the maps up to date for `lights` and `camera`. `geometry` names the casters' state:
     // a different value when any caster moved or changed; `casters_bounds` holds every caster
     // with known bounds.
-    void update(const std::vector<Light>& lights, const std::vector<ShadowCaster>& casters,
-                uint64_t geometry, const Bounds3& casters_bounds, bool unbounded_casters,
-                const Camera& camera, float aspect, ShadowFilter filter, int map_size);
+    void update(const std::vector<Light>& lights, const std::vector<SoftShadowSource>& soft,
+                const std::vector<ShadowCaster>& casters, uint64_t geometry,
+                const Bounds3& casters_bounds, bool unbounded_casters, const Camera& camera,
+                float aspect, ShadowFilter filter, int map_size);
 
-    // The share of light `light` that reaches point p with unit normal n (turned to the light
-    // here), towards the light along `to_light`: 1 lit, 0 in shadow, between for filtered edges.
-    // Points outside every map are lit.
+    // The share of light `light` (the punctual lights first, then the soft sources) that
+    // reaches point p with unit normal n (turned to the light here), towards the light along
+    // `to_light`: 1 lit, 0 in shadow, between for filtered edges. Points outside every map are
+    // lit.
     float visibility(size_t light, Vec3 p, Vec3 n, Vec3 to_light) const;
 
     // Maps drawn in the last update (for tests and statistics).
@@ -76,9 +90,11 @@ class ShadowMaps {
         LightType type = LightType::kPoint;
         Vec3 position{0.0f};              // point and spot
         Vec3 axis_x{0.0f}, axis_y{0.0f};  // directional: the cascades' frame
+        float radius = 0.0f;              // a soft source's
+        Vec3 emitting{0.0f};              // a soft source's SoftShadowSource::normal
         std::vector<ShadowView> views;    // spot: 1 or 6, point: 6, directional: the cascades
     };
-    float sample(const ShadowView& view, Vec3 p, Vec3 n) const;
+    float sample(const ShadowView& view, Vec3 p, Vec3 n, float radius, Vec3 emitting) const;
     void draw(ShadowView& view, const std::vector<ShadowCaster>& casters, uint64_t geometry);
 
     ShadowFilter filter_ = ShadowFilter::kOff;
@@ -93,7 +109,9 @@ class ShadowMaps {
 // whose unit normal is n.
 inline void cast_shadow(const ShadowMaps* shadows, size_t light, Vec3 p, Vec3 n,
                         LightSample& sample) {
-    if (!shadows) return;
+    if (!shadows ||
+        (max_component(sample.intensity) <= 0.0f && max_component(sample.specular) <= 0.0f))
+        return;
     const float visible = shadows->visibility(light, p, n, sample.to_light);
     sample.intensity *= visible;
     sample.specular *= visible;

@@ -1,8 +1,10 @@
 #include "render/method_limits.h"
 
+#include <algorithm>
 #include <string>
 
 #include "core/error.h"
+#include "raster/area_light_shading.h"
 
 namespace glint {
 
@@ -21,6 +23,32 @@ void check_camera_supported(const Camera& camera, Method method) {
                          "path and mlt render thin lenses, orthographic and equirectangular");
 }
 
+namespace {
+
+// What the rasterizer's area lights leave out (raster/area_light_shading.h).
+void report_raster_area_light_limits(const Scene& scene, Diagnostics& diagnostics) {
+    const std::vector<EmissiveTriangle> emitters = collect_emissive_triangles(scene);
+    if (emitters.empty()) return;
+    if (emitters.size() > kMaxRasterAreaLightTriangles)
+        diagnostics.warn("raster: " + std::to_string(emitters.size()) +
+                         " emissive triangles; the " +
+                         std::to_string(kMaxRasterAreaLightTriangles) +
+                         " most powerful light the scene (the ray tracers take them all)");
+    if (std::any_of(emitters.begin(), emitters.end(),
+                    [](const EmissiveTriangle& t) { return t.texture >= 0; }))
+        diagnostics.warn(
+            "raster: textured emitters light the scene with their texture's mean colour");
+    for (const Material& m : scene.materials)
+        if (m.metallic_roughness) {
+            diagnostics.warn("material '" + m.name +
+                             "': raster reflects area lights from its diffuse base only (no "
+                             "glossy highlight of an area light yet); path and raycast have it");
+            break;
+        }
+}
+
+}  // namespace
+
 void report_method_limits(const Scene& scene, const RenderSettings& settings,
                           Diagnostics& diagnostics) {
     const bool draws = settings.method == Method::kRaster || settings.method == Method::kRadiosity;
@@ -34,6 +62,7 @@ void report_method_limits(const Scene& scene, const RenderSettings& settings,
             "orthographic camera: visibility culling stops at the frustum (the "
             "portal, occluder and fog stages assume an eye point)");
     if (settings.method != Method::kRaster) return;
+    report_raster_area_light_limits(scene, diagnostics);
     size_t transmissive = 0;
     std::string first;
     for (const Material& m : scene.materials)
