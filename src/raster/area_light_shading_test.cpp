@@ -59,9 +59,12 @@ TEST(RasterAreaLights, UnshadowedDiffuseLightIsTheRayTracers) {
              "vertices": [[-0.5, 2, -0.5], [0.5, 2, -0.5], [0.5, 2, 0.5], [-0.5, 2, 0.5]]},
             {"type": "polygon", "material": "lamp2",
              "vertices": [[3, 0.2, 1], [3, 1.5, 0], [3, 0.2, -1]]}]})");
-    const Image drawn = test::render(scene, 0, nullptr);
     scene.settings.method = Method::kRaycast;
     const Image traced = test::render(scene, 0, nullptr);
+    // Both through the pixels' centres.
+    scene.settings.method = Method::kRaster;
+    scene.settings.samples_per_pixel = 1;
+    const Image drawn = test::render(scene, 0, nullptr);
     EXPECT_NEAR(mean(drawn), mean(traced), 0.005 * mean(traced));
     EXPECT_LT(worst_region(traced, drawn, 6), 0.01);
 }
@@ -77,6 +80,7 @@ TEST(RasterAreaLights, TheCornellBoxIsLitWithSoftShadows) {
     scene.settings.method = Method::kRaycast;
     const Image traced = test::render(scene, 0, nullptr);
     scene.settings.method = Method::kRaster;
+    scene.settings.samples_per_pixel = 1;
     scene.settings.shadows = ShadowFilter::kPcf;
     const Image drawn = test::render(scene, 0, nullptr);
     EXPECT_NEAR(mean(drawn), mean(traced), 0.01 * mean(traced));

@@ -116,7 +116,8 @@ std::vector<uint32_t> RasterRenderer::triangle_counts() const {
 }
 
 const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
-                                    const std::vector<uint8_t>* draw, DisplayOutput* display) {
+                                    const std::vector<uint8_t>* draw, DisplayOutput* display,
+                                    Vec2 subpixel) {
     const RasterSettings& settings = settings_;
     const bool lit = shading == RasterShading::kPhong || shading == RasterShading::kGouraud ||
                      shading == RasterShading::kUnlit || shading == RasterShading::kAmbient;
@@ -127,6 +128,10 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     const float aspect = float(settings.width) / float(settings.height);
     SceneFog scene_fog(scene_, camera, aspect);
     rasterizer_.set_projection(camera.projection == Projection::kOrthographic);
+    // x' = x + Δ·w moves every projected point by Δ in normalised device coordinates.
+    subpixel_shift_ = Mat4(1.0f);
+    subpixel_shift_[3][0] = 2.0f * subpixel.x / float(settings.width);
+    subpixel_shift_[3][1] = -2.0f * subpixel.y / float(settings.height);
     const SceneFog* fog = lit && scene_fog.enabled() ? &scene_fog : nullptr;
     // Blended batches wait until everything opaque is drawn, then go back to front by their
     // centres' distance (the order within a batch is its own).
@@ -181,7 +186,7 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     // Each tile, once drawn, gets its background and, when asked, its display bytes, while it is
     // in cache.
     const bool painted = fog || (lit && environment_.view().has_map());
-    const Mat4 world_from_clip = glm::inverse(scene_fog.view.clip_from_world);
+    const Mat4 world_from_clip = glm::inverse(subpixel_shift_ * scene_fog.view.clip_from_world);
     const bool encoded = display && target_.color.content == ImageContent::kRadiance;
     if (encoded) display->bytes->resize(target_.color.pixels.size() * 3);
     rasterizer_.finish(&clear, [&](const Tile& tile) {
@@ -261,7 +266,7 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
     const float aspect = float(settings_.width) / float(settings_.height);
     const Material& material = scene_.materials[size_t(batch.material)];
     ShaderUniforms u{
-        camera.clip_from_view(aspect) * Mat4(Mat3(camera.view_from_world())),
+        subpixel_shift_ * camera.clip_from_view(aspect) * Mat4(Mat3(camera.view_from_world())),
         camera.eye(),
         &material,
         &scene_,

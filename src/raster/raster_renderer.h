@@ -45,10 +45,11 @@ class RasterRenderer {
 
     // A frame of the scene seen from `camera`; valid until the next call. With `draw`, only the
     // instances it marks (visibility culling's verdict, one entry per instance). With `display`,
-    // a radiance frame is also encoded for a window, tile by tile as it is drawn.
+    // a radiance frame is also encoded for a window, tile by tile as it is drawn. `subpixel`
+    // moves the point each pixel samples off its centre (in pixels, within ±½): supersampling.
     const Image& render(const Camera& camera, RasterShading shading,
                         const std::vector<uint8_t>* draw = nullptr,
-                        DisplayOutput* display = nullptr);
+                        DisplayOutput* display = nullptr, Vec2 subpixel = Vec2(0.0f));
     // Frames of another size from now on (the placed triangles are kept).
     void resize(int width, int height);
     // The triangles each instance is drawn with (infinite planes: their grid around the eye).
@@ -90,6 +91,7 @@ class RasterRenderer {
     uint64_t placements_ = 0;
     ShadowMaps shadows_;
     const ShadowMaps* frame_shadows_ = nullptr;  // this frame's: null without shadows
+    Mat4 subpixel_shift_{1.0f};                  // this frame's, applied to clip positions
     FrameBuffer target_;
     Rasterizer rasterizer_;
 };

@@ -130,7 +130,10 @@ void cascade_views(const Light& light, const Bounds3& bounds, bool unbounded, co
             reach = std::max(reach, double(glm::length(bounds.corner(k) - eye)));
         far = std::min(far, reach);
     }
+    // The view's reach moves with the eye; rounded up to a step of 2^(1/8), the slices, and so
+    // the cascades' sizes, stay as they are while the camera moves a little.
     far = std::max(far, near * 1.001);
+    far = std::exp2(std::ceil(std::log2(far) * 8.0) / 8.0);
     const bool orthographic = camera.projection == Projection::kOrthographic;
     const double tan_y = std::tan(glm::radians(double(camera.vertical_fov_degrees)) * 0.5);
     const double half_diagonal_per_depth = tan_y * std::sqrt(1.0 + double(aspect) * aspect);
@@ -165,8 +168,11 @@ void cascade_views(const Light& light, const Bounds3& bounds, bool unbounded, co
         double nearest = std::min(c_along - radius, casters_nearest);
         if (unbounded) nearest = std::min(nearest, c_along - double(camera.far_clip));
         const double margin = 0.01 * radius + texel;
-        nearest -= margin;
-        const double depth = c_along + radius + margin - nearest;
+        // The depth range moves in steps too, so that a small move of the camera leaves the
+        // whole view, and the map, as it was.
+        const double step = 64.0 * texel;
+        nearest = std::floor((nearest - margin) / step) * step;
+        const double depth = std::ceil((c_along + radius + margin - nearest) / step) * step;
         ShadowView v;
         v.orthographic = true;
         v.origin =

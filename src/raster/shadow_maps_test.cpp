@@ -169,3 +169,44 @@ TEST(ShadowMaps, ShadowedFramesAreTheSameOnAnyThreadCount) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// Cascades move by whole texels: a camera moved sideways (its slices, so its cascades' squares,
+// move by a fraction of a texel or many) leaves every point's shadow as it was, on a grid of
+// points about half a texel apart across the box's shadow edge (unsnapped, 41 to 77 of them
+// changed: the edge's staircase moved under them).
+TEST(ShadowMaps, CascadesDoNotCrawlAsTheCameraMoves) {
+    test::SceneJob scene = floor_scene(kLights[4], "hard");
+    RasterRenderer renderer(scene, scene.settings.raster());
+    auto shadows = [&](Vec3 eye) {
+        const Camera camera = Camera::look_at(eye, eye + Vec3(0, -3, -6), Vec3(0, 1, 0), 50.0f);
+        renderer.render(camera, RasterShading::kPhong);
+        const Vec3 to_light = -glm::normalize(Vec3(-0.5f, -1.0f, -0.4f));
+        std::vector<float> seen;
+        // Across the edge x = −1 of the box's cast shadow (its top's far edge), away from
+        // where the box stands.
+        for (int i = 0; i < 400; ++i)
+            for (int j = 0; j < 40; ++j)
+                seen.push_back(renderer.shadow_maps().visibility(
+                    0, Vec3(-1.4f + 0.002f * float(i), 0.0f, -0.8f + 0.02f * float(j)),
+                    Vec3(0, 1, 0), to_light));
+        return seen;
+    };
+    const std::vector<float> before = shadows(Vec3(0, 3, 6));
+    int lit = 0;
+    for (float v : before) lit += v == 1.0f;
+    EXPECT_GT(lit, 1000);
+    EXPECT_LT(lit, 15000);
+    for (float dx : {0.0013f, 0.0171f, 0.25f}) {
+        SCOPED_TRACE(dx);
+        const std::vector<float> after = shadows(Vec3(dx, 3, 6));
+        int differ = 0;
+        for (size_t i = 0; i < before.size(); ++i) differ += before[i] != after[i];
+        EXPECT_EQ(differ, 0);
+    }
+}
+
+}  // namespace
+}  // namespace glint

@@ -11,8 +11,8 @@ namespace {
 
 // Every ray method samples its pixels through the one pixel loop and film: the sampler and the
 // filter reach them all.
-constexpr uint32_t kRayBase =
-    kImageOptions | kSampleOptions | kRayOptions | kFilterOption | kSamplerOption | kAovOption;
+constexpr uint32_t kRayBase = kImageOptions | kSampleOptions | kSeedOption | kRayOptions |
+                              kFilterOption | kSamplerOption | kAovOption;
 constexpr uint32_t kPathBase = kRayBase | kDepthOption;
 
 // The one table of methods. Adding a method: the file pair that implements it, its enum value, a
@@ -80,8 +80,8 @@ constexpr MethodInfo kMethods[] = {
      .name = "raster",
      .summary = "the software rasterizer behind visibility culling",
      .needs_accelerator = false,
-     .options = kImageOptions | kRasterOptions | kCullOptions,
-     .samples = SampleCount::kIgnored,
+     .options = kImageOptions | kSampleOptions | kRasterOptions | kCullOptions,
+     .samples = SampleCount::kSupersamples,
      .progressive = false,
      .shares = ShareKind::kBands,
      .interruptible = false,
@@ -166,9 +166,9 @@ std::string method_names() {
 std::string method_help() {
     std::string help;
     for (const MethodInfo& m : kMethods) {
-        const char* samples = m.samples == SampleCount::kIgnored  ? "spp ignored"
-                              : m.samples == SampleCount::kPasses ? "spp = passes"
-                                                                  : "spp = mutations";
+        const char* samples = m.samples == SampleCount::kPasses         ? "spp = passes"
+                              : m.samples == SampleCount::kSupersamples ? "spp = supersamples"
+                                                                        : "spp = mutations";
         help += "\n  " + std::string(m.name) + ": " + m.summary + " (" + samples +
                 (m.progressive ? ", progressive" : "") + (m.culls ? ", culls" : "") +
                 (m.fog ? ", fog" : "") + ")";

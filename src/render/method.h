@@ -29,16 +29,16 @@ enum class Method : uint8_t {
 
 // What samples_per_pixel (--spp) counts for a method.
 enum class SampleCount : uint8_t {
-    kIgnored,    // one sample per pixel, always
-    kPasses,     // passes of one sample per pixel
-    kMutations,  // Metropolis mutations per pixel
+    kPasses,        // passes of one sample per pixel
+    kMutations,     // Metropolis mutations per pixel
+    kSupersamples,  // frames, each sampling every pixel at one more point, averaged
 };
 
 // The parts of RenderSettings a method reads; each option of the table (render_options.h)
 // belongs to one, so an option a method does not read is reported, not silently dropped.
 enum OptionGroup : uint32_t {
     kImageOptions = 1u << 0,       // width, height
-    kSampleOptions = 1u << 1,      // spp, seed
+    kSampleOptions = 1u << 1,      // spp
     kRayOptions = 1u << 2,         // accel
     kDepthOption = 1u << 3,        // max_depth
     kLightSampleOption = 1u << 4,  // light_samples
@@ -50,6 +50,7 @@ enum OptionGroup : uint32_t {
     kMltOptions = 1u << 10,        // mlt/*
     kRadiosityOptions = 1u << 11,  // radiosity/*
     kAovOption = 1u << 12,         // aov
+    kSeedOption = 1u << 13,        // seed
 };
 
 struct MethodInfo {

@@ -1,5 +1,6 @@
 #include "render/raster_view.h"
 
+#include "core/sobol.h"
 #include "visibility/debug_views.h"
 
 namespace glint {
@@ -10,7 +11,7 @@ RasterView::RasterView(const Scene& scene, const RenderSettings& settings)
       culler_(scene, renderer_.triangle_counts()) {}
 
 const Image& RasterView::draw(const Camera& camera, const RenderSettings& settings,
-                              CullStats& stats, DisplayOutput* display) {
+                              CullStats& stats, DisplayOutput* display, Vec2 subpixel) {
     renderer_.resize(settings.width, settings.height);
     const float aspect = float(settings.width) / float(settings.height);
     // The culler's portal, occluder and fog stages reason from an eye point.
@@ -19,11 +20,11 @@ const Image& RasterView::draw(const Camera& camera, const RenderSettings& settin
                                 : std::min(settings.cull, CullLevel::kFrustum);
     const std::vector<uint8_t>& draw = culler_.cull(camera, aspect, level, &stats);
     if (settings.level_overlay) {
-        frame_ = renderer_.render(camera, settings.shading, &draw);
+        frame_ = renderer_.render(camera, settings.shading, &draw, nullptr, subpixel);
         draw_level_overlay(frame_, camera, scene_.level, culler_);
         return frame_;
     }
-    return renderer_.render(camera, settings.shading, &draw, display);
+    return renderer_.render(camera, settings.shading, &draw, display, subpixel);
 }
 
 Image RasterView::map(const Camera& camera, float aspect, int size) const {
@@ -34,7 +35,27 @@ void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderS
     const RenderSettings& settings = request.settings;
     RasterView view(request.scene, settings);
     CullStats stats;
-    const Image& image = view.draw(request.scene.camera, settings, stats);
+    // Debug views of normals and depth keep one sample through the centre: a mean of normals or
+    // depths across an edge is neither surface's.
+    const bool averaged =
+        settings.shading != RasterShading::kNormals && settings.shading != RasterShading::kDepth;
+    const int samples = averaged ? settings.samples_per_pixel : 1;
+    Image image;
+    for (int i = 0; i < samples; ++i) {
+        // Sobol points shifted by half a stratum, so that their mean is the pixel's centre (the
+        // only point of one sample).
+        const Vec2 u(float(sobol_dimension0(uint32_t(i))) * 0x1p-32f,
+                     float(sobol_dimension1(uint32_t(i))) * 0x1p-32f);
+        const Vec2 at = glm::fract(u + Vec2(0.5f / float(samples))) - Vec2(0.5f);
+        const Image& frame = view.draw(request.scene.camera, settings, stats, nullptr, at);
+        if (i == 0) {
+            image = frame;
+            continue;
+        }
+        for (size_t p = 0; p < image.pixels.size(); ++p) image.pixels[p] += frame.pixels[p];
+    }
+    if (samples > 1)
+        for (Color& c : image.pixels) c /= float(samples);
     status.cull = stats;
     if (settings.level_map)
         status.level_map =

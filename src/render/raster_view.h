@@ -21,7 +21,7 @@ class RasterView {
     // With `display`, the frame's display bytes too where they can be made as it is drawn (not
     // with the overlay, drawn over the finished frame).
     const Image& draw(const Camera& camera, const RenderSettings& settings, CullStats& stats,
-                      DisplayOutput* display = nullptr);
+                      DisplayOutput* display = nullptr, Vec2 subpixel = Vec2(0.0f));
     // The top-down map of the last frame's culling.
     Image map(const Camera& camera, float aspect, int size) const;
 
@@ -33,8 +33,10 @@ class RasterView {
 };
 
 // The method table's entry for `raster`: one RasterView frame from the scene's camera, with the
-// culling's statistics and map. The whole frame is drawn whatever bands are asked for (a frame
-// takes milliseconds; a farm splits frame sequences instead).
+// culling's statistics and map; with spp > 1 a radiance frame is supersampled, the mean in
+// linear light of spp frames each sampling its pixels at one point of a stratified (Sobol)
+// pattern. The whole frame is drawn whatever bands are asked for (a frame takes milliseconds; a
+// farm splits frame sequences instead).
 void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status);
 
 }  // namespace glint

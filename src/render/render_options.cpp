@@ -136,10 +136,11 @@ const std::vector<RenderOption>& table() {
              [](RenderSettings& s, const OptionInput& in) { s.aovs = parse_aovs(in); }});
         o.push_back(integer(
             "spp", "--spp",
-            "Samples per pixel: passes of one camera sample (ray methods), mutations (mlt)",
+            "Samples per pixel: passes of one camera sample (ray methods), mutations (mlt), "
+            "supersamples averaged in linear light (raster)",
             kSampleOptions, [](RenderSettings& s) -> int& { return s.samples_per_pixel; }, 1,
             1 << 20));
-        o.push_back(seed("seed", "--seed", "Random seed", kSampleOptions,
+        o.push_back(seed("seed", "--seed", "Random seed", kSeedOption,
                          [](RenderSettings& s) -> uint64_t& { return s.seed; }));
         o.push_back(integer(
             "max_depth", "--max-depth",
