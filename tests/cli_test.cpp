@@ -202,7 +202,7 @@ TEST(Cli, BadInputExitsWithStatusTwoAndAMessage) {
         {"render --integrator mlt --mlt-sigma 0", "--mlt-sigma"},
         {"render --integrator mlt --mlt-chains 0", "--mlt-chains"},
         {"render --integrator mlt --checkpoint-every 1",
-         "--checkpoint-every: only the normals, depth, raycast, whitted, path and light "
+         "--checkpoint-every: only the normals, depth, raycast, whitted, path, light and ao "
          "integrators render progressively"},
         {"render --integrator radiosity --resume", "--resume: only the normals"},
         {"render --integrator radiosity --radiosity-view x", "unknown radiosity view 'x'"},

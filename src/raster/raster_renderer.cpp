@@ -5,7 +5,9 @@
 #include "raster/builtin_shaders.h"
 #include "raster/fog_tessellation.h"
 #include "raster/fogged_shader.h"
+#include "raster/screen_space_ao.h"
 #include "scene/t_junctions.h"
+#include "shading/ambient_occlusion.h"
 
 namespace glint {
 
@@ -57,6 +59,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
     area_lights_ = raster_area_lights(collect_emissive_triangles(scene), mips_);
+    ao_radius_ = ambient_occlusion_radius(scene, settings.ao_radius);
     if (environment_.view().has_map())
         image_based_lighting_ = std::make_unique<ImageBasedLighting>(environment_.view());
     instances_.reserve(scene.instances.size());
@@ -187,7 +190,9 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     // in cache.
     const bool painted = fog || (lit && environment_.view().has_map());
     const Mat4 world_from_clip = glm::inverse(subpixel_shift_ * scene_fog.view.clip_from_world);
-    const bool encoded = display && target_.color.content == ImageContent::kRadiance;
+    // Ambient occlusion is made from the finished frame's normals and depth.
+    const bool occlusion = shading == RasterShading::kAo;
+    const bool encoded = display && target_.color.content == ImageContent::kRadiance && !occlusion;
     if (encoded) display->bytes->resize(target_.color.pixels.size() * 3);
     rasterizer_.finish(&clear, [&](const Tile& tile) {
         if (painted) paint_background(target_, tile, world_from_clip, eye, environment_, fog);
@@ -200,6 +205,10 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
         }
     });
     if (display) display->encoded = encoded;
+    if (occlusion) {
+        screen_space_ambient_occlusion(target_, camera, aspect, ao_radius_, occlusion_);
+        std::swap(target_.color.pixels, occlusion_.pixels);
+    }
     return target_.color;
 }
 
@@ -295,6 +304,7 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
             draw_with<AmbientShader>(rasterizer_, u, batch, cull, fog);
             break;
         case RasterShading::kNormals:
+        case RasterShading::kAo:
             draw_with<NormalsShader>(rasterizer_, u, batch, cull, nullptr);
             break;
         case RasterShading::kDepth:

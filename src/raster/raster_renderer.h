@@ -92,6 +92,8 @@ class RasterRenderer {
     ShadowMaps shadows_;
     const ShadowMaps* frame_shadows_ = nullptr;  // this frame's: null without shadows
     Mat4 subpixel_shift_{1.0f};                  // this frame's, applied to clip positions
+    float ao_radius_ = 1.0f;                     // the ao shading's (ambient_occlusion_radius)
+    Image occlusion_;                            // the ao shading's result, swapped into the frame
     FrameBuffer target_;
     Rasterizer rasterizer_;
 };

@@ -7,16 +7,13 @@
 namespace glint {
 
 // The rasterizer's built-in shaders (builtin_shaders.h).
-enum class RasterShading { kPhong, kGouraud, kUnlit, kAmbient, kNormals, kDepth, kUv };
+enum class RasterShading { kPhong, kGouraud, kUnlit, kAmbient, kNormals, kDepth, kUv, kAo };
 
 inline constexpr NamedValue<RasterShading> kRasterShadingNames[] = {
-    {"phong", RasterShading::kPhong},
-    {"gouraud", RasterShading::kGouraud},
-    {"unlit", RasterShading::kUnlit},
-    {"ambient", RasterShading::kAmbient},
-    {"normals", RasterShading::kNormals},
-    {"depth", RasterShading::kDepth},
-    {"uv", RasterShading::kUv}};
+    {"phong", RasterShading::kPhong},     {"gouraud", RasterShading::kGouraud},
+    {"unlit", RasterShading::kUnlit},     {"ambient", RasterShading::kAmbient},
+    {"normals", RasterShading::kNormals}, {"depth", RasterShading::kDepth},
+    {"uv", RasterShading::kUv},           {"ao", RasterShading::kAo}};
 
 // Which triangle owns a pixel centre exactly on an edge (both rules give each such pixel of a
 // shared edge to exactly one of the triangles): Direct3D's top-left rule, or the rule Mesa's
@@ -45,6 +42,7 @@ struct RasterSettings {
     FillRule fill_rule = FillRule::kTopLeft;
     ShadowFilter shadows = ShadowFilter::kOff;
     int shadow_map_size = 2048;  // texels on a side of every map
+    float ao_radius = 0.0f;      // the ao shading's reach; 0: ambient_occlusion_radius's
 };
 
 }  // namespace glint

@@ -25,6 +25,7 @@ enum class Method : uint8_t {
     kLight,
     kMlt,
     kRadiosity,
+    kAo,
 };
 
 // What samples_per_pixel (--spp) counts for a method.
@@ -51,6 +52,7 @@ enum OptionGroup : uint32_t {
     kRadiosityOptions = 1u << 11,  // radiosity/*
     kAovOption = 1u << 12,         // aov
     kSeedOption = 1u << 13,        // seed
+    kAoOption = 1u << 14,          // ao_radius
 };
 
 struct MethodInfo {

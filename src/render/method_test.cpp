@@ -32,7 +32,7 @@ TEST(MethodTable, CameraRayMethodsNameTheirIntegrator) {
 TEST(MethodTable, ErrorsListTheMethodsWithAProperty) {
     EXPECT_EQ(methods_where(&MethodInfo::culls), "raster");
     EXPECT_EQ(methods_where(&MethodInfo::progressive),
-              "normals, depth, raycast, whitted, path and light");
+              "normals, depth, raycast, whitted, path, light and ao");
     std::string error = test::input_error_of([] { parse_method("bogus", "s.json", "/render"); });
     EXPECT_NE(error.find("s.json:/render: unknown integrator 'bogus' (available: normals, "),
               std::string::npos)

@@ -187,6 +187,11 @@ const std::vector<RenderOption>& table() {
             "(filtered); lit shadings only",
             kRasterOptions, [](RenderSettings& s) -> ShadowFilter& { return s.shadows; },
             kShadowFilterNames, "shadow filter"));
+        o.push_back(number(
+            "ao_radius", "--ao-radius",
+            "ao, and raster's ao shading: how far occluders count, in scene units (default: a "
+            "tenth of the diagonal of the scene's finite bounds)",
+            kAoOption, [](RenderSettings& s) -> float& { return s.ao_radius; }, true));
         o.push_back(integer(
             "shadow_map_size", "--shadow-map-size",
             "Rasterizer: texels on a side of each shadow map, default 2048", kRasterOptions,

@@ -51,12 +51,14 @@ struct RenderSettings {
     float exposure = 0.0f;  // stops; PNG only, as the tone map
     ToneMap tone_map = ToneMap::kClamp;
 
+    float ao_radius = 0.0f;  // ao and raster's ao shading; 0: a tenth of the scene's size
+
     TraceSettings trace() const {
         return {width,      height, samples_per_pixel, seed, max_depth, light_samples,
-                next_event, filter, sampler,           mlt,  crop};
+                next_event, filter, sampler,           mlt,  crop,      ao_radius};
     }
     RasterSettings raster() const {
-        return {width, height, local_viewer, fill_rule, shadows, shadow_map_size};
+        return {width, height, local_viewer, fill_rule, shadows, shadow_map_size, ao_radius};
     }
 };
 

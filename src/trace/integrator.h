@@ -30,6 +30,11 @@ Color integrate_raycast(const RenderContext& context, const Ray& ray, SampleStre
 // Recursive: mirror reflection, refraction with Fresnel, shadows (whitted.h).
 Color integrate_whitted(const RenderContext& context, const Ray& ray, SampleStream& samples,
                         uint64_t stream);
+// Ambient occlusion: from the first hit one ray, cosine-weighted about the normal on the
+// viewer's side, 1 when it meets nothing within RenderContext::ao_radius, else 0 (averaged over
+// the passes: the unoccluded share of the hemisphere, cosine-weighted); 1 where nothing is hit.
+Color integrate_ambient_occlusion(const RenderContext& context, const Ray& ray,
+                                  SampleStream& samples, uint64_t stream);
 // Monte Carlo path tracing with next-event estimation and MIS (path_tracer.h).
 Color integrate_path(const RenderContext& context, const Ray& ray, SampleStream& samples,
                      uint64_t stream);

@@ -100,7 +100,7 @@ TEST(Integrator, UnknownNameListsTheKnownOnes) {
     std::string error = test::input_error_of(
         [] { test::scene_from_json(R"({"render": {"integrator": "pathh"}})"); });
     EXPECT_NE(error.find("test.json:/render/integrator: unknown integrator 'pathh' (available: "
-                         "normals, depth, raycast, whitted, raster, path, light, mlt, radiosity)"),
+                         "normals, depth, raycast, whitted, raster, path, light, mlt, radiosity, ao)"),
               std::string::npos)
         << error;
 }

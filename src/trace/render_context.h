@@ -6,6 +6,7 @@
 
 #include "accel/accelerator.h"
 #include "scene/scene.h"
+#include "shading/ambient_occlusion.h"
 #include "shading/area_lights.h"
 #include "shading/environment_light.h"
 #include "shading/fog_context.h"
@@ -47,6 +48,7 @@ struct RenderContext {
     LightSampler lights;           // for the physically based integrators
     SceneMipmaps mipmaps;          // texture filtering by ray cones
     RayCone camera_cone;           // camera_ray_cone's
+    float ao_radius;               // ambient_occlusion_radius's
 
     RenderContext(const Scene& s, const TraceSettings& t, const Accelerator& a)
         : scene(s),
@@ -58,7 +60,8 @@ struct RenderContext {
           environment(s),
           lights(s, emitters, sphere_emitters, environment),
           mipmaps(s),
-          camera_cone(camera_ray_cone(s.camera, t)) {}
+          camera_cone(camera_ray_cone(s.camera, t)),
+          ao_radius(ambient_occlusion_radius(s, t.ao_radius)) {}
 };
 
 }  // namespace glint

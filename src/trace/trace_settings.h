@@ -37,6 +37,7 @@ struct TraceSettings {
     // cropped after. Whole: all. Pixels keep their sample streams, so a crop is bit-identical
     // to its region of the whole image.
     PixelRect region;
+    float ao_radius = 0.0f;  // ao: how far a ray finds occluders; 0: ambient_occlusion_radius's
 };
 
 }  // namespace glint
