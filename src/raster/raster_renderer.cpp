@@ -1,5 +1,8 @@
 #include "raster/raster_renderer.h"
 
+#include <algorithm>
+#include <functional>
+
 #include "core/error.h"
 #include "core/fnv1a.h"
 #include "raster/builtin_shaders.h"
@@ -261,10 +264,23 @@ void RasterRenderer::update_shadows(const Camera& camera) {
     }
     // An area light's maps from just in front of its centre: its own surface, edge-on there,
     // stays behind them.
+    // Only the most powerful cast shadows (kMaxShadowedAreaLights).
     std::vector<SoftShadowSource> soft;
-    for (const RasterAreaLight& light : area_lights_)
+    std::vector<float> power;
+    for (const RasterAreaLight& light : area_lights_) {
         soft.push_back({light.center + light.normal * (1e-3f * light.radius), light.radius,
                         light.two_sided ? Vec3(0.0f) : light.normal});
+        power.push_back(max_component(light.radiance) * light.radius * light.radius);
+    }
+    if (soft.size() > kMaxShadowedAreaLights) {
+        std::vector<float> sorted = power;
+        std::nth_element(sorted.begin(), sorted.begin() + (kMaxShadowedAreaLights - 1),
+                         sorted.end(), std::greater<float>());
+        const float threshold = sorted[kMaxShadowedAreaLights - 1];
+        size_t kept = 0;
+        for (size_t k = 0; k < soft.size(); ++k)
+            if (power[k] < threshold || kept++ >= kMaxShadowedAreaLights) soft[k].radius = 0.0f;
+    }
     shadows_.update(scene_.lights, soft, casters, state.hash(), bounds, unbounded, camera,
                     float(settings_.width) / float(settings_.height), settings_.shadows,
                     settings_.shadow_map_size);

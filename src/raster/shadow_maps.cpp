@@ -205,7 +205,7 @@ std::vector<ShadowView> views_for(const Light& light, const Bounds3& bounds, boo
     float far = reach_from(light.position, bounds, unbounded, camera);
     const float near = far * 1e-5f;
     // A cone wider than 60° from its axis would spend most of one map's texels at its rim.
-    if (light.type == LightType::kSpot && light.outer_cone <= kPi / 3.0f) {
+    if (shadow_maps_of(light) == 1) {
         const Vec3 forward = glm::normalize(light.direction);
         views.push_back(perspective_view(light.position, forward, up_for(forward),
                                          std::tan(light.outer_cone), near, far, size));
@@ -232,6 +232,17 @@ bool outside(const ShadowView& view, const Bounds3& b) {
 
 }  // namespace
 
+int shadow_maps_of(const Light& light) {
+    if (light.type == LightType::kDirectional) return kCascades;
+    return light.type == LightType::kSpot && light.outer_cone <= kPi / 3.0f ? 1 : 6;
+}
+
+int shadow_map_side(uint64_t maps, int requested) {
+    int side = requested;
+    while (side > 64 && maps * uint64_t(side) * uint64_t(side) > kShadowTexelBudget) side /= 2;
+    return side;
+}
+
 ShadowMaps::ShadowMaps() = default;
 ShadowMaps::~ShadowMaps() = default;
 ShadowMaps::ShadowMaps(ShadowMaps&&) noexcept = default;
@@ -249,6 +260,10 @@ void ShadowMaps::update(const std::vector<Light>& lights, const std::vector<Soft
     }
     eye_ = camera.eye();
     forward_ = -glm::normalize(Vec3(camera.world_from_view[2]));
+    uint64_t maps_needed = 0;
+    for (const Light& light : lights) maps_needed += uint64_t(shadow_maps_of(light));
+    for (const SoftShadowSource& source : soft) maps_needed += source.radius > 0.0f ? 6 : 0;
+    map_size = shadow_map_side(maps_needed, map_size);
     lights_.resize(lights.size() + soft.size());
     for (size_t i = 0; i < lights_.size(); ++i) {
         Light light;
@@ -259,6 +274,10 @@ void ShadowMaps::update(const std::vector<Light>& lights, const std::vector<Soft
             light.position = soft[i - lights.size()].position;
         }
         LightMaps& maps = lights_[i];
+        if (i >= lights.size() && !(soft[i - lights.size()].radius > 0.0f)) {
+            maps.views.clear();  // an area light past kMaxShadowedAreaLights: unshadowed
+            continue;
+        }
         maps.type = light.type;
         maps.position = light.position;
         maps.radius = i < lights.size() ? 0.0f : soft[i - lights.size()].radius;

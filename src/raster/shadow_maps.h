@@ -37,12 +37,24 @@ struct ShadowView {
     uint64_t geometry = ~uint64_t(0);  // the casters' state it was drawn from
 };
 
+// Every area light's shadows take a cube of maps: past this many, only the most powerful cast
+// shadows, and the others light unshadowed (the render command warns).
+inline constexpr size_t kMaxShadowedAreaLights = 4;
+// All maps together hold at most this many texels (4 bytes each, 1 GiB): past it every map is
+// drawn smaller, halving its side (down to 64) until they fit (the render command warns).
+inline constexpr uint64_t kShadowTexelBudget = uint64_t(1) << 28;
+
+// How many maps a punctual light takes: a narrow spot's one, four cascades, or a cube's six.
+int shadow_maps_of(const Light& light);
+// The side of `maps` maps asked to be `requested` texels wide, within kShadowTexelBudget.
+int shadow_map_side(uint64_t maps, int requested);
+
 // A light with a size, shadowed from its centre: a cube of maps there, softened by
 // percentage-closer soft shadows (Fernando 2005): the blockers found around the point give
 // the penumbra's width for a disc of this radius, over which the map is then filtered.
 struct SoftShadowSource {
     Vec3 position{0.0f};
-    float radius = 0.0f;
+    float radius = 0.0f;  // 0: casts no shadow (kMaxShadowedAreaLights)
     // A one-sided light's emitting side (zero for two-sided): what lies behind its plane blocks
     // none of its light, however near the map sees it.
     Vec3 normal{0.0f};

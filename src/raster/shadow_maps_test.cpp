@@ -210,3 +210,38 @@ TEST(ShadowMaps, CascadesDoNotCrawlAsTheCameraMoves) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// Ten lamps, each a light of its own: only the four most powerful get a cube of maps (a
+// Khronos lamp model with 245 such lights ran out of memory before, 23 GB).
+TEST(ShadowMaps, OnlyTheMostPowerfulAreaLightsCastShadows) {
+    std::string lamps;
+    for (int i = 0; i < 10; ++i) {
+        const float x = float(i) - 4.5f, y = 2.0f + 0.1f * float(i);
+        lamps += R"(, {"type": "polygon", "material": {"diffuse": [0, 0, 0], "emission": [)" +
+                 std::to_string(1 + i) + R"(, 1, 1]}, "vertices": [[)" + std::to_string(x) + ", " +
+                 std::to_string(y) + ", -0.2], [" + std::to_string(x + 0.4f) + ", " +
+                 std::to_string(y) + ", -0.2], [" + std::to_string(x + 0.4f) + ", " +
+                 std::to_string(y) + ", 0.2], [" + std::to_string(x) + ", " + std::to_string(y) +
+                 ", 0.2]]}";
+    }
+    test::SceneJob scene = test::scene_from_json(R"({
+        "render": {"width": 32, "height": 24, "integrator": "raster", "shadows": "pcf",
+                   "shadow_map_size": 256},
+        "objects": [{"type": "polygon", "vertices": [[-6, 0, 3], [6, 0, 3], [6, 0, -3], [-6, 0, -3]]})" +
+                                                 lamps + "]}");
+    RasterRenderer renderer(scene, scene.settings.raster());
+    renderer.render(scene.camera, RasterShading::kPhong);
+    EXPECT_EQ(renderer.shadow_maps().views_drawn(), int(6 * kMaxShadowedAreaLights));
+}
+
+TEST(ShadowMaps, MapsShrinkToStayWithinTheirBudget) {
+    EXPECT_EQ(shadow_map_side(6, 2048), 2048);
+    EXPECT_EQ(shadow_map_side(600, 2048), 512);  // a hundred point lights
+    EXPECT_EQ(shadow_map_side(1000000, 2048), 64);
+}
+
+}  // namespace
+}  // namespace glint

@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "raster/area_light_shading.h"
+#include "raster/shadow_maps.h"
 
 namespace glint {
 
@@ -47,6 +48,23 @@ void report_raster_area_light_limits(const Scene& scene, Diagnostics& diagnostic
         }
 }
 
+// What the rasterizer's shadow maps leave out or shrink (raster/shadow_maps.h).
+void report_shadow_limits(const Scene& scene, const RenderSettings& settings,
+                          Diagnostics& diagnostics) {
+    const size_t area_lights = raster_area_lights(collect_emissive_triangles(scene), {}).size();
+    if (area_lights > kMaxShadowedAreaLights)
+        diagnostics.warn("raster: " + std::to_string(area_lights) + " area lights; the " +
+                         std::to_string(kMaxShadowedAreaLights) +
+                         " most powerful cast shadows, the others light unshadowed");
+    uint64_t maps = 6 * std::min(area_lights, kMaxShadowedAreaLights);
+    for (const Light& light : scene.lights) maps += uint64_t(shadow_maps_of(light));
+    const int side = shadow_map_side(maps, settings.shadow_map_size);
+    if (side != settings.shadow_map_size)
+        diagnostics.warn("raster: " + std::to_string(maps) + " shadow maps of " +
+                         std::to_string(settings.shadow_map_size) + "² texels would pass 1 GiB; " +
+                         "they are drawn at " + std::to_string(side) + "²");
+}
+
 }  // namespace
 
 void report_method_limits(const Scene& scene, const RenderSettings& settings,
@@ -63,6 +81,7 @@ void report_method_limits(const Scene& scene, const RenderSettings& settings,
             "portal, occluder and fog stages assume an eye point)");
     if (settings.method != Method::kRaster) return;
     report_raster_area_light_limits(scene, diagnostics);
+    if (settings.shadows != ShadowFilter::kOff) report_shadow_limits(scene, settings, diagnostics);
     size_t transmissive = 0;
     std::string first;
     for (const Material& m : scene.materials)
