@@ -72,7 +72,8 @@ void fuzz_json_scene(std::string_view input) {
 }
 
 // A level as `glint render` and `glint walk` use it: zones, portals and anti-portals culled and
-// rasterised, from the scene's camera and along the camera path, on a tiny image.
+// rasterised, from the scene's camera and along the camera path, on a tiny image of one sample
+// (a level's own spp, 64 in door-ajar, multiplies the cost, not the paths the input reaches).
 void fuzz_level(std::string_view input) {
     Scene scene;
     RenderSettings settings = read_json_scene(input, scene);
@@ -80,6 +81,7 @@ void fuzz_level(std::string_view input) {
     settings.cull = CullLevel::kAll;
     settings.width = 16;
     settings.height = 12;
+    settings.samples_per_pixel = 1;
     render(scene, settings);
     if (scene.level.camera_path.empty()) return;
     for (float t : {0.0f, 0.5f, 1.0f}) {
