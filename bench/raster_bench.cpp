@@ -1,7 +1,7 @@
 // Software rasterizer throughput: frame time and million triangles per second at 1920×1080 on
 // the 1M-triangle bumpy torus (bench/README.md) with per-pixel lighting and exponential fog, and
 // fill rate (million pixels per second) for 16 overlapping full-screen quads, on 1 and 2
-// threads. Medians of --runs runs.
+// threads; the same with 4× and 8× multisampling, and their cost. Medians of --runs runs.
 //   raster_bench [--runs N] [--width W] [--height H] [--torus NU NV]
 #include <fmt/core.h>
 
@@ -100,21 +100,37 @@ int main(int argc, char** argv) {
         }
     }
     Scene torus = torus_scene(nu, nv), quads = fill_scene();
-    const RasterSettings settings{width, height, true};
     const double triangles = 2.0 * nu * nv, pixels = 16.0 * width * height;
     fmt::print("# glint rasterizer, {}x{}, medians of {} runs\n\n", width, height, runs);
     fmt::print("| measure | 1 thread | 2 threads |\n|---|---|---|\n");
-    double frame[2], fill[2];
-    for (int t = 0; t < 2; ++t) {
-        ThreadLimit limit(t + 1);
-        frame[t] = median_seconds(torus, settings, runs);
-        fill[t] = median_seconds(quads, settings, runs);
+    constexpr int kMsaa[] = {1, 4, 8};
+    double frame[3][2], fill[3][2];
+    for (int m = 0; m < 3; ++m) {
+        RasterSettings settings{width, height, true};
+        settings.msaa = kMsaa[m];
+        for (int t = 0; t < 2; ++t) {
+            ThreadLimit limit(t + 1);
+            frame[m][t] = median_seconds(torus, settings, runs);
+            fill[m][t] = median_seconds(quads, settings, runs);
+        }
     }
     fmt::print("| torus frame time, per-pixel lighting + exp fog (ms) | {:.1f} | {:.1f} |\n",
-               frame[0] * 1e3, frame[1] * 1e3);
-    fmt::print("| torus triangles (M/s) | {:.2f} | {:.2f} |\n", triangles / frame[0] * 1e-6,
-               triangles / frame[1] * 1e-6);
+               frame[0][0] * 1e3, frame[0][1] * 1e3);
+    fmt::print("| torus triangles (M/s) | {:.2f} | {:.2f} |\n", triangles / frame[0][0] * 1e-6,
+               triangles / frame[0][1] * 1e-6);
     fmt::print("| fill rate, 16 full-screen quads (Mpixels/s) | {:.1f} | {:.1f} |\n",
-               pixels / fill[0] * 1e-6, pixels / fill[1] * 1e-6);
+               pixels / fill[0][0] * 1e-6, pixels / fill[0][1] * 1e-6);
+    for (int m = 1; m < 3; ++m) {
+        fmt::print(
+            "| torus frame time, MSAA {}x (ms; x one sample) | {:.1f} ({:.2f}x) | {:.1f} "
+            "({:.2f}x) |\n",
+            kMsaa[m], frame[m][0] * 1e3, frame[m][0] / frame[0][0], frame[m][1] * 1e3,
+            frame[m][1] / frame[0][1]);
+        fmt::print(
+            "| fill rate, MSAA {}x (Mpixels/s; x one sample) | {:.1f} ({:.2f}x) | {:.1f} "
+            "({:.2f}x) |\n",
+            kMsaa[m], pixels / fill[m][0] * 1e-6, fill[0][0] / fill[m][0],
+            pixels / fill[m][1] * 1e-6, fill[0][1] / fill[m][1]);
+    }
     return 0;
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "core/vector_clones.h"
 #include "raster/fragment_batch.h"
 #include "raster/frame_buffer.h"
+#include "raster/msaa.h"
 #include "raster/post_transform_cache.h"
 #include "raster/shader.h"
 #include "raster/tile_depth.h"
@@ -33,8 +35,9 @@ class DrawShading {
     // Triangles [first, first + count) of the mesh through the vertex stage, clipping, culling
     // and set-up, into `edges` and, 3 × varyings() floats each, `varyings` (both replaced).
     virtual void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull,
-                        FillRule fill_rule, DepthKey depth, int width, int height,
-                        std::vector<TriangleEdges>& edges, std::vector<float>& varyings) const = 0;
+                        FillRule fill_rule, DepthKey depth, int64_t sample_reach, int width,
+                        int height, std::vector<TriangleEdges>& edges,
+                        std::vector<float>& varyings) const = 0;
     // Every fragment covers and writes depth: the draw can be shaded deferred.
     virtual bool opaque() const = 0;
     // Colours the listed pixels (tile-local y · kMaxTileSize + x) of the triangle, whose first
@@ -53,8 +56,8 @@ class ShadingOf final : public DrawShading {
     explicit ShadingOf(const S& shader) : shader_(shader) {}
     int varyings() const override { return S::kVaryings; }
     void set_up(const DrawMesh& mesh, size_t first, size_t count, CullMode cull, FillRule fill_rule,
-                DepthKey depth, int width, int height, std::vector<TriangleEdges>& edges,
-                std::vector<float>& varyings) const override {
+                DepthKey depth, int64_t sample_reach, int width, int height,
+                std::vector<TriangleEdges>& edges, std::vector<float>& varyings) const override {
         static_assert(S::kVaryings <= kMaxVaryings);
         edges.clear();
         varyings.clear();
@@ -67,8 +70,8 @@ class ShadingOf final : public DrawShading {
             ClipVertex spill[3];
             cache.corners(&indices[3 * t], corners, spill);
             ScreenTriangle out[kMaxSetupTriangles];
-            const int n =
-                setup_triangles(corners, S::kVaryings, width, height, cull, fill_rule, out, depth);
+            const int n = setup_triangles(corners, S::kVaryings, width, height, cull, fill_rule,
+                                          out, depth, sample_reach);
             for (int i = 0; i < n; ++i) {
                 edges.push_back(out[i].edges);
                 varyings.insert(varyings.end(), out[i].varyings_over_w,
@@ -125,37 +128,55 @@ class ShadingOf final : public DrawShading {
                 target.color.pixels[at[i]] = Color(colors.r[i], colors.g[i], colors.b[i]);
         }
     }
+    // Each sample of the pixels in the tile tested for coverage and depth (one sample: the
+    // centre), the pixel shaded once where any passes (at its centre when the triangle covers
+    // it, otherwise at the first sample that passed), and that colour written to the samples
+    // that passed.
     void forward(const TriangleEdges& t, const float* varyings_over_w, const Tile& tile,
                  FrameBuffer& target) const override {
         const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
         const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
         if (x0 > x1 || y0 > y1) return;
         const TrianglePixels p(t);
+        const std::span<const SampleOffset> pattern = msaa_pattern(target.samples);
+        // A sample's edge functions differ from the centre's by a constant per edge.
+        int64_t to_sample[kMaxMsaaSamples][3];
+        for (int s = 0; s < target.samples; ++s)
+            for (int e = 0; e < 3; ++e) {
+                const int a = (e + 1) % 3, b = (e + 2) % 3;
+                to_sample[s][e] = (t.x[b] - t.x[a]) * pattern[size_t(s)].y -
+                                  (t.y[b] - t.y[a]) * pattern[size_t(s)].x;
+            }
         const int width = target.width();
-        const bool depth_writes = writes_depth(shader_);
         int64_t row[3];
         p.edges_at(x0, y0, row);
         for (int y = y0; y <= y1; ++y) {
             int64_t w[3] = {row[0], row[1], row[2]};
             for (int x = x0; x <= x1; ++x) {
-                if ((w[0] | w[1] | w[2]) >= 0) {
+                const size_t at = size_t(y) * size_t(width) + size_t(x);
+                unsigned passed = 0;
+                float depth[kMaxMsaaSamples], first_b0 = 0.0f, first_b1 = 0.0f;
+                for (int s = 0; s < target.samples; ++s) {
+                    const int64_t ws[3] = {w[0] + to_sample[s][0], w[1] + to_sample[s][1],
+                                           w[2] + to_sample[s][2]};
+                    if ((ws[0] | ws[1] | ws[2]) < 0) continue;
                     float b0, b1;
-                    const float inv_w = p.inverse_w(w, b0, b1);
-                    const size_t at = size_t(y) * size_t(width) + size_t(x);
-                    float& nearest = target.inverse_w[at];
-                    if (inv_w > nearest) {
-                        const auto color = shade_pixel(shader_, p, varyings_over_w, b0, b1);
-                        Color& pixel = target.color.pixels[at];
-                        if constexpr (std::same_as<std::remove_const_t<decltype(color)>, Vec4>) {
-                            if (color.w > 0.0f) {
-                                if (depth_writes) nearest = inv_w;
-                                pixel = color.w >= 1.0f ? Color(color)
-                                                        : glm::mix(pixel, Color(color), color.w);
-                            }
-                        } else {
-                            nearest = inv_w;
-                            pixel = color;
-                        }
+                    depth[s] = p.inverse_w(ws, b0, b1);
+                    if (!(depth[s] > target.depth_plane(s)[at])) continue;
+                    if (passed == 0) {
+                        first_b0 = b0;
+                        first_b1 = b1;
+                    }
+                    passed |= 1u << s;
+                }
+                if (passed != 0) {
+                    float b0 = first_b0, b1 = first_b1;
+                    if ((w[0] | w[1] | w[2]) >= 0) p.inverse_w(w, b0, b1);
+                    const auto color = shade_pixel(shader_, p, varyings_over_w, b0, b1);
+                    for (unsigned m = passed; m != 0; m &= m - 1) {
+                        const int s = std::countr_zero(m);
+                        write(color, depth[s], target.depth_plane(s)[at],
+                              target.color_plane(s)[at]);
                     }
                 }
                 for (int e = 0; e < 3; ++e) w[e] += p.step_x[e];
@@ -165,6 +186,20 @@ class ShadingOf final : public DrawShading {
     }
 
   private:
+    // A forward fragment's colour (and depth, where it writes it) into a pixel or sample.
+    template <typename C>
+    void write(const C& color, float inv_w, float& nearest, Color& pixel) const {
+        if constexpr (std::same_as<C, Vec4>) {
+            if (color.w > 0.0f) {
+                if (writes_depth(shader_)) nearest = inv_w;
+                pixel = color.w >= 1.0f ? Color(color) : glm::mix(pixel, Color(color), color.w);
+            }
+        } else {
+            nearest = inv_w;
+            pixel = color;
+        }
+    }
+
     S shader_;
 };
 

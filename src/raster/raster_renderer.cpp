@@ -28,20 +28,33 @@ void draw_with(Rasterizer& rasterizer, const ShaderUniforms& u, const TriangleBa
 
 // Background pixels (nothing drawn) show the environment map along their centre's direction,
 // when there is one, and get the fog of an infinitely distant point when the scene asks for fog
-// on the background.
+// on the background. With several samples, so do the samples where nothing was drawn, and the
+// pixel is resolved again.
 void paint_background(FrameBuffer& target, const Tile& tile, const Mat4& world_from_clip, Vec3 eye,
                       const EnvironmentLight& environment, const SceneFog* fog) {
     for (int y = tile.y0; y < tile.y1; ++y)
         for (int x = tile.x0; x < tile.x1; ++x) {
-            if (target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x)] > 0.0f) continue;
+            const size_t at = size_t(y) * size_t(target.width()) + size_t(x);
+            if (!target.any_sample_empty(at)) continue;
             // The pixel's direction: its centre un-projected from the near plane.
             Vec2 ndc(2.0f * (float(x) + 0.5f) / float(target.width()) - 1.0f,
                      1.0f - 2.0f * (float(y) + 0.5f) / float(target.height()));
             Vec4 near_point = world_from_clip * Vec4(ndc, -1.0f, 1.0f);
             Vec3 direction = glm::normalize(Vec3(near_point) / near_point.w - eye);
-            Color& c = target.color.at(x, y);
-            if (environment.view().has_map()) c = environment.radiance(direction);
-            if (fog) c = fog->on_background(c, eye, direction);
+            const bool mapped = environment.view().has_map();
+            const Color sky = mapped ? environment.radiance(direction) : Color(0.0f);
+            auto paint = [&](Color c) {
+                if (mapped) c = sky;
+                return fog ? fog->on_background(c, eye, direction) : c;
+            };
+            if (target.samples == 1) {
+                target.color.pixels[at] = paint(target.color.pixels[at]);
+                continue;
+            }
+            for (int s = 0; s < target.samples; ++s)
+                if (target.depth_plane(s)[at] == 0.0f)
+                    target.color_plane(s)[at] = paint(target.color_plane(s)[at]);
+            target.resolve(at);
         }
 }
 
@@ -57,7 +70,7 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
     : scene_(scene),
       settings_(settings),
       environment_(scene),
-      target_(settings.width, settings.height, Color(0.0f)),
+      target_(settings.width, settings.height, Color(0.0f), settings.msaa),
       rasterizer_(target_, Rasterizer::kDefaultTileSize, settings.fill_rule) {
     mips_.reserve(scene.textures.size());
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
@@ -108,7 +121,7 @@ void RasterRenderer::resize(int width, int height) {
     if (width == settings_.width && height == settings_.height) return;
     settings_.width = width;
     settings_.height = height;
-    target_ = FrameBuffer(width, height, Color(0.0f));
+    target_ = FrameBuffer(width, height, Color(0.0f), settings_.msaa);
 }
 
 std::vector<uint32_t> RasterRenderer::triangle_counts() const {

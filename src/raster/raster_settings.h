@@ -43,6 +43,7 @@ struct RasterSettings {
     ShadowFilter shadows = ShadowFilter::kOff;
     int shadow_map_size = 2048;  // texels on a side of every map
     float ao_radius = 0.0f;      // the ao shading's reach; 0: ambient_occlusion_radius's
+    int msaa = 1;                // samples per pixel of coverage and depth (msaa.h)
 };
 
 }  // namespace glint

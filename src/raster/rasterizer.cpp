@@ -3,6 +3,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <bit>
 
 #include "raster/tile_depth.h"
 
@@ -29,11 +30,13 @@ void Rasterizer::set_up_chunks() {
         }
     }
     const int width = target_->width(), height = target_->height();
+    // Multisampled triangles are kept, and binned, wherever a pixel's sample may lie inside.
+    const int64_t sample_reach = target_->samples > 1 ? kSubpixel / 2 : 0;
     tbb::parallel_for(size_t(0), chunk_count_, [&](size_t c) {
         Chunk& chunk = chunks_[c];
         const RecordedDraw& draw = draws_[chunk.draw];
         draw.shading->set_up(draw.mesh, chunk.first, chunk.count, draw.cull, fill_rule_, depth_,
-                             width, height, chunk.edges, chunk.varyings);
+                             sample_reach, width, height, chunk.edges, chunk.varyings);
     });
 }
 
@@ -78,13 +81,19 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
     // Where only opaque draws come, every pixel drawn is written once, by its shading: the
     // background goes only where nothing was, afterwards, so the tile's colours are written
     // once, not twice.
-    const bool all_opaque = std::all_of(bin.begin(), bin.end(),
-                                        [&](const TriangleRef& r) { return shading(r).opaque(); });
+    const bool multisampled = target_->samples > 1;
+    const bool all_opaque =
+        !multisampled && std::all_of(bin.begin(), bin.end(),
+                                     [&](const TriangleRef& r) { return shading(r).opaque(); });
     const size_t width = size_t(target_->width());
     auto row = [&](int y) { return ptrdiff_t(size_t(y) * width + size_t(tile.x0)); };
     if (background)
         for (int y = tile.y0; y < tile.y1; ++y) {
-            std::fill_n(target_->inverse_w.begin() + row(y), tile.x1 - tile.x0, 0.0f);
+            for (int s = 0; s < target_->samples; ++s) {
+                std::fill_n(target_->depth_plane(s) + row(y), tile.x1 - tile.x0, 0.0f);
+                if (multisampled)
+                    std::fill_n(target_->color_plane(s) + row(y), tile.x1 - tile.x0, *background);
+            }
             if (!all_opaque || bin.empty())
                 std::fill_n(target_->color.pixels.begin() + row(y), tile.x1 - tile.x0, *background);
         }
@@ -100,11 +109,31 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
     // Shades the pixels the deferred triangles bin[first, last) won since the last time.
     uint32_t first = 0;
     auto shade_won = [&](uint32_t last) {
-        depth.for_each_winner(first, last, [&](uint32_t k, const uint16_t* pixels, int count) {
-            const auto [edges, varyings] = triangle(bin[k]);
-            shading(bin[k]).shade(edges, varyings, pixels, count, depth.barycentric(0),
-                                  depth.barycentric(1), tile, *target_);
-        });
+        if (!multisampled)
+            depth.for_each_winner(first, last, [&](uint32_t k, const uint16_t* pixels, int count) {
+                const auto [edges, varyings] = triangle(bin[k]);
+                shading(bin[k]).shade(edges, varyings, pixels, count, depth.barycentric(0),
+                                      depth.barycentric(1), tile, *target_);
+            });
+        else
+            depth.for_each_sample_winner(
+                first, last,
+                [&](uint32_t k, const uint16_t* pixels, const uint8_t* masks, int count) {
+                    // Shaded once per pixel into the resolved frame, which only passes the
+                    // colour on to the samples won: it is resolved when the tile is done.
+                    const auto [edges, varyings] = triangle(bin[k]);
+                    depth.shading_points(edges, tile, pixels, masks, count);
+                    shading(bin[k]).shade(edges, varyings, pixels, count,
+                                          depth.shading_barycentric(0),
+                                          depth.shading_barycentric(1), tile, *target_);
+                    for (int i = 0; i < count; ++i) {
+                        const size_t at = size_t(row(tile.y0 + pixels[i] / kMaxTileSize)) +
+                                          size_t(pixels[i] % kMaxTileSize);
+                        for (unsigned m = masks[i]; m != 0; m &= m - 1)
+                            target_->color_plane(std::countr_zero(m))[at] =
+                                target_->color.pixels[at];
+                    }
+                });
         first = last;
     };
     for (uint32_t k = 0; k < bin.size(); ++k) {
@@ -120,6 +149,9 @@ void Rasterizer::draw_tile(size_t b, const Color* background) {
         depth.refresh(*target_, tile, edges);
     }
     shade_won(uint32_t(bin.size()));
+    if (multisampled)
+        for (int y = tile.y0; y < tile.y1; ++y)
+            for (int x = 0; x < tile.x1 - tile.x0; ++x) target_->resolve(size_t(row(y) + x));
     if (background && all_opaque)
         for (int y = tile.y0; y < tile.y1; ++y) {
             const float* depth_row = &target_->inverse_w[size_t(row(y))];

@@ -1,6 +1,7 @@
 #include "raster/tile_depth.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "core/vector_clones.h"
 #include "raster/triangle_pixels.h"
@@ -10,42 +11,69 @@ namespace glint {
 void TileDepth::start(const FrameBuffer& target, const Tile& tile) {
     width_ = tile.x1 - tile.x0;
     height_ = tile.y1 - tile.y0;
-    for (int y = 0; y < height_; ++y)
-        std::fill_n(won_by_.begin() + y * kMaxTileSize, width_, kNone);
-    for (int by = 0; by * kBlock < height_; ++by)
-        for (int bx = 0; bx * kBlock < width_; ++bx) update_block(target, tile, bx, by);
+    samples_ = target.samples;
+    for (int s = 0; s < samples_; ++s) {
+        for (int y = 0; y < height_; ++y)
+            std::fill_n(planes_[size_t(s)].won_by.begin() + y * kMaxTileSize, width_, kNone);
+        for (int by = 0; by * kBlock < height_; ++by)
+            for (int bx = 0; bx * kBlock < width_; ++bx) update_block(target, tile, bx, by, s);
+    }
 }
 
 GLINT_VECTOR_CLONES
-void TileDepth::update_block(const FrameBuffer& target, const Tile& tile, int bx, int by) {
+void TileDepth::update_block(const FrameBuffer& target, const Tile& tile, int bx, int by,
+                             int sample) {
     const int x0 = tile.x0 + bx * kBlock, x1 = std::min(x0 + kBlock, tile.x1);
     const int y0 = tile.y0 + by * kBlock, y1 = std::min(y0 + kBlock, tile.y1);
-    float farthest = target.inverse_w[size_t(y0) * size_t(target.width()) + size_t(x0)];
+    const float* depth = target.depth_plane(sample);
+    float farthest = depth[size_t(y0) * size_t(target.width()) + size_t(x0)];
     if (x1 - x0 == kBlock) {
         // Column by column first, as vector lanes (depths are never NaN: the minimum is the
         // same in any order).
         float column[kBlock];
         std::fill_n(column, kBlock, farthest);
         for (int y = y0; y < y1; ++y) {
-            const float* row = &target.inverse_w[size_t(y) * size_t(target.width()) + size_t(x0)];
+            const float* row = &depth[size_t(y) * size_t(target.width()) + size_t(x0)];
             for (int i = 0; i < kBlock; ++i) column[i] = row[i] < column[i] ? row[i] : column[i];
         }
         for (int i = 0; i < kBlock; ++i) farthest = std::min(farthest, column[i]);
     } else {
         for (int y = y0; y < y1; ++y) {
-            const float* row = &target.inverse_w[size_t(y) * size_t(target.width())];
+            const float* row = &depth[size_t(y) * size_t(target.width())];
             for (int x = x0; x < x1; ++x) farthest = std::min(farthest, row[x]);
         }
     }
-    farthest_[size_t(by * kBlocks + bx)] = farthest;
+    planes_[size_t(sample)].farthest[size_t(by * kBlocks + bx)] = farthest;
 }
 
 void TileDepth::refresh(const FrameBuffer& target, const Tile& tile, const TriangleEdges& t) {
     const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
     const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
-    for (int by = (y0 - tile.y0) / kBlock; by <= (y1 - tile.y0) / kBlock; ++by)
-        for (int bx = (x0 - tile.x0) / kBlock; bx <= (x1 - tile.x0) / kBlock; ++bx)
-            update_block(target, tile, bx, by);
+    if (x0 > x1 || y0 > y1) return;
+    for (int s = 0; s < samples_; ++s)
+        for (int by = (y0 - tile.y0) / kBlock; by <= (y1 - tile.y0) / kBlock; ++by)
+            for (int bx = (x0 - tile.x0) / kBlock; bx <= (x1 - tile.x0) / kBlock; ++bx)
+                update_block(target, tile, bx, by, s);
+}
+
+void TileDepth::shading_points(const TriangleEdges& t, const Tile& tile, const uint16_t* pixels,
+                               const uint8_t* masks, int count) {
+    const TrianglePixels p(t);
+    for (int i = 0; i < count; ++i) {
+        const int pixel = pixels[i];
+        int64_t w[3];
+        p.edges_at(tile.x0 + pixel % kMaxTileSize, tile.y0 + pixel / kMaxTileSize, w);
+        if ((w[0] | w[1] | w[2]) >= 0) {
+            float b0, b1;
+            p.inverse_w(w, b0, b1);
+            shading_[0][size_t(pixel)] = b0;
+            shading_[1][size_t(pixel)] = b1;
+            continue;
+        }
+        const Plane& first = planes_[size_t(std::countr_zero(unsigned(masks[i])))];
+        shading_[0][size_t(pixel)] = first.barycentrics[0][size_t(pixel)];
+        shading_[1][size_t(pixel)] = first.barycentrics[1][size_t(pixel)];
+    }
 }
 
 // The depth test of one row of a block, the kBlock pixels from column x0 at once: every lane
@@ -55,7 +83,7 @@ void TileDepth::refresh(const FrameBuffer& target, const Tile& tile, const Trian
 // outside columns [first, last] are not covered. Returns whether a pixel was won.
 GLINT_VECTOR_CLONES
 bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, int first, int last,
-                         float* depth, int tile_row, uint32_t entry) {
+                         float* depth, int tile_row, uint32_t entry, Plane& plane) {
     const TriangleEdges& t = p.t;
     alignas(32) float b0[kBlock], b1[kBlock], inv_w[kBlock];
     alignas(32) int32_t covered[kBlock], on_edge[kBlock];
@@ -79,9 +107,9 @@ bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, in
                                          w[2] + i * p.step_x[2]};
                 inv_w[i] = p.inverse_w_inside_edges(inv_w[i], lane);
             }
-    uint32_t* won = &won_by_[size_t(tile_row)];
-    float* won_b0 = &barycentrics_[0][size_t(tile_row)];
-    float* won_b1 = &barycentrics_[1][size_t(tile_row)];
+    uint32_t* won = &plane.won_by[size_t(tile_row)];
+    float* won_b0 = &plane.barycentrics[0][size_t(tile_row)];
+    float* won_b1 = &plane.barycentrics[1][size_t(tile_row)];
     int32_t wrote = 0;
     // Stores of every lane, the old value where the pixel is not won: the block lies wholly in
     // this thread's tile (the caller checks), and a select and a store vectorize where a
@@ -99,16 +127,29 @@ bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, in
 
 void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& tile,
                      uint32_t entry) {
+    if (samples_ == 1) return draw_plane(t, target, tile, entry, 0);
+    const std::span<const SampleOffset> pattern = msaa_pattern(samples_);
+    for (int s = 0; s < samples_; ++s) {
+        TriangleEdges seen;
+        if (triangle_at_sample(t, pattern[size_t(s)], target.width(), target.height(), seen))
+            draw_plane(seen, target, tile, entry, s);
+    }
+}
+
+void TileDepth::draw_plane(const TriangleEdges& t, FrameBuffer& target, const Tile& tile,
+                           uint32_t entry, int sample) {
+    Plane& plane = planes_[size_t(sample)];
     const int x0 = std::max(t.min_x, tile.x0), x1 = std::min(t.max_x, tile.x1 - 1);
     const int y0 = std::max(t.min_y, tile.y0), y1 = std::min(t.max_y, tile.y1 - 1);
     if (x0 > x1 || y0 > y1) return;
     const TrianglePixels p(t);
     const float nearest = p.nearest_inverse_w();
     const int width = target.width();
+    float* depth_plane = target.depth_plane(sample);
     for (int by = (y0 - tile.y0) / kBlock; by <= (y1 - tile.y0) / kBlock; ++by)
         for (int bx = (x0 - tile.x0) / kBlock; bx <= (x1 - tile.x0) / kBlock; ++bx) {
             // Hidden: every pixel of the triangle would fail the depth test here.
-            if (nearest <= farthest_[size_t(by * kBlocks + bx)]) continue;
+            if (nearest <= plane.farthest[size_t(by * kBlocks + bx)]) continue;
             const int block_x0 = tile.x0 + bx * kBlock;
             const int bx0 = std::max(x0, block_x0), bx1 = std::min(x1, block_x0 + kBlock - 1);
             const int by0 = std::max(y0, tile.y0 + by * kBlock),
@@ -129,15 +170,15 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
                 for (int y = by0; y <= by1; ++y) {
                     wrote |=
                         draw_row(p, row, block_x0, bx0, bx1,
-                                 &target.inverse_w[size_t(y) * size_t(width) + size_t(block_x0)],
-                                 (y - tile.y0) * kMaxTileSize + block_x0 - tile.x0, entry);
+                                 &depth_plane[size_t(y) * size_t(width) + size_t(block_x0)],
+                                 (y - tile.y0) * kMaxTileSize + block_x0 - tile.x0, entry, plane);
                     for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
                 }
             } else {
                 // A block cut by the image's right edge: past it lie other tiles' pixels.
                 for (int y = by0; y <= by1; ++y) {
                     int64_t w[3] = {row[0], row[1], row[2]};
-                    float* depth = &target.inverse_w[size_t(y) * size_t(width)];
+                    float* depth = &depth_plane[size_t(y) * size_t(width)];
                     for (int x = bx0; x <= bx1; ++x) {
                         if ((w[0] | w[1] | w[2]) >= 0) {
                             float b0, b1;
@@ -146,9 +187,9 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
                                 depth[x] = inv_w;
                                 const size_t at =
                                     size_t((y - tile.y0) * kMaxTileSize + x - tile.x0);
-                                won_by_[at] = entry;
-                                barycentrics_[0][at] = b0;
-                                barycentrics_[1][at] = b1;
+                                plane.won_by[at] = entry;
+                                plane.barycentrics[0][at] = b0;
+                                plane.barycentrics[1][at] = b1;
                                 wrote = true;
                             }
                         }
@@ -157,7 +198,7 @@ void TileDepth::draw(const TriangleEdges& t, FrameBuffer& target, const Tile& ti
                     for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
                 }
             }
-            if (wrote) update_block(target, tile, bx, by);
+            if (wrote) update_block(target, tile, bx, by, sample);
         }
 }
 

@@ -48,7 +48,7 @@ bool owns_its_pixels(FillRule rule, int64_t ax, int64_t ay, int64_t bx, int64_t 
 }
 
 bool setup(const ClipVertex* const v[3], int varying_count, int width, int height, CullMode cull,
-           FillRule fill_rule, DepthKey depth, ScreenTriangle& out) {
+           FillRule fill_rule, DepthKey depth, int64_t sample_reach, ScreenTriangle& out) {
     TriangleEdges& t = out.edges;
     float sx[3], sy[3];
     for (int k = 0; k < 3; ++k) {
@@ -85,8 +85,16 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
         int a = (e + 1) % 3, b = (e + 2) % 3;  // edge e is opposite corner e
         t.bias[e] = owns_its_pixels(fill_rule, t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
     }
-    int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
-    int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
+    return set_pixel_bounds(t, width, height, sample_reach);
+}
+
+}  // namespace
+
+bool set_pixel_bounds(TriangleEdges& t, int width, int height, int64_t reach) {
+    int64_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}) - reach,
+            hi_x = std::max({t.x[0], t.x[1], t.x[2]}) + reach;
+    int64_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}) - reach,
+            hi_y = std::max({t.y[0], t.y[1], t.y[2]}) + reach;
     // Pixels whose centre (i + ½) may lie inside.
     t.min_x = int(std::max<int64_t>(0, (lo_x - kSubpixel / 2 + kSubpixel - 1) >> kSubpixelBits));
     t.min_y = int(std::max<int64_t>(0, (lo_y - kSubpixel / 2 + kSubpixel - 1) >> kSubpixelBits));
@@ -94,8 +102,6 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
     t.max_y = int(std::min<int64_t>(height - 1, (hi_y - kSubpixel / 2) >> kSubpixelBits));
     return t.min_x <= t.max_x && t.min_y <= t.max_y;
 }
-
-}  // namespace
 
 int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_count) {
     ClipVertex buffer[kMaxClippedPolygon];
@@ -120,19 +126,23 @@ int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_
 
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
                     CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles],
-                    DepthKey depth) {
+                    DepthKey depth, int64_t sample_reach) {
     bool inside = true;
     for (int k = 0; k < 6 && inside; ++k)
         for (int i = 0; i < 3; ++i)
             inside = inside && plane_distance(corners[i]->position, k) >= 0.0f;
     if (inside)  // the common case: no copies
-        return setup(corners, varying_count, width, height, cull, fill_rule, depth, out[0]) ? 1 : 0;
+        return setup(corners, varying_count, width, height, cull, fill_rule, depth, sample_reach,
+                     out[0])
+                   ? 1
+                   : 0;
     ClipVertex polygon[kMaxClippedPolygon] = {*corners[0], *corners[1], *corners[2]};
     int count = clip_polygon(polygon, 3, varying_count);
     int written = 0;
     for (int i = 1; i + 1 < count && written < kMaxSetupTriangles; ++i) {
         const ClipVertex* fan[3] = {&polygon[0], &polygon[i], &polygon[i + 1]};
-        if (setup(fan, varying_count, width, height, cull, fill_rule, depth, out[written]))
+        if (setup(fan, varying_count, width, height, cull, fill_rule, depth, sample_reach,
+                  out[written]))
             ++written;
     }
     return written;

@@ -41,6 +41,11 @@ struct ScreenTriangle {
     float varyings_over_w[3 * kMaxVaryings];
 };
 
+// Sets the triangle's pixel bounds from its corners: the pixels of a width × height viewport
+// whose centre, or a point within `reach` sub-pixels of it in x and y, may lie inside. False
+// when there are none.
+bool set_pixel_bounds(TriangleEdges& t, int width, int height, int64_t reach = 0);
+
 // Clips a convex clip-space polygon of `count` corners against the near and far planes and a
 // guard band of ±4w around the viewport (Sutherland–Hodgman in homogeneous space), in place;
 // returns the corners left. An edge is cut at a point that depends on its two ends only, not
@@ -51,9 +56,11 @@ int clip_polygon(ClipVertex polygon[kMaxClippedPolygon], int count, int varying_
 // Clips a clip-space triangle against the near and far planes and a guard band around the
 // viewport (full Sutherland–Hodgman in homogeneous space), projects, culls and sets up the
 // resulting triangles. Returns how many were written to `out` (at most kMaxSetupTriangles).
+// Their pixel bounds take in the pixels with a sample within `sample_reach` sub-pixels of the
+// centre inside (multisampling's).
 inline constexpr int kMaxSetupTriangles = 8;
 int setup_triangles(const ClipVertex* const corners[3], int varying_count, int width, int height,
                     CullMode cull, FillRule fill_rule, ScreenTriangle out[kMaxSetupTriangles],
-                    DepthKey depth = DepthKey::kInverseW);
+                    DepthKey depth = DepthKey::kInverseW, int64_t sample_reach = 0);
 
 }  // namespace glint

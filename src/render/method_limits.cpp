@@ -80,6 +80,13 @@ void report_method_limits(const Scene& scene, const RenderSettings& settings,
             "orthographic camera: visibility culling stops at the frustum (the "
             "portal, occluder and fog stages assume an eye point)");
     if (settings.method != Method::kRaster) return;
+    if (settings.msaa > 1 &&
+        (settings.shading == RasterShading::kNormals || settings.shading == RasterShading::kDepth ||
+         settings.shading == RasterShading::kAo))
+        diagnostics.warn("raster: the " +
+                         std::string(name_of(kRasterShadingNames, settings.shading)) +
+                         " shading keeps one sample per pixel; msaa " +
+                         std::to_string(settings.msaa) + " is not used");
     report_raster_area_light_limits(scene, diagnostics);
     if (settings.shadows != ShadowFilter::kOff) report_shadow_limits(scene, settings, diagnostics);
     size_t transmissive = 0;

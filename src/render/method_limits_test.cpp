@@ -26,5 +26,21 @@ TEST(MethodLimits, RasterNamesTransmissiveMaterialsOnce) {
     EXPECT_TRUE(path.warnings.empty());
 }
 
+// Multisampling's resolve is no normal, depth or occlusion: those views keep one sample, said once.
+TEST(MethodLimits, MsaaOnASingleSampleViewIsNamed) {
+    RenderSettings settings;
+    settings.method = Method::kRaster;
+    settings.msaa = 4;
+    Diagnostics phong;
+    report_method_limits(Scene{}, settings, phong);
+    EXPECT_TRUE(phong.warnings.empty());
+    settings.shading = RasterShading::kNormals;
+    Diagnostics normals;
+    report_method_limits(Scene{}, settings, normals);
+    ASSERT_EQ(normals.warnings.size(), 1u);
+    EXPECT_EQ(normals.warnings[0],
+              "raster: the normals shading keeps one sample per pixel; msaa 4 is not used");
+}
+
 }  // namespace
 }  // namespace glint

@@ -1,15 +1,18 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "support/test_support.h"
 
 // `--spp` in raster: the mean of frames that sample each pixel at the points of a stratified
-// pattern, in linear light — the box-filtered pixel the ray tracer converges to.
+// pattern, in linear light — the box-filtered pixel the ray tracer converges to; and `--msaa`,
+// coverage and depth at several points of one frame.
 
 namespace glint {
 namespace {
 
 // A glowing square turned 20° in the image plane: its edges cross pixels at every coverage.
-test::SceneJob square(const char* integrator, int spp) {
+test::SceneJob square(const char* integrator, int spp, int msaa = 1) {
     test::SceneJob scene = test::scene_from_json(R"({
         "render": {"width": 48, "height": 36, "filter": "box"},
         "camera": {"eye": [0, 0, 4], "look_at": [0, 0, 0], "fov": 40},
@@ -18,6 +21,7 @@ test::SceneJob square(const char* integrator, int spp) {
                      "transform": {"rotate": {"axis": [0, 0, 1], "degrees": 20}}}]})");
     scene.settings.method = parse_method(integrator, "", "");
     scene.settings.samples_per_pixel = spp;
+    scene.settings.msaa = msaa;
     return scene;
 }
 
@@ -55,9 +59,26 @@ TEST(RasterSupersampling, SppAntiAliasesEdgesAsTheRayTracersBoxFilter) {
     EXPECT_LT(many.worst, 0.05);
 }
 
+// Multisampling's edges against the same reference, and against supersampling with as many
+// samples: its patterns are rotated grids, which a Sobol pattern of 4 or 8 points matches.
+TEST(RasterSupersampling, MsaaAntiAliasesEdgesAsWellAsSupersamplesOfTheSameCount) {
+    const Image reference = test::render(square("raycast", 1024), 0, nullptr);
+    const Errors one = errors(reference, test::render(square("raster", 1), 0, nullptr));
+    for (int samples : {4, 8}) {
+        SCOPED_TRACE(samples);
+        const Errors msaa =
+            errors(reference, test::render(square("raster", 1, samples), 0, nullptr));
+        const Errors ssaa = errors(reference, test::render(square("raster", samples), 0, nullptr));
+        std::printf("edge error: msaa %d %.4f, spp %d %.4f, one sample %.4f\n", samples,
+                    msaa.edge_mean, samples, ssaa.edge_mean, one.edge_mean);
+        EXPECT_LT(msaa.edge_mean, (samples == 4 ? 0.45 : 0.3) * one.edge_mean);
+        EXPECT_LT(msaa.edge_mean, 1.5 * ssaa.edge_mean);
+    }
+}
+
 TEST(RasterSupersampling, TheSameOnAnyThreadCount) {
-    const test::SceneJob scene = square("raster", 16);
-    EXPECT_EQ(test::render(scene, 1, nullptr).pixels, test::render(scene, 2, nullptr).pixels);
+    for (const test::SceneJob& scene : {square("raster", 16), square("raster", 2, 8)})
+        EXPECT_EQ(test::render(scene, 1, nullptr).pixels, test::render(scene, 2, nullptr).pixels);
 }
 
 }  // namespace

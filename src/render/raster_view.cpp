@@ -32,13 +32,15 @@ Image RasterView::map(const Camera& camera, float aspect, int size) const {
 }
 
 void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
-    const RenderSettings& settings = request.settings;
+    // Debug views of normals and depth keep one sample through the centre: a mean of normals or
+    // depths across an edge is neither surface's. Nor is multisampling's resolve what ambient
+    // occlusion is made from (the frame's normals and depth).
+    const bool averaged = request.settings.shading != RasterShading::kNormals &&
+                          request.settings.shading != RasterShading::kDepth;
+    RenderSettings settings = request.settings;
+    if (!averaged || settings.shading == RasterShading::kAo) settings.msaa = 1;
     RasterView view(request.scene, settings);
     CullStats stats;
-    // Debug views of normals and depth keep one sample through the centre: a mean of normals or
-    // depths across an edge is neither surface's.
-    const bool averaged =
-        settings.shading != RasterShading::kNormals && settings.shading != RasterShading::kDepth;
     const int samples = averaged ? settings.samples_per_pixel : 1;
     Image image;
     for (int i = 0; i < samples; ++i) {

@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "core/named_values.h"
+#include "raster/msaa.h"
 
 namespace glint {
 
@@ -196,6 +197,14 @@ const std::vector<RenderOption>& table() {
             "shadow_map_size", "--shadow-map-size",
             "Rasterizer: texels on a side of each shadow map, default 2048", kRasterOptions,
             [](RenderSettings& s) -> int& { return s.shadow_map_size; }, 64, 16384));
+        o.push_back({"msaa", "--msaa",
+                     "Rasterizer: multisample anti-aliasing, samples of coverage and depth per "
+                     "pixel (1, 2, 4 or 8), each pixel shaded once per triangle seen in it",
+                     kRasterOptions, [](RenderSettings& s, const OptionInput& in) {
+                         const int64_t samples = in.integer(1, kMaxMsaaSamples);
+                         if (!is_msaa_count(samples)) in.fail("must be 1, 2, 4 or 8");
+                         s.msaa = int(samples);
+                     }});
         o.push_back(choice(
             "cull", "--cull", "raster: visibility culling (cumulative levels)", kCullOptions,
             [](RenderSettings& s) -> CullLevel& { return s.cull; }, kCullLevelNames, "culling"));

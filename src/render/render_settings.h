@@ -40,6 +40,7 @@ struct RenderSettings {
     FillRule fill_rule = FillRule::kTopLeft;
     ShadowFilter shadows = ShadowFilter::kOff;
     int shadow_map_size = 2048;
+    int msaa = 1;  // raster: multisampling's samples per pixel, 1, 2, 4 or 8
     CullLevel cull = CullLevel::kAll;
     bool level_overlay = false;  // raster: portals and anti-portals blended over the frame
     bool level_map = false;      // raster: also make a top-down map of the level (RenderStatus)
@@ -58,7 +59,7 @@ struct RenderSettings {
                 next_event, filter, sampler,           mlt,  crop,      ao_radius};
     }
     RasterSettings raster() const {
-        return {width, height, local_viewer, fill_rule, shadows, shadow_map_size, ao_radius};
+        return {width, height, local_viewer, fill_rule, shadows, shadow_map_size, ao_radius, msaa};
     }
 };
 
