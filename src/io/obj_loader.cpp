@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -11,6 +12,7 @@
 #include "io/file_reader.h"
 #include "io/image_io.h"
 #include "io/obj_line_index.h"
+#include "scene/mesh_tangents.h"
 #include "scene/triangulate.h"
 
 namespace glint {
@@ -77,6 +79,84 @@ bool finite_color(const tinyobj::real_t* c) {
     return std::isfinite(c[0]) && std::isfinite(c[1]) && std::isfinite(c[2]);
 }
 
+// MTL's -o (origin offset) and -s (scale) of a map, u' = s·u + o in the file's coordinates,
+// where v runs up the image; glint's v runs down it (v = 1 − v_file).
+Mat3 uv_transform_of(const tinyobj::texture_option_t& option) {
+    const float su = float(option.scale[0]), sv = float(option.scale[1]);
+    const float ou = float(option.origin_offset[0]), ov = float(option.origin_offset[1]);
+    Mat3 m(1.0f);
+    m[0][0] = su;
+    m[1][1] = sv;
+    m[2] = Vec3(ou, 1.0f - sv - ov, 1.0f);
+    return m;
+}
+
+// The maps an MTL material can name that glint does not read, by keyword.
+std::vector<std::pair<const char*, const std::string*>> unread_maps(const tinyobj::material_t& m) {
+    const std::pair<const char*, const std::string*> maps[] = {
+        {"map_Ka", &m.ambient_texname},
+        {"map_Ks", &m.specular_texname},
+        {"map_Ns", &m.specular_highlight_texname},
+        {"map_Bump (height bump map)", &m.bump_texname},
+        {"disp", &m.displacement_texname},
+        {"map_d", &m.alpha_texname},
+        {"refl", &m.reflection_texname},
+        {"map_Pr", &m.roughness_texname},
+        {"map_Pm", &m.metallic_texname},
+        {"map_Ps", &m.sheen_texname}};
+    std::vector<std::pair<const char*, const std::string*>> unread;
+    for (const auto& map : maps)
+        if (!map.second->empty()) unread.push_back(map);
+    return unread;
+}
+
+// A map named by the material, loaded into scene.textures; a file that cannot be read leaves
+// the map absent, warned.
+TextureRef load_map(const std::string& file, const tinyobj::texture_option_t& option, bool srgb,
+                    const char* keyword, const std::string& material, const std::string& base_dir,
+                    Scene& scene, Diagnostics& diagnostics, const std::string& source) {
+    TextureRef ref;
+    if (file.empty()) return ref;
+    const std::string path = (fs::path(base_dir) / file).string();
+    try {
+        scene.textures.push_back(read_texture(path, srgb));
+        ref.texture = int32_t(scene.textures.size() - 1);
+        ref.uv_transform = uv_transform_of(option);
+    } catch (const InputError& e) {
+        diagnostics.warn(source + ": material '" + material + "': " + keyword +
+                         " not loaded, rendered without it (" + e.what() + ")");
+    }
+    return ref;
+}
+
+// Maps the material's lines name whose file tinyobjloader did not keep: it reads -o, -s and -t
+// as three numbers, so `-s 0.1 0.2 file.png` takes the file name for the third.
+void warn_maps_without_file(const tinyobj::material_t& m, const MtlReader& keys,
+                            Diagnostics& diagnostics, const std::string& source) {
+    struct Map {
+        const char* keywords[3];  // its spellings, unused ones null
+        const std::string* file;
+    };
+    const Map maps[] = {{{"map_Kd"}, &m.diffuse_texname},
+                        {{"map_Ke"}, &m.emissive_texname},
+                        {{"norm"}, &m.normal_texname},
+                        {{"map_Ka"}, &m.ambient_texname},
+                        {{"map_Ks"}, &m.specular_texname},
+                        {{"map_Ns"}, &m.specular_highlight_texname},
+                        {{"map_Bump", "map_bump", "bump"}, &m.bump_texname},
+                        {{"disp"}, &m.displacement_texname},
+                        {{"map_d"}, &m.alpha_texname},
+                        {{"refl"}, &m.reflection_texname},
+                        {{"map_Pr"}, &m.roughness_texname},
+                        {{"map_Pm"}, &m.metallic_texname},
+                        {{"map_Ps"}, &m.sheen_texname}};
+    for (const Map& map : maps)
+        for (const char* keyword : map.keywords)
+            if (keyword && map.file->empty() && keys.has(m.name, keyword))
+                diagnostics.warn(source + ": material '" + m.name + "': " + keyword +
+                                 " names no file after its options, ignored");
+}
+
 Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
                           const std::string& base_dir, Scene& scene, Diagnostics& diagnostics,
                           const std::string& source) {
@@ -127,16 +207,15 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
             break;
     }
 
-    if (!m.diffuse_texname.empty()) {
-        std::string path = (fs::path(base_dir) / m.diffuse_texname).string();
-        try {
-            scene.textures.push_back(read_texture(path, true));
-            out.base_color_map.texture = int32_t(scene.textures.size() - 1);
-        } catch (const InputError& e) {
-            diagnostics.warn(source + ": material '" + m.name +
-                             "': texture not loaded, using the base colour (" + e.what() + ")");
-        }
-    }
+    warn_maps_without_file(m, keys, diagnostics, source);
+    out.base_color_map = load_map(m.diffuse_texname, m.diffuse_texopt, true, "map_Kd", m.name,
+                                  base_dir, scene, diagnostics, source);
+    out.emission_map = load_map(m.emissive_texname, m.emissive_texopt, true, "map_Ke", m.name,
+                                base_dir, scene, diagnostics, source);
+    // `norm`: a tangent-space normal map (OpenGL's +y up the image, as glTF's), -bm its scale.
+    out.normal_map = load_map(m.normal_texname, m.normal_texopt, false, "norm", m.name, base_dir,
+                              scene, diagnostics, source);
+    out.normal_scale = float(m.normal_texopt.bump_multiplier);
     return out;
 }
 
@@ -250,9 +329,18 @@ void load_obj_from_string(const std::string& text, const std::string& source,
         if (!line.empty()) diagnostics.warn(source + ": " + line);
 
     std::vector<int32_t> material_of;
-    for (const auto& m : materials)
+    std::map<std::string, std::vector<std::string>> unread;  // keyword → materials naming it
+    for (const auto& m : materials) {
         material_of.push_back(
             scene.add_material(convert_material(m, mtl, base_dir, scene, diagnostics, source)));
+        for (const auto& [keyword, file] : unread_maps(m)) unread[keyword].push_back(m.name);
+    }
+    for (const auto& [keyword, names] : unread)
+        diagnostics.warn(source + ": " + keyword + " is not supported, ignored (material '" +
+                         names[0] + "'" +
+                         (names.size() > 1 ? " and " + std::to_string(names.size() - 1) + " more"
+                                           : std::string()) +
+                         ")");
 
     MeshBuilder builder(attrib, lines, source);
     size_t face_counter = 0;
@@ -264,6 +352,11 @@ void load_obj_from_string(const std::string& text, const std::string& source,
                              "a face has more than 255 vertices, which the OBJ reader cannot hold");
         if (shape.mesh.num_face_vertices.empty()) continue;  // points and lines are not rendered
         TriangleMesh mesh = builder.build(shape, face_counter, material_of);
+        // A normal map needs a tangent frame, which OBJ cannot give: one from the uvs.
+        if (std::any_of(mesh.face_materials.begin(), mesh.face_materials.end(), [&](int32_t f) {
+                return f >= 0 && scene.materials[size_t(f)].normal_map.present();
+            }))
+            compute_tangents(mesh, 0);
         Instance inst;
         inst.name = shape.name;
         inst.kind = ShapeKind::kMesh;

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "io/image_io.h"
+
 #include "support/test_support.h"
 
 namespace glint {
@@ -66,6 +70,70 @@ TEST(ObjLoader, MapsMtlTermsOntoMaterials) {
     EXPECT_EQ(plain.ambient, Vec3(0.2f, 0.4f, 0.6f));
     EXPECT_EQ(plain.specular, Vec3(0.0f));  // illum 1: no specular
     EXPECT_EQ(scene.meshes[0].face_materials, (std::vector<int32_t>{1, 2}));
+}
+
+// Every map tinyobjloader's own test files name is read or warned once by its keyword, with the
+// materials that name it; none is dropped silently.
+TEST(ObjLoader, MapsGlintDoesNotReadAreWarnedOnceByKeyword) {
+    GLINT_REQUIRE_SHARED();
+    auto warnings_of = [](const char* file) {
+        Scene scene;
+        Diagnostics diagnostics;
+        load_obj((test::shared_dir() / "assets/obj/tinyobjloader/models" / file).string(),
+                 ImportOptions{}, scene, diagnostics);
+        return diagnostics.warnings;
+    };
+    auto count = [](const std::vector<std::string>& warnings, const std::string& part) {
+        return std::count_if(warnings.begin(), warnings.end(), [&](const std::string& w) {
+            return w.find(part) != std::string::npos;
+        });
+    };
+    const std::vector<std::string> bump = warnings_of("map-bump.obj");
+    EXPECT_EQ(count(bump,
+                    "map_Bump (height bump map) is not supported, ignored (material "
+                    "'Material.001')"),
+              1);
+    const std::vector<std::string> options = warnings_of("texture-options-issue-85.obj");
+    EXPECT_EQ(count(options, "map_Ks is not supported, ignored (material 'bm2' and 1 more)"), 1);
+    // tinyobjloader reads `-s 0.1 0.2 specular.jpg` as three numbers, leaving no file name.
+    EXPECT_EQ(count(options, "'default': map_Ks names no file after its options, ignored"), 1);
+    EXPECT_EQ(count(options, "'default': map_Kd names no file after its options, ignored"), 1);
+    for (const char* keyword :
+         {"map_Ka ", "map_Ns ", "map_Bump (height bump map) ", "map_d ", "disp "})
+        EXPECT_EQ(count(options, std::string(keyword) + "is not supported"), 1) << keyword;
+    EXPECT_EQ(count(options, "map_Kd not loaded"), 2);  // diffuse.jpg is not there
+    const std::vector<std::string> pbr = warnings_of("pbr-mat-ext.obj");
+    for (const char* keyword : {"map_Pr ", "map_Pm ", "map_Ps "})
+        EXPECT_EQ(count(pbr, std::string(keyword) + "is not supported"), 1) << keyword;
+    EXPECT_EQ(count(pbr, "'pbr': map_Ke not loaded"), 1);
+    EXPECT_EQ(count(pbr, "'pbr': norm not loaded"), 1);
+}
+
+// `norm` is a tangent-space normal map (-bm its scale; the mesh gets tangents from its uvs),
+// map_Ke multiplies the emission, and a map's -o and -s move and scale its uvs.
+TEST(ObjLoader, NormalAndEmissionMapsAndTheirOptionsAreRead) {
+    test::TempDir dir;
+    Image texels(2, 2);
+    write_image((dir.path() / "t.png").string(), texels, ImageWriteOptions{});
+    dir.file("m.mtl",
+             "newmtl lamp\nKe 2 2 2\nmap_Ke t.png\nnorm -bm 0.5 t.png\nmap_Kd -o 0.25 0.5 0 -s "
+             "2 4 1 t.png\n");
+    Scene scene = load_text(
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nusemtl lamp\n"
+        "f 1/1 2/2 3/3\n",
+        nullptr, dir.path().string());
+    ASSERT_EQ(scene.materials.size(), 2u);
+    const Material& lamp = scene.materials[1];
+    EXPECT_TRUE(lamp.emission_map.present());
+    EXPECT_TRUE(lamp.normal_map.present());
+    EXPECT_FLOAT_EQ(lamp.normal_scale, 0.5f);
+    ASSERT_EQ(scene.meshes[0].tangents.size(), 3u);
+    EXPECT_NEAR(glm::dot(Vec3(scene.meshes[0].tangents[0]), Vec3(1, 0, 0)), 1.0f, 1e-5f);
+    // The file's (u, v) = (0.1, 0.2) is glint's (0.1, 0.8); scaled and offset in the file's
+    // coordinates it is (0.45, 1.3), glint's (0.45, −0.3).
+    const Vec3 st = lamp.base_color_map.uv_transform * Vec3(0.1f, 0.8f, 1.0f);
+    EXPECT_NEAR(st.x, 0.45f, 1e-6f);
+    EXPECT_NEAR(st.y, -0.3f, 1e-6f);
 }
 
 // tinyobjloader reports illum 0 (unlit) when the key is missing: the Cornell box's MTL has none
