@@ -117,11 +117,12 @@ void RasterRenderer::subdivide_for_fog(TriangleBatch& batch) const {
         subdivide(batch, fog.vertex_tessellation);
 }
 
-void RasterRenderer::resize(int width, int height) {
-    if (width == settings_.width && height == settings_.height) return;
+void RasterRenderer::resize(int width, int height, int msaa) {
+    if (width == settings_.width && height == settings_.height && msaa == settings_.msaa) return;
     settings_.width = width;
     settings_.height = height;
-    target_ = FrameBuffer(width, height, Color(0.0f), settings_.msaa);
+    settings_.msaa = msaa;
+    target_ = FrameBuffer(width, height, Color(0.0f), msaa);
 }
 
 std::vector<uint32_t> RasterRenderer::triangle_counts() const {

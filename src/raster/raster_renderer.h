@@ -50,8 +50,8 @@ class RasterRenderer {
     const Image& render(const Camera& camera, RasterShading shading,
                         const std::vector<uint8_t>* draw = nullptr,
                         DisplayOutput* display = nullptr, Vec2 subpixel = Vec2(0.0f));
-    // Frames of another size from now on (the placed triangles are kept).
-    void resize(int width, int height);
+    // Frames of another size or multisampling from now on (the placed triangles are kept).
+    void resize(int width, int height, int msaa);
     // The triangles each instance is drawn with (infinite planes: their grid around the eye).
     std::vector<uint32_t> triangle_counts() const;
     // The last frame's shadow maps.

@@ -18,13 +18,7 @@ LiveFrame LiveView::frame(const RenderSettings& settings, DisplayOutput* display
     if (display) display->encoded = false;
     check_camera_supported(scene_.camera, settings.method);
     LiveFrame out;
-    if (settings.method == Method::kRaster) {
-        if (!raster_) raster_ = std::make_unique<RasterView>(scene_, settings);
-        CullStats stats;
-        out.image = &raster_->draw(scene_.camera, settings, stats, display);
-        out.cull = stats;
-        return out;
-    }
+    if (settings.method == Method::kRaster) return raster_frame(settings, display);
     const MethodInfo& method = method_info(settings.method);
     const Accelerator* accel =
         method.needs_accelerator ? &accelerator(settings.accelerator) : nullptr;
@@ -47,6 +41,41 @@ LiveFrame LiveView::frame(const RenderSettings& settings, DisplayOutput* display
     out.image = &image_;
     out.passes = passes ? uint32_t(film_->shares.count()) : 0;
     out.converged = !passes || out.passes >= shares;
+    return out;
+}
+
+LiveFrame LiveView::raster_frame(const RenderSettings& settings, DisplayOutput* display) {
+    if (!raster_) raster_ = std::make_unique<RasterView>(scene_, settings);
+    LiveFrame out;
+    const int frames = supersampled_frames(settings);
+    if (frames == 1) {
+        CullStats stats;
+        out.image = &raster_->draw(scene_.camera, settings, stats, display);
+        out.cull = stats;
+        return out;
+    }
+    // Supersampled: one more frame of the pattern each time, the mean of those so far shown,
+    // summed in the order render_raster_view sums them.
+    if (raster_frames_ > 0 &&
+        (raster_sum_.width != settings.width || raster_sum_.height != settings.height))
+        raster_frames_ = 0;
+    if (raster_frames_ < frames) {
+        const Image& frame = raster_->draw(scene_.camera, settings, raster_stats_, nullptr,
+                                           supersample_offset(raster_frames_, frames));
+        if (raster_frames_ == 0)
+            raster_sum_ = frame;
+        else
+            for (size_t p = 0; p < frame.pixels.size(); ++p)
+                raster_sum_.pixels[p] += frame.pixels[p];
+        ++raster_frames_;
+        image_ = raster_sum_;
+        if (raster_frames_ > 1)
+            for (Color& c : image_.pixels) c /= float(raster_frames_);
+    }
+    out.image = &image_;
+    out.cull = raster_stats_;
+    out.passes = uint32_t(raster_frames_);
+    out.converged = raster_frames_ >= frames;
     return out;
 }
 

@@ -1,5 +1,7 @@
 #include "render/raster_view.h"
 
+#include <algorithm>
+
 #include "core/sobol.h"
 #include "visibility/debug_views.h"
 
@@ -10,9 +12,35 @@ RasterView::RasterView(const Scene& scene, const RenderSettings& settings)
       renderer_(scene, settings.raster()),
       culler_(scene, renderer_.triangle_counts()) {}
 
+namespace {
+
+// Debug views of normals and depth keep one sample through the centre: a mean of normals or
+// depths across an edge is neither surface's. Nor is multisampling's resolve what ambient
+// occlusion is made from (the frame's normals and depth).
+bool averages_samples(RasterShading shading) {
+    return shading != RasterShading::kNormals && shading != RasterShading::kDepth;
+}
+
+}  // namespace
+
+int supersampled_frames(const RenderSettings& settings) {
+    return averages_samples(settings.shading) ? std::max(1, settings.samples_per_pixel) : 1;
+}
+
+Vec2 supersample_offset(int frame, int frames) {
+    // Sobol points shifted by half a stratum, so that their mean is the pixel's centre (the
+    // only point of one frame).
+    if (frames <= 1) return Vec2(0.0f);
+    const Vec2 u(float(sobol_dimension0(uint32_t(frame))) * 0x1p-32f,
+                 float(sobol_dimension1(uint32_t(frame))) * 0x1p-32f);
+    return glm::fract(u + Vec2(0.5f / float(frames))) - Vec2(0.5f);
+}
+
 const Image& RasterView::draw(const Camera& camera, const RenderSettings& settings,
                               CullStats& stats, DisplayOutput* display, Vec2 subpixel) {
-    renderer_.resize(settings.width, settings.height);
+    const bool one_sample =
+        !averages_samples(settings.shading) || settings.shading == RasterShading::kAo;
+    renderer_.resize(settings.width, settings.height, one_sample ? 1 : settings.msaa);
     const float aspect = float(settings.width) / float(settings.height);
     // The culler's portal, occluder and fog stages reason from an eye point.
     const CullLevel level = camera.projection == Projection::kPerspective
@@ -32,24 +60,14 @@ Image RasterView::map(const Camera& camera, float aspect, int size) const {
 }
 
 void render_raster_view(const RenderRequest& request, PartialFilm& film, RenderStatus& status) {
-    // Debug views of normals and depth keep one sample through the centre: a mean of normals or
-    // depths across an edge is neither surface's. Nor is multisampling's resolve what ambient
-    // occlusion is made from (the frame's normals and depth).
-    const bool averaged = request.settings.shading != RasterShading::kNormals &&
-                          request.settings.shading != RasterShading::kDepth;
-    RenderSettings settings = request.settings;
-    if (!averaged || settings.shading == RasterShading::kAo) settings.msaa = 1;
+    const RenderSettings& settings = request.settings;
     RasterView view(request.scene, settings);
     CullStats stats;
-    const int samples = averaged ? settings.samples_per_pixel : 1;
+    const int samples = supersampled_frames(settings);
     Image image;
     for (int i = 0; i < samples; ++i) {
-        // Sobol points shifted by half a stratum, so that their mean is the pixel's centre (the
-        // only point of one sample).
-        const Vec2 u(float(sobol_dimension0(uint32_t(i))) * 0x1p-32f,
-                     float(sobol_dimension1(uint32_t(i))) * 0x1p-32f);
-        const Vec2 at = glm::fract(u + Vec2(0.5f / float(samples))) - Vec2(0.5f);
-        const Image& frame = view.draw(request.scene.camera, settings, stats, nullptr, at);
+        const Image& frame = view.draw(request.scene.camera, settings, stats, nullptr,
+                                       supersample_offset(i, samples));
         if (i == 0) {
             image = frame;
             continue;

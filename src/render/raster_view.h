@@ -32,6 +32,12 @@ class RasterView {
     Image frame_;
 };
 
+// How many frames `raster` averages for settings' spp: one for the normals and depth views.
+int supersampled_frames(const RenderSettings& settings);
+// Where frame `frame` of `frames` samples its pixels, off their centres (in pixels, within ±½):
+// a stratified (Sobol) pattern whose mean is the centre.
+Vec2 supersample_offset(int frame, int frames);
+
 // The method table's entry for `raster`: one RasterView frame from the scene's camera, with the
 // culling's statistics and map; with spp > 1 a radiance frame is supersampled, the mean in
 // linear light of spp frames each sampling its pixels at one point of a stratified (Sobol)

@@ -30,6 +30,9 @@ void draw_panel(const ViewerSession& session, const LoopTiming& timing) {
                 timing.frame_ms, frame.render_ms, timing.present_ms);
     if (method_info(settings.method).samples == SampleCount::kPasses)
         ImGui::Text("spp %u / %d%s", frame.passes, state.spp, frame.converged ? " (done)" : "");
+    else if (frame.passes > 0)  // a supersampled raster view
+        ImGui::Text("supersamples %u / %d%s", frame.passes, settings.samples_per_pixel,
+                    frame.converged ? " (done)" : "");
     const Vec3 eye = session.scene().camera.eye();
     ImGui::Text("eye %.3f, %.3f, %.3f  speed %.2f/s%s%s", double(eye.x), double(eye.y),
                 double(eye.z), double(session.speed()), state.walk ? "  walk" : "",

@@ -210,7 +210,7 @@ std::string ViewerSession::render_command(const std::string& output) const {
                         name_of(kCullLevelNames, settings_.cull));
         if (settings_.level_overlay) line += " --overlay";
     }
-    if (method.samples == SampleCount::kPasses)
+    if (method.samples == SampleCount::kPasses || frame_.passes > 1)
         line += fmt::format(" --spp {}", std::max<uint32_t>(frame_.passes, 1));
     line += fmt::format(" --width {} --height {}", settings_.width, settings_.height);
     if (camera_.moved())

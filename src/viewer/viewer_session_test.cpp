@@ -154,6 +154,27 @@ TEST(ViewerSession, ProgressivePassesAccumulateUntilTheCameraMoves) {
     EXPECT_TRUE(same_pixels(*s.last_frame().image, render(job, job.settings)));
 }
 
+// A raster view with spp > 1 supersamples while the camera is still, one frame of the pattern
+// at a time, and ends on the image of `glint render --spp N`; moving starts it over.
+TEST(ViewerSession, RasterSupersamplesAccumulateUntilTheCameraMoves) {
+    test::SceneJob job = scene_from_json(generate_level(10, 1).dump());
+    RenderSettings settings = Level::with_size(job.settings);
+    settings.samples_per_pixel = 4;
+    ViewerSession s{Scene(job), settings, ViewerStart{}};
+    for (int i = 1; i <= 2; ++i) EXPECT_EQ(s.advance(0.1).passes, uint32_t(i));
+    s.handle(key_down("w"));
+    EXPECT_EQ(s.advance(0.1).passes, 1u);
+    s.handle(key_up("w"));
+    for (int i = 2; i <= 4; ++i) EXPECT_EQ(s.advance(0.1).passes, uint32_t(i));
+    EXPECT_TRUE(s.last_frame().converged);
+    EXPECT_EQ(s.advance(0.1).passes, 4u);  // converged: no more frames
+    job.camera = s.scene().camera;
+    job.settings = s.settings();
+    EXPECT_EQ(job.settings.samples_per_pixel, 4);
+    EXPECT_TRUE(same_pixels(*s.last_frame().image, render(job, job.settings)));
+    EXPECT_NE(s.render_command("x.png").find("--spp 4"), std::string::npos);
+}
+
 TEST(ViewerSession, KeysMoveTheCameraBySpeedAndTime) {
     Level level;
     ViewerSession& s = level.session;
