@@ -29,6 +29,18 @@ struct GraphicsState {
     bool reverse_orientation = false;
 };
 
+// An integer parameter within [min, max], checked before it is converted (a huge or fractional
+// number would not fit an int, or be silently rounded).
+int whole_number(const PbrtParameters& p, const std::string& name, int fallback, int min, int max,
+                 const std::string& source, const std::string& line) {
+    const double v = p.number(name, fallback);
+    if (!(v >= min && v <= max) || v != std::floor(v))
+        throw InputError(source, line,
+                         "\"" + name + "\" must be a whole number from " + std::to_string(min) +
+                             " to " + std::to_string(max));
+    return int(v);
+}
+
 // F0 of a conductor of complex index η + ik at normal incidence.
 float conductor_f0(double eta, double k) {
     return float(((eta - 1) * (eta - 1) + k * k) / ((eta + 1) * (eta + 1) + k * k));
@@ -232,20 +244,21 @@ class PbrtImporter {
             if (!(camera_fov_ > 0.0 && camera_fov_ < 180.0))
                 throw InputError(source, line, "fov must be between 0 and 180");
         } else if (d == "Film") {
-            width_ = int(p.number("xresolution", 1280));
-            height_ = int(p.number("yresolution", 720));
-            if (width_ < 1 || height_ < 1 || width_ > 65536 || height_ > 65536)
-                throw InputError(source, line, "Film resolution out of range");
+            width_ = whole_number(p, "xresolution", 1280, 1, 65536, source, line);
+            height_ = whole_number(p, "yresolution", 720, 1, 65536, source, line);
             p.find("filename");
         } else if (d == "Sampler") {
             if (render_ && p.find("pixelsamples"))
-                render_->value["spp"] = int(p.number("pixelsamples", 16));
+                render_->value["spp"] =
+                    whole_number(p, "pixelsamples", 16, 1, 1 << 20, source, line);
         } else if (d == "Integrator") {
             if (type != "path" && type != "volpath")
                 warn_once(source, "Integrator \"" + type + "\" is rendered by glint's path tracer");
             if (render_) {
                 render_->value["integrator"] = "path";
-                if (p.find("maxdepth")) render_->value["max_depth"] = int(p.number("maxdepth", 5));
+                if (p.find("maxdepth"))
+                    render_->value["max_depth"] =
+                        whole_number(p, "maxdepth", 5, 0, 1024, source, line);
             }
         } else if (d == "PixelFilter" || d == "ColorSpace" || d == "Option") {
             warn_once(source, d + " is not supported; glint's own is used");

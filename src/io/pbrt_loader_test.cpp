@@ -107,8 +107,9 @@ TEST(Pbrt, MalformedFilesAreErrorsWithTheLineAndTheRestIsWarnedByName) {
     auto expect_error = [&](const std::string& text, const std::string& words) {
         std::string path = dir.file("bad.pbrt", text);
         Diagnostics diagnostics;
+        RenderSection render;  // the render settings a file sets are read too
         try {
-            load_scene(path, diagnostics);
+            load_scene(path, diagnostics, &render);
             ADD_FAILURE() << "accepted: " << text;
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
@@ -127,6 +128,11 @@ TEST(Pbrt, MalformedFilesAreErrorsWithTheLineAndTheRestIsWarnedByName) {
                  "bad.pbrt:3: the shape's transform is singular");
     expect_error("NamedMaterial \"nowhere\"", "no material named");
     expect_error("Include \"bad.pbrt\"", "Include nests deeper");
+    // Found by the fuzzer: converted to int before the range check, undefined behaviour.
+    expect_error("Sampler \"halton\" \"integer pixelsamples\" 4.4e95",
+                 "bad.pbrt:1: \"pixelsamples\" must be a whole number from 1 to 1048576");
+    expect_error("Film \"rgb\" \"integer xresolution\" 1e95", "\"xresolution\" must be");
+    expect_error("Integrator \"path\" \"integer maxdepth\" -1e40", "\"maxdepth\" must be");
 
     std::string path = dir.file("warn.pbrt",
                                 "WorldBegin\nMakeNamedMedium \"fog\" \"string type\" "
