@@ -139,14 +139,22 @@ class ShadingOf final : public DrawShading {
         if (x0 > x1 || y0 > y1) return;
         const TrianglePixels p(t);
         const std::span<const SampleOffset> pattern = msaa_pattern(target.samples);
-        // A sample's edge functions differ from the centre's by a constant per edge.
+        // A sample's edge functions differ from the centre's by a constant per edge, and so do
+        // its shading barycentrics.
         int64_t to_sample[kMaxMsaaSamples][3];
-        for (int s = 0; s < target.samples; ++s)
+        float sample_plane[kMaxMsaaSamples][2][3];
+        for (int s = 0; s < target.samples; ++s) {
             for (int e = 0; e < 3; ++e) {
                 const int a = (e + 1) % 3, b = (e + 2) % 3;
                 to_sample[s][e] = (t.x[b] - t.x[a]) * pattern[size_t(s)].y -
                                   (t.y[b] - t.y[a]) * pattern[size_t(s)].x;
             }
+            for (int k = 0; k < 2; ++k) {
+                sample_plane[s][k][0] = t.shading[k][0];
+                sample_plane[s][k][1] = t.shading[k][1];
+                sample_plane[s][k][2] = shading_plane_at(t.shading[k], pattern[size_t(s)]);
+            }
+        }
         const int width = target.width();
         int64_t row[3];
         p.edges_at(x0, y0, row);
@@ -155,7 +163,8 @@ class ShadingOf final : public DrawShading {
             for (int x = x0; x <= x1; ++x) {
                 const size_t at = size_t(y) * size_t(width) + size_t(x);
                 unsigned passed = 0;
-                float depth[kMaxMsaaSamples], first_b0 = 0.0f, first_b1 = 0.0f;
+                float depth[kMaxMsaaSamples];
+                int first = -1;
                 for (int s = 0; s < target.samples; ++s) {
                     const int64_t ws[3] = {w[0] + to_sample[s][0], w[1] + to_sample[s][1],
                                            w[2] + to_sample[s][2]};
@@ -163,15 +172,18 @@ class ShadingOf final : public DrawShading {
                     float b0, b1;
                     depth[s] = p.inverse_w(ws, b0, b1);
                     if (!(depth[s] > target.depth_plane(s)[at])) continue;
-                    if (passed == 0) {
-                        first_b0 = b0;
-                        first_b1 = b1;
-                    }
+                    if (passed == 0) first = s;
                     passed |= 1u << s;
                 }
                 if (passed != 0) {
-                    float b0 = first_b0, b1 = first_b1;
-                    if ((w[0] | w[1] | w[2]) >= 0) p.inverse_w(w, b0, b1);
+                    float b0, b1;
+                    if ((w[0] | w[1] | w[2]) >= 0) {
+                        p.shading_barycentrics(x, y, b0, b1);
+                    } else {
+                        const float u = float(x - t.ref_x) + 0.5f, v = float(y - t.ref_y) + 0.5f;
+                        b0 = TrianglePixels::shading_barycentric(sample_plane[first][0], u, v);
+                        b1 = TrianglePixels::shading_barycentric(sample_plane[first][1], u, v);
+                    }
                     const auto color = shade_pixel(shader_, p, varyings_over_w, b0, b1);
                     for (unsigned m = passed; m != 0; m &= m - 1) {
                         const int s = std::countr_zero(m);

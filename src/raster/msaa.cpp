@@ -33,6 +33,11 @@ std::span<const SampleOffset> msaa_pattern(int samples) {
     }
 }
 
+float shading_plane_at(const float plane[3], SampleOffset offset) {
+    return plane[2] + (plane[0] * (float(offset.x) / float(kSubpixel)) +
+                       plane[1] * (float(offset.y) / float(kSubpixel)));
+}
+
 bool triangle_at_sample(const TriangleEdges& t, SampleOffset offset, int width, int height,
                         TriangleEdges& out) {
     out = t;
@@ -40,6 +45,7 @@ bool triangle_at_sample(const TriangleEdges& t, SampleOffset offset, int width, 
         out.x[k] -= offset.x;
         out.y[k] -= offset.y;
     }
+    for (int k = 0; k < 2; ++k) out.shading[k][2] = shading_plane_at(t.shading[k], offset);
     return set_pixel_bounds(out, width, height);
 }
 

@@ -33,5 +33,8 @@ std::span<const SampleOffset> msaa_pattern(int samples);
 // lie inside (false: none in the viewport).
 bool triangle_at_sample(const TriangleEdges& t, SampleOffset offset, int width, int height,
                         TriangleEdges& out);
+// The constant term of a shading barycentric's plane (TriangleEdges::shading) as the sample at
+// `offset` sees it: the plane's value at the sample where the original has it at the centre.
+float shading_plane_at(const float plane[3], SampleOffset offset);
 
 }  // namespace glint

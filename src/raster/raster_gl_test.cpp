@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <optional>
 
 #include "film/tone_map.h"
@@ -33,8 +34,10 @@ struct GlMaterial {
 };
 
 const GlMaterial kGround{dvec3(0.0), dvec3(0.5), dvec3(0.8, 0.7, 0.6), dvec3(0.3), 16.0};
-const GlMaterial kBall{dvec3(0.05, 0.0, 0.0), dvec3(0.3, 0.5, 0.9), dvec3(0.3, 0.5, 0.9),
-                       dvec3(0.8), 40.0};
+// No GL_EMISSION: glint's emissive surfaces light the others (area lights, in the rasterizer
+// too), which GL's emission term does not; an emissive ball lit the ground by up to 0.8 of a
+// level here.
+const GlMaterial kBall{dvec3(0.0), dvec3(0.3, 0.5, 0.9), dvec3(0.3, 0.5, 0.9), dvec3(0.8), 40.0};
 const dvec3 kGlobalAmbient(0.1);
 
 Material to_material(const GlMaterial& gl) {
@@ -155,9 +158,9 @@ std::optional<Hit> nearest_hit(const Scene& scene, dvec3 origin, dvec3 direction
     return best;
 }
 
-// The fraction of pixels whose 8-bit value is within one level of the GL reference in every
+// The fraction of pixels whose 8-bit value is within `levels` of the GL reference in every
 // channel.
-double fraction_matching_gl(const GlScene& gl, const Image& image) {
+double fraction_matching_gl(const GlScene& gl, const Image& image, int levels = 1) {
     const test::SceneJob& scene = gl.scene;
     const int width = scene.settings.width, height = scene.settings.height;
     std::vector<uint8_t> bytes = to_linear_rgb8(image);
@@ -190,7 +193,7 @@ double fraction_matching_gl(const GlScene& gl, const Image& image) {
             for (int c = 0; c < 3; ++c) {
                 int want = int(std::floor(expected[c] * 255.0 + 0.5));
                 int got = bytes[3 * (size_t(y) * size_t(width) + size_t(x)) + size_t(c)];
-                ok = ok && std::abs(got - want) <= 1;
+                ok = ok && std::abs(got - want) <= levels;
             }
             matching += ok;
         }
@@ -209,7 +212,11 @@ TEST(RasterGl, GouraudMatchesFixedFunctionGlWithEveryViewerAndFog) {
                                     "density": 0.12, "color": [0.6, 0.65, 0.7]})"}) {
             SCOPED_TRACE(std::string(local_viewer ? "local viewer, " : "infinite viewer, ") + fog);
             GlScene gl = make_scene(local_viewer, fog);
-            EXPECT_GE(fraction_matching_gl(gl, render(gl.scene, 0, nullptr)), 0.999);
+            const Image image = render(gl.scene, 0, nullptr);
+            const double identical = fraction_matching_gl(gl, image, 0);
+            std::printf("identical 8-bit pixels: %.4f\n", identical);
+            EXPECT_GE(identical, 0.999);
+            EXPECT_EQ(fraction_matching_gl(gl, image), 1.0);
         }
 }
 

@@ -65,7 +65,8 @@ void TileDepth::shading_points(const TriangleEdges& t, const Tile& tile, const u
         p.edges_at(tile.x0 + pixel % kMaxTileSize, tile.y0 + pixel / kMaxTileSize, w);
         if ((w[0] | w[1] | w[2]) >= 0) {
             float b0, b1;
-            p.inverse_w(w, b0, b1);
+            p.shading_barycentrics(tile.x0 + pixel % kMaxTileSize, tile.y0 + pixel / kMaxTileSize,
+                                   b0, b1);
             shading_[0][size_t(pixel)] = b0;
             shading_[1][size_t(pixel)] = b1;
             continue;
@@ -83,9 +84,10 @@ void TileDepth::shading_points(const TriangleEdges& t, const Tile& tile, const u
 // outside columns [first, last] are not covered. Returns whether a pixel was won.
 GLINT_VECTOR_CLONES
 bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, int first, int last,
-                         float* depth, int tile_row, uint32_t entry, Plane& plane) {
+                         float* depth, int tile_row, uint32_t entry, Plane& plane, int y) {
     const TriangleEdges& t = p.t;
-    alignas(32) float b0[kBlock], b1[kBlock], inv_w[kBlock];
+    alignas(32) float b0[kBlock], b1[kBlock], inv_w[kBlock], s0[kBlock], s1[kBlock];
+    const float v = float(y - t.ref_y) + 0.5f;
     alignas(32) int32_t covered[kBlock], on_edge[kBlock];
     for (int i = 0; i < kBlock; ++i) {
         const int64_t w0 = w[0] + i * p.step_x[0], w1 = w[1] + i * p.step_x[1],
@@ -97,6 +99,9 @@ bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, in
         b1[i] = float(w1 - t.bias[1]) * p.inv_area;
         const float b2 = 1.0f - b0[i] - b1[i];
         inv_w[i] = b0[i] * t.depth[0] + b1[i] * t.depth[1] + b2 * t.depth[2];
+        const float u = float(x - t.ref_x) + 0.5f;
+        s0[i] = TrianglePixels::shading_barycentric(t.shading[0], u, v);
+        s1[i] = TrianglePixels::shading_barycentric(t.shading[1], u, v);
     }
     int32_t any_on_edge = 0;
     for (int i = 0; i < kBlock; ++i) any_on_edge |= on_edge[i];
@@ -118,8 +123,8 @@ bool TileDepth::draw_row(const TrianglePixels& p, const int64_t w[3], int x0, in
         const bool wins = covered[i] && inv_w[i] > depth[i];
         depth[i] = wins ? inv_w[i] : depth[i];
         won[i] = wins ? entry : won[i];
-        won_b0[i] = wins ? b0[i] : won_b0[i];
-        won_b1[i] = wins ? b1[i] : won_b1[i];
+        won_b0[i] = wins ? s0[i] : won_b0[i];
+        won_b1[i] = wins ? s1[i] : won_b1[i];
         wrote |= int32_t(wins);
     }
     return wrote != 0;
@@ -168,10 +173,10 @@ void TileDepth::draw_plane(const TriangleEdges& t, FrameBuffer& target, const Ti
             if (block_x0 + kBlock <= tile.x1) {
                 for (int e = 0; e < 3; ++e) row[e] -= p.step_x[e] * (bx0 - block_x0);
                 for (int y = by0; y <= by1; ++y) {
-                    wrote |=
-                        draw_row(p, row, block_x0, bx0, bx1,
-                                 &depth_plane[size_t(y) * size_t(width) + size_t(block_x0)],
-                                 (y - tile.y0) * kMaxTileSize + block_x0 - tile.x0, entry, plane);
+                    wrote |= draw_row(p, row, block_x0, bx0, bx1,
+                                      &depth_plane[size_t(y) * size_t(width) + size_t(block_x0)],
+                                      (y - tile.y0) * kMaxTileSize + block_x0 - tile.x0, entry,
+                                      plane, y);
                     for (int e = 0; e < 3; ++e) row[e] += p.step_y[e];
                 }
             } else {
@@ -185,6 +190,7 @@ void TileDepth::draw_plane(const TriangleEdges& t, FrameBuffer& target, const Ti
                             const float inv_w = p.inverse_w(w, b0, b1);
                             if (inv_w > depth[x]) {
                                 depth[x] = inv_w;
+                                p.shading_barycentrics(x, y, b0, b1);
                                 const size_t at =
                                     size_t((y - tile.y0) * kMaxTileSize + x - tile.x0);
                                 plane.won_by[at] = entry;

@@ -40,8 +40,8 @@ class TileDepth {
     template <typename F>
     void for_each_sample_winner(uint32_t first, uint32_t last, F&& f);
 
-    // The first two barycentrics at which each pixel was won (TrianglePixels::inverse_w's), by
-    // tile-local pixel: the pixel's shading needs them again. With several samples: sample 0's.
+    // The shading barycentrics (TrianglePixels::shading_barycentrics) of each pixel's winner,
+    // by tile-local pixel. With several samples: sample 0's.
     const float* barycentric(int which) const { return planes_[0].barycentrics[which].data(); }
     // Several samples: where each of the triangle's listed pixels is shaded — its centre when
     // the triangle covers it, otherwise the first sample it won there (so that the varyings are
@@ -64,7 +64,7 @@ class TileDepth {
                     int sample);
     void update_block(const FrameBuffer& target, const Tile& tile, int bx, int by, int sample);
     bool draw_row(const TrianglePixels& p, const int64_t w[3], int x0, int first, int last,
-                  float* depth, int tile_row, uint32_t entry, Plane& plane);
+                  float* depth, int tile_row, uint32_t entry, Plane& plane, int y);
 
     int width_ = 0, height_ = 0;  // the tile's
     int samples_ = 1;

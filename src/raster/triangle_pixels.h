@@ -57,6 +57,17 @@ struct TrianglePixels {
         return (w[0] == 0) | (w[1] == 0) | (w[2] == 0) ? inverse_w_inside_edges(inv_w, w) : inv_w;
     }
 
+    // The barycentrics the varyings are interpolated with at a pixel's centre (tile-local or
+    // not: u and v are the centre less the triangle's reference pixel).
+    static float shading_barycentric(const float plane[3], float u, float v) {
+        return plane[0] * u + plane[1] * v + plane[2];
+    }
+    void shading_barycentrics(int x, int y, float& b0, float& b1) const {
+        const float u = float(x - t.ref_x) + 0.5f, v = float(y - t.ref_y) + 0.5f;
+        b0 = shading_barycentric(t.shading[0], u, v);
+        b1 = shading_barycentric(t.shading[1], u, v);
+    }
+
     // The largest 1/w any pixel of the triangle can get: its corners' (inverse_w stays within
     // them up to a few rounding steps), with a margin far above those.
     float nearest_inverse_w() const {
@@ -85,9 +96,9 @@ struct TrianglePixels {
     }
 };
 
-// The shader's colour at a covered pixel with barycentrics (b0, b1): the varyings interpolated
-// perspective-correctly (v/w and 1/w are linear in screen space) and, for shaders that use
-// them, their derivatives from the same planes one pixel to the right and one below.
+// The shader's colour at a covered pixel with shading barycentrics (b0, b1): the varyings
+// interpolated perspective-correctly (v/w and 1/w are linear in screen space) and, for shaders that
+// use them, their derivatives from the same planes one pixel to the right and one below.
 // `varyings_over_w`: the three corners' varyings divided by w, S::kVaryings floats each.
 template <Shader S>
 auto shade_pixel(const S& shader, const TrianglePixels& p, const float* varyings_over_w, float b0,
@@ -109,8 +120,8 @@ auto shade_pixel(const S& shader, const TrianglePixels& p, const float* varyings
         return shader.pixel(Fragment{varyings, kNone, kNone, t.front_facing});
     }
     Varyings right, below, ddx, ddy;
-    interpolate(b0 + float(p.step_x[0]) * p.inv_area, b1 + float(p.step_x[1]) * p.inv_area, right);
-    interpolate(b0 + float(p.step_y[0]) * p.inv_area, b1 + float(p.step_y[1]) * p.inv_area, below);
+    interpolate(b0 + t.shading[0][0], b1 + t.shading[1][0], right);
+    interpolate(b0 + t.shading[0][1], b1 + t.shading[1][1], below);
     for (int i = 0; i < S::kVaryings; ++i) {
         ddx.v[i] = right.v[i] - varyings.v[i];
         ddy.v[i] = below.v[i] - varyings.v[i];

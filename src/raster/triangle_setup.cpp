@@ -47,6 +47,35 @@ bool owns_its_pixels(FillRule rule, int64_t ax, int64_t ay, int64_t bx, int64_t 
     return by < ay;
 }
 
+// Barycentrics 0 and 1 of the unsnapped corners (sx, sy) as planes over pixel centres, relative
+// to corner 0's pixel (TriangleEdges::shading). Where the unsnapped corners are (nearly) in a
+// line though the snapped ones are not, the snapped corners' planes instead.
+void set_shading_planes(TriangleEdges& t, const float sx[3], const float sy[3]) {
+    t.ref_x = int(t.x[0] >> kSubpixelBits);
+    t.ref_y = int(t.y[0] >> kSubpixelBits);
+    double x[3], y[3];
+    for (int k = 0; k < 3; ++k) {
+        x[k] = double(sx[k]) - t.ref_x;
+        y[k] = double(sy[k]) - t.ref_y;
+    }
+    double d = (x[1] - x[0]) * (y[2] - y[0]) - (y[1] - y[0]) * (x[2] - x[0]);
+    const double snapped = double(t.area) / double(kSubpixel * kSubpixel);
+    if (!(d > 0.5 * snapped)) {
+        for (int k = 0; k < 3; ++k) {
+            x[k] = double(t.x[k]) / kSubpixel - t.ref_x;
+            y[k] = double(t.y[k]) / kSubpixel - t.ref_y;
+        }
+        d = snapped;
+    }
+    // Barycentric k is the area of (p, corner k + 1, corner k + 2) over the whole.
+    for (int k = 0; k < 2; ++k) {
+        const int a = (k + 1) % 3, b = (k + 2) % 3;
+        t.shading[k][0] = float((y[a] - y[b]) / d);
+        t.shading[k][1] = float((x[b] - x[a]) / d);
+        t.shading[k][2] = float((x[a] * y[b] - x[b] * y[a]) / d);
+    }
+}
+
 bool setup(const ClipVertex* const v[3], int varying_count, int width, int height, CullMode cull,
            FillRule fill_rule, DepthKey depth, int64_t sample_reach, ScreenTriangle& out) {
     TriangleEdges& t = out.edges;
@@ -75,12 +104,15 @@ bool setup(const ClipVertex* const v[3], int varying_count, int width, int heigh
         std::swap(t.y[1], t.y[2]);
         std::swap(t.inv_w[1], t.inv_w[2]);
         std::swap(t.depth[1], t.depth[2]);
+        std::swap(sx[1], sx[2]);
+        std::swap(sy[1], sy[2]);
         std::swap_ranges(out.varyings_over_w + varying_count,
                          out.varyings_over_w + 2 * varying_count,
                          out.varyings_over_w + 2 * varying_count);
         area = -area;
     }
     t.area = area;
+    set_shading_planes(t, sx, sy);
     for (int e = 0; e < 3; ++e) {
         int a = (e + 1) % 3, b = (e + 2) % 3;  // edge e is opposite corner e
         t.bias[e] = owns_its_pixels(fill_rule, t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;

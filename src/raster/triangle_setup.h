@@ -24,10 +24,18 @@ inline constexpr int64_t kSubpixel = int64_t(1) << kSubpixelBits;
 // A triangle ready to rasterize: snapped screen corners ordered so that its area is positive,
 // 1/w (with varyings/w for perspective-correct interpolation), the depth test's key,
 // its clamped pixel bounds, and the fill rule's bias of each edge.
+//
+// Coverage and depth come from the snapped corners (exact edge functions: watertight); the
+// varyings are interpolated by the barycentrics of the corners as projected, unsnapped, as
+// OpenGL implementations do (llvmpipe snaps only for coverage): `shading` holds barycentrics 0
+// and 1 as planes over pixel centres, b = a·u + b·v + c with (u, v) the centre less the
+// reference pixel (ref_x, ref_y), where the plane's values stay small.
 struct TriangleEdges {
     int64_t x[3], y[3];
-    float inv_w[3];                  // for perspective-correct interpolation
-    float depth[3];                  // the depth test's key (DepthKey)
+    float inv_w[3];       // for perspective-correct interpolation
+    float depth[3];       // the depth test's key (DepthKey)
+    float shading[2][3];  // a, b, c of shading barycentrics 0 and 1
+    int ref_x, ref_y;
     int min_x, min_y, max_x, max_y;  // inclusive pixel bounds inside the viewport
     int64_t bias[3];                 // 0 for the edges that own their pixels, −1 otherwise
     int64_t area;                    // twice the area, in subpixel² units
