@@ -56,7 +56,7 @@ TEST(RasterFog, MatchesTheGlEquationsInEightBits) {
         Image image = render(scene, 0, nullptr);
         std::vector<uint8_t> bytes = to_linear_rgb8(image);
         CameraRays rays(scene.camera, 96, 64);
-        size_t pixels = 0, within_one_level = 0;
+        size_t pixels = 0, within_one_level = 0, identical = 0;
         for (int y = 0; y < 64; ++y)
             for (int x = 0; x < 96; ++x) {
                 Ray r = rays.generate(Vec2(x + 0.5f, y + 0.5f));
@@ -64,17 +64,21 @@ TEST(RasterFog, MatchesTheGlEquationsInEightBits) {
                 Vec3 p = r.at(-r.origin.y / r.direction.y);
                 if (p.z < -49.0f || std::fabs(p.x) > 29.0f) continue;
                 glm::dvec3 expected = glm::clamp(gl_reference(p, scene.fog), 0.0, 1.0);
-                bool ok = true;
+                bool ok = true, same = true;
                 for (int c = 0; c < 3; ++c) {
                     int want = int(std::floor(expected[c] * 255.0 + 0.5));
-                    ok = ok && std::abs(int(bytes[3 * (size_t(y) * 96 + size_t(x)) + size_t(c)]) -
-                                        want) <= 1;
+                    const int off =
+                        std::abs(int(bytes[3 * (size_t(y) * 96 + size_t(x)) + size_t(c)]) - want);
+                    ok = ok && off <= 1;
+                    same = same && off == 0;
                 }
                 ++pixels;
                 within_one_level += ok;
+                identical += same;
             }
         EXPECT_GT(pixels, 2000u);
-        EXPECT_GE(double(within_one_level), 0.999 * double(pixels));
+        EXPECT_EQ(within_one_level, pixels);
+        EXPECT_GE(double(identical), 0.999 * double(pixels));
     }
 }
 
