@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     // (the bare environment through the same camera): the object, without the sky around it.
     const bool masked = argc == 5 && std::string(argv[3]) == "--mask-differs-from";
     if (argc != 3 && !masked) {
-        fmt::print(stderr, "usage: image_compare IMAGE REFERENCE [--mask-differs-from BACKGROUND]\n");
+        fmt::print(stderr,
+                   "usage: image_compare IMAGE REFERENCE [--mask-differs-from BACKGROUND]\n");
         return 2;
     }
     try {

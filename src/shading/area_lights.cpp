@@ -41,7 +41,8 @@ std::vector<EmissiveTriangle> collect_emissive_triangles(const Scene& scene) {
         for (TriangleBatch& batch : tessellate_instance(scene, inst, Vec3(0.0f), 0.0f)) {
             place_in_world(batch, inst.world_from_object);
             for (size_t k = 0; k + 2 < batch.indices.size(); k += 3)
-                add_triangle(scene, inst, uint32_t(k / 3), m, batch.vertices[batch.indices[k]].position,
+                add_triangle(scene, inst, uint32_t(k / 3), m,
+                             batch.vertices[batch.indices[k]].position,
                              batch.vertices[batch.indices[k + 1]].position,
                              batch.vertices[batch.indices[k + 2]].position, out);
         }
