@@ -25,3 +25,7 @@ target_link_libraries(raster_seams PRIVATE glint_render glint_test_support)
 # The viewer's frame loop along a generated level's camera path (glint view).
 add_executable(viewer_bench viewer_bench.cpp)
 target_link_libraries(viewer_bench PRIVATE glint_viewer glint_render glint_test_support)
+
+# Many lights: forward against deferred shading with lights culled per tile.
+add_executable(lights_bench lights_bench.cpp)
+target_link_libraries(lights_bench PRIVATE glint_render)

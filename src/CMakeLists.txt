@@ -48,7 +48,7 @@ glint_layer(trace USES core scene film shading accel
             trace/texture_footprint.cpp trace/whitted.cpp)
 
 glint_layer(raster USES core scene film shading
-    SOURCES raster/fog_tessellation.cpp raster/raster_renderer.cpp raster/rasterizer.cpp raster/shadow_maps.cpp raster/area_light_shading.cpp raster/screen_space_ao.cpp raster/msaa.cpp raster/tile_depth.cpp raster/triangle_setup.cpp)
+    SOURCES raster/fog_tessellation.cpp raster/raster_renderer.cpp raster/rasterizer.cpp raster/shadow_maps.cpp raster/area_light_shading.cpp raster/screen_space_ao.cpp raster/msaa.cpp raster/tile_depth.cpp raster/triangle_setup.cpp raster/deferred_lighting.cpp)
 
 glint_layer(radiosity USES core scene shading accel
     SOURCES radiosity/patch_mesh.cpp radiosity/radiosity_lookup.cpp

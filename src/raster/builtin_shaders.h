@@ -34,6 +34,9 @@ struct ShaderUniforms {
     const ShadowMaps* shadows = nullptr;  // the lights' shadows; null: none
     // The emissive triangles as lights (their shadows follow the punctual lights' in `shadows`).
     const std::vector<RasterAreaLight>* area_lights = nullptr;
+    // The punctual lights to shade with, indices into scene->lights in increasing order (the
+    // others must add nothing where the shader runs); null: all of them.
+    const std::vector<uint32_t>* lights = nullptr;
 
     Vec3 world_position(const VertexInput& in) const { return in.position; }
     Vec3 world_normal(const VertexInput& in) const { return in.normal; }
@@ -177,12 +180,20 @@ inline Color classic_reflection(const ShaderUniforms& u, Vec3 p, const SurfaceNo
     const Vec3 to_eye =
         u.infinite_viewer == Vec3(0.0f) ? glm::normalize(u.eye - p) : u.infinite_viewer;
     Color out = t.occlusion * s.ambient * u.scene->ambient_light;
-    for (size_t i = 0; i < u.scene->lights.size(); ++i) {
+    auto add_light = [&](size_t i) {
         LightSample sample = sample_light(u.scene->lights[i], p);
+        // Past its range (or its cone) a light adds exactly nothing: no shadow lookup for it.
+        if (sample.intensity == Color(0.0f) && sample.ambient == Color(0.0f) &&
+            sample.specular == Color(0.0f))
+            return;
         cast_shadow(u.shadows, i, p, normals.shading, sample);
         sample.ambient *= t.occlusion;
         out += direct_light_term(*u.material, t, s, normals, to_eye, sample);
-    }
+    };
+    if (u.lights)
+        for (uint32_t i : *u.lights) add_light(i);
+    else
+        for (size_t i = 0; i < u.scene->lights.size(); ++i) add_light(i);
     if (u.area_lights && !u.area_lights->empty()) {
         // Lambertian reflection of the area lights' irradiance, as the ray tracers' classic
         // shading has it (no glossy term from area lights); metallic-roughness materials their

@@ -10,6 +10,7 @@
 #include "core/vector_clones.h"
 #include "raster/fragment_batch.h"
 #include "raster/frame_buffer.h"
+#include "raster/g_buffer.h"
 #include "raster/msaa.h"
 #include "raster/post_transform_cache.h"
 #include "raster/shader.h"
@@ -98,7 +99,8 @@ class ShadingOf final : public DrawShading {
         for (int i = 0; i < count; ++i) {
             float b0, b1;
             const size_t at = pixel_at(i, b0, b1);
-            target.color.pixels[at] = Color(shade_pixel(shader_, p, varyings_over_w, b0, b1));
+            const auto color = shade_at(p, varyings_over_w, b0, b1, target, at);
+            if (!(GBufferWriter<S> && target.g_buffer)) target.color.pixels[at] = Color(color);
         }
     }
     // The pixels kBatch at a time; pixel_at(i, b0, b1) gives pixel i's place and barycentrics.
@@ -184,7 +186,7 @@ class ShadingOf final : public DrawShading {
                         b0 = TrianglePixels::shading_barycentric(sample_plane[first][0], u, v);
                         b1 = TrianglePixels::shading_barycentric(sample_plane[first][1], u, v);
                     }
-                    const auto color = shade_pixel(shader_, p, varyings_over_w, b0, b1);
+                    const auto color = shade_at(p, varyings_over_w, b0, b1, target, at);
                     for (unsigned m = passed; m != 0; m &= m - 1) {
                         const int s = std::countr_zero(m);
                         write(color, depth[s], target.depth_plane(s)[at],
@@ -198,6 +200,17 @@ class ShadingOf final : public DrawShading {
     }
 
   private:
+    // The fragment's colour, or, into a target with a G-buffer, its coverage with its surface
+    // stored there.
+    auto shade_at(const TrianglePixels& p, const float* varyings_over_w, float b0, float b1,
+                  FrameBuffer& target, size_t at) const {
+        if constexpr (GBufferWriter<S>)
+            if (target.g_buffer)
+                return shade_fragment(shader_, p, varyings_over_w, b0, b1, [&](const Fragment& f) {
+                    return shader_.pixel(f, *target.g_buffer, at);
+                });
+        return shade_pixel(shader_, p, varyings_over_w, b0, b1);
+    }
     // A forward fragment's colour (and depth, where it writes it) into a pixel or sample.
     template <typename C>
     void write(const C& color, float inv_w, float& nearest, Color& pixel) const {

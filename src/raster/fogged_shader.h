@@ -6,6 +6,27 @@
 
 namespace glint {
 
+// The colour c of world point p fogged, `carried` the fog value interpolated from the vertices
+// (carried_fog): the factor per vertex, the distance per vertex (factor per pixel;
+// vertex_fog.h), or neither (both per pixel from p). Height fog is integrated per pixel along
+// the eye segment in every mode.
+inline Color fogged(const SceneFog& fog, Color c, Vec3 p, float carried) {
+    const FogSettings& settings = *fog.context.settings;
+    if (settings.mode != FogMode::kNone) {
+        const float screen = screen_fog(settings, fog.view, carried, p.x, p.y, p.z);
+        float f = settings.evaluation == FogEvaluation::kVertex ? glm::clamp(screen, 0.0f, 1.0f)
+                  : settings.evaluation == FogEvaluation::kCoordinate
+                      ? fog_factor(settings, screen)
+                      : fog_factor(settings, fog_distance(settings, fog.view, p));
+        c = blend_fog(c, f, settings.color);
+    }
+    if (!settings.height.enabled) return c;
+    Vec3 to_point = p - fog.view.eye;
+    float length = glm::length(to_point);
+    return length > 0.0f ? apply_height_fog(fog.context, c, fog.view.eye, to_point / length, length)
+                         : c;
+}
+
 // Adds the scene's fog to any built-in shader, evaluated where FogSettings::evaluation says:
 // the factor per vertex (interpolated), the distance per vertex (interpolated, factor per
 // pixel; vertex_fog.h), or both per pixel from the interpolated world position. Height fog is
@@ -53,24 +74,8 @@ struct FoggedShader {
 
   private:
     Color fog_pixel(Color c, const Varyings& v) const {
-        const FogSettings& settings = *fog->context.settings;
-        Vec3 p(v.v[S::kVaryings + 0], v.v[S::kVaryings + 1], v.v[S::kVaryings + 2]);
-        if (settings.mode != FogMode::kNone) {
-            const float carried =
-                screen_fog(settings, fog->view, v.v[S::kVaryings + 3], p.x, p.y, p.z);
-            float f = settings.evaluation == FogEvaluation::kVertex
-                          ? glm::clamp(carried, 0.0f, 1.0f)
-                      : settings.evaluation == FogEvaluation::kCoordinate
-                          ? fog_factor(settings, carried)
-                          : fog_factor(settings, fog_distance(settings, fog->view, p));
-            c = blend_fog(c, f, settings.color);
-        }
-        if (!settings.height.enabled) return c;
-        Vec3 to_point = p - fog->view.eye;
-        float length = glm::length(to_point);
-        return length > 0.0f
-                   ? apply_height_fog(fog->context, c, fog->view.eye, to_point / length, length)
-                   : c;
+        const float* p = v.v + S::kVaryings;
+        return fogged(*fog, c, Vec3(p[0], p[1], p[2]), p[3]);
     }
 };
 

@@ -11,6 +11,8 @@ namespace glint {
 // Multisampling's most samples per pixel (msaa.h); every count is a power of two.
 inline constexpr int kMaxMsaaSamples = 8;
 
+struct GBuffer;
+
 // The rasterizer's render target: linear colour and, per pixel, 1/w of the nearest fragment so
 // far (0: nothing drawn). 1/w is affine in screen space like a z buffer's depth, and a float of
 // it keeps the same relative precision at every distance, where [0, 1] depth keeps almost none
@@ -25,6 +27,9 @@ struct FrameBuffer {
     std::vector<float> inverse_w;
     std::vector<Color> sample_color;  // empty with one sample
     int samples = 1;
+    // The deferred pipeline's surfaces (g_buffer.h), which shaders that write one fill in place
+    // of colour; null: none. One sample per pixel.
+    GBuffer* g_buffer = nullptr;
 
     FrameBuffer(int width, int height, Color background, int sample_count = 1)
         : color(width, height),

@@ -185,5 +185,34 @@ TEST(RasterFog, RasterAndRaycastImagesOfAFoggedSceneAgree) {
     EXPECT_GE(double(agree), 0.995 * double(drawn.pixels.size()));
 }
 
+// A blended surface in front of a fogged background is blended over the fogged background,
+// with its own fog: the background was once painted after blended surfaces, over them, which
+// took the glass for background and fogged it away.
+TEST(RasterFog, BlendedSurfacesShowOverAFoggedBackground) {
+    for (const RasterPipeline pipeline : {RasterPipeline::kForward, RasterPipeline::kDeferred}) {
+        test::SceneJob scene = test::scene_from_json(R"({
+            "render": {"width": 9, "height": 9, "integrator": "raster"},
+            "camera": {"eye": [0, 0, 0], "look_at": [0, 0, -1], "fov": 40},
+            "fog": {"mode": "exp", "density": 0.1, "color": [1, 1, 1], "background": true},
+            "materials": {"glass": {"base_color": [1, 0, 0], "unlit": true}},
+            "objects": [{"type": "polygon", "material": "glass",
+                         "vertices": [[-1, -1, -2], [1, -1, -2], [1, 1, -2], [-1, 1, -2]]}]})");
+        for (Material& m : scene.materials)
+            if (m.name == "glass") {
+                m.alpha_mode = AlphaMode::kBlend;
+                m.alpha = 0.5f;
+            }
+        scene.settings.pipeline = pipeline;
+        const Color c = test::render(scene, 0, nullptr).at(4, 4);
+        // The glass at distance 2, fogged by e^−0.2, blended half over the white of the fog.
+        const float f = std::exp(-0.2f);
+        const Color glass = f * Color(1, 0, 0) + (1.0f - f) * Color(1.0f);
+        const Color expected = 0.5f * glass + 0.5f * Color(1.0f);
+        EXPECT_NEAR(c.x, expected.x, 1e-4f);
+        EXPECT_NEAR(c.y, expected.y, 1e-4f);
+        EXPECT_NEAR(c.z, expected.z, 1e-4f);
+    }
+}
+
 }  // namespace
 }  // namespace glint

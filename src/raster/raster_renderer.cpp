@@ -6,8 +6,10 @@
 #include "core/error.h"
 #include "core/fnv1a.h"
 #include "raster/builtin_shaders.h"
+#include "raster/deferred_lighting.h"
 #include "raster/fog_tessellation.h"
 #include "raster/fogged_shader.h"
+#include "raster/g_buffer_shader.h"
 #include "raster/screen_space_ao.h"
 #include "scene/t_junctions.h"
 #include "shading/ambient_occlusion.h"
@@ -76,6 +78,8 @@ RasterRenderer::RasterRenderer(const Scene& scene, const RasterSettings& setting
     for (const Texture& t : scene.textures) mips_.emplace_back(t);
     area_lights_ = raster_area_lights(collect_emissive_triangles(scene), mips_);
     ao_radius_ = ambient_occlusion_radius(scene, settings.ao_radius);
+    g_buffer_layers_ = std::any_of(scene.materials.begin(), scene.materials.end(),
+                                   [](const Material& m) { return needs_g_buffer_layers(m); });
     if (environment_.view().has_map())
         image_based_lighting_ = std::make_unique<ImageBasedLighting>(environment_.view());
     instances_.reserve(scene.instances.size());
@@ -165,6 +169,8 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
     prepare_frame(camera, draw, shadowed);
     if (shadowed) update_shadows(camera);
     frame_shadows_ = shadowed ? &shadows_ : nullptr;
+    deferred_ = settings.pipeline == RasterPipeline::kDeferred &&
+                shading == RasterShading::kPhong && target_.samples == 1;
     // Opaque instances go nearest first, so that the depth test rejects what they hide before
     // it is shaded (by the distance from the eye to their bounds; ties keep the scene's order).
     for (size_t i = 0; i < instances_.size(); ++i) {
@@ -200,27 +206,45 @@ const Image& RasterRenderer::render(const Camera& camera, RasterShading shading,
         for (size_t b = prepared.frame_first; b < prepared.frame_first + prepared.frame_count; ++b)
             draw_batch(for_fog(frame_batches_[b]), camera, shading, fog);
     }
-    std::stable_sort(blended.begin(), blended.end(),
-                     [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (const auto& [distance, batch] : blended) draw_batch(*batch, camera, shading, fog);
     // Each tile, once drawn, gets its background and, when asked, its display bytes, while it is
-    // in cache.
+    // in cache; blended surfaces are drawn over the background, in a pass of their own.
     const bool painted = fog || (lit && environment_.view().has_map());
     const Mat4 world_from_clip = glm::inverse(subpixel_shift_ * scene_fog.view.clip_from_world);
     // Ambient occlusion is made from the finished frame's normals and depth.
     const bool occlusion = shading == RasterShading::kAo;
     const bool encoded = display && target_.color.content == ImageContent::kRadiance && !occlusion;
     if (encoded) display->bytes->resize(target_.color.pixels.size() * 3);
-    rasterizer_.finish(&clear, [&](const Tile& tile) {
-        if (painted) paint_background(target_, tile, world_from_clip, eye, environment_, fog);
-        if (!encoded) return;
-        for (int y = tile.y0; y < tile.y1; ++y) {
-            const size_t at = size_t(y) * size_t(target_.width()) + size_t(tile.x0);
-            display->encoder->encode_radiance(&target_.color.pixels[at].x,
-                                              size_t(tile.x1 - tile.x0) * 3,
-                                              display->bytes->data() + 3 * at);
-        }
-    });
+    auto finished = [&](bool paint, bool encode) {
+        return [=, this, &camera](const Tile& tile) {
+            if (paint && painted)
+                paint_background(target_, tile, world_from_clip, camera.eye(), environment_, fog);
+            if (!encode) return;
+            for (int y = tile.y0; y < tile.y1; ++y) {
+                const size_t at = size_t(y) * size_t(target_.width()) + size_t(tile.x0);
+                display->encoder->encode_radiance(&target_.color.pixels[at].x,
+                                                  size_t(tile.x1 - tile.x0) * 3,
+                                                  display->bytes->data() + 3 * at);
+            }
+        };
+    };
+    const bool last = blended.empty();
+    if (deferred_) {
+        g_buffer_.resize(target_.pixel_count(), g_buffer_layers_);
+        target_.g_buffer = &g_buffer_;
+        rasterizer_.finish(&clear);
+        target_.g_buffer = nullptr;
+        light_g_buffer(g_buffer_, uniforms(camera, nullptr), fog, target_,
+                       finished(true, encoded && last), &light_culling_);
+        deferred_ = false;  // blended surfaces are drawn forward
+    } else {
+        rasterizer_.finish(&clear, finished(true, encoded && last));
+    }
+    if (!last) {
+        std::stable_sort(blended.begin(), blended.end(),
+                         [](const auto& a, const auto& b) { return a.first > b.first; });
+        for (const auto& [distance, batch] : blended) draw_batch(*batch, camera, shading, fog);
+        rasterizer_.finish(nullptr, finished(false, encoded));
+    }
     if (display) display->encoded = encoded;
     if (occlusion) {
         screen_space_ambient_occlusion(target_, camera, aspect, ao_radius_, occlusion_);
@@ -302,22 +326,13 @@ void RasterRenderer::update_shadows(const Camera& camera) {
 
 void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera,
                                 RasterShading shading, const SceneFog* fog) {
-    const float aspect = float(settings_.width) / float(settings_.height);
     const Material& material = scene_.materials[size_t(batch.material)];
-    ShaderUniforms u{
-        subpixel_shift_ * camera.clip_from_view(aspect) * Mat4(Mat3(camera.view_from_world())),
-        camera.eye(),
-        &material,
-        &scene_,
-        &mips_,
-        settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2])),
-        image_based_lighting_.get(),
-        !has_textures(material)};
-    u.shadows = frame_shadows_;
-    u.area_lights = &area_lights_;
-    u.plain = u.untextured && !material.metallic_roughness && !material.unlit &&
-              !image_based_lighting_ && area_lights_.empty();
+    const ShaderUniforms u = uniforms(camera, &material);
     CullMode cull = material.one_sided ? CullMode::kBack : CullMode::kNone;
+    if (deferred_) {
+        rasterizer_.draw(GBufferShader{u, fog}, {&batch.vertices, &batch.indices}, cull);
+        return;
+    }
     if (material.unlit && (shading == RasterShading::kPhong || shading == RasterShading::kGouraud))
         shading = RasterShading::kUnlit;
     switch (shading) {
@@ -344,6 +359,24 @@ void RasterRenderer::draw_batch(const TriangleBatch& batch, const Camera& camera
             draw_with<UvShader>(rasterizer_, u, batch, cull, nullptr);
             break;
     }
+}
+
+ShaderUniforms RasterRenderer::uniforms(const Camera& camera, const Material* material) const {
+    const float aspect = float(settings_.width) / float(settings_.height);
+    ShaderUniforms u{
+        subpixel_shift_ * camera.clip_from_view(aspect) * Mat4(Mat3(camera.view_from_world())),
+        camera.eye(),
+        material,
+        &scene_,
+        &mips_,
+        settings_.local_viewer ? Vec3(0.0f) : glm::normalize(Vec3(camera.world_from_view[2])),
+        image_based_lighting_.get(),
+        material && !has_textures(*material)};
+    u.shadows = frame_shadows_;
+    u.area_lights = &area_lights_;
+    u.plain = material && u.untextured && !material->metallic_roughness && !material->unlit &&
+              !image_based_lighting_ && area_lights_.empty();
+    return u;
 }
 
 Image render_raster(const Scene& scene, const RasterSettings& settings, RasterShading shading) {

@@ -8,7 +8,9 @@
 #include "film/image.h"
 #include "film/tone_map.h"
 #include "raster/area_light_shading.h"
+#include "raster/deferred_lighting.h"
 #include "raster/frame_buffer.h"
+#include "raster/g_buffer.h"
 #include "raster/raster_settings.h"
 #include "raster/rasterizer.h"
 #include "raster/shadow_maps.h"
@@ -30,7 +32,9 @@ struct DisplayOutput {
 };
 
 // Draws every instance of a scene with the software rasterizer: one draw call per instance and
-// material, unlit materials with the unlit shader, one-sided materials back-face culled. The
+// material, unlit materials with the unlit shader, one-sided materials back-face culled; the
+// phong shading forward or deferred (RasterSettings::pipeline), blended surfaces always forward,
+// after the opaque ones and the background. The
 // emissive triangles light the scene as area lights (diffuse reflection, in closed form), and
 // every light casts shadows from shadow maps when the settings ask (blended surfaces cast
 // none); no reflections.
@@ -56,6 +60,8 @@ class RasterRenderer {
     std::vector<uint32_t> triangle_counts() const;
     // The last frame's shadow maps.
     const ShadowMaps& shadow_maps() const { return shadows_; }
+    // What the last deferred frame's light culling left to shade.
+    const LightCullingStats& light_culling() const { return light_culling_; }
 
   private:
     struct PreparedInstance {
@@ -72,6 +78,8 @@ class RasterRenderer {
     void update_shadows(const Camera& camera);
     void draw_batch(const TriangleBatch& batch, const Camera& camera, RasterShading shading,
                     const SceneFog* fog);
+    // The built-in shaders' uniforms for one material (null: for the lighting pass).
+    ShaderUniforms uniforms(const Camera& camera, const Material* material) const;
     // Tessellates an instance and places it in world space with its current transform (one
     // that moved: its T-junctions with the rest stay as they are).
     void place(PreparedInstance& prepared) const;
@@ -94,6 +102,12 @@ class RasterRenderer {
     Mat4 subpixel_shift_{1.0f};                  // this frame's, applied to clip positions
     float ao_radius_ = 1.0f;                     // the ao shading's (ambient_occlusion_radius)
     Image occlusion_;                            // the ao shading's result, swapped into the frame
+    // Deferred shading: whether this frame's opaque draws fill the G-buffer, and whether it
+    // keeps the layers some materials need (needs_g_buffer_layers).
+    bool deferred_ = false;
+    bool g_buffer_layers_ = false;
+    GBuffer g_buffer_;
+    LightCullingStats light_culling_;
     FrameBuffer target_;
     Rasterizer rasterizer_;
 };

@@ -31,6 +31,14 @@ enum class ShadowFilter : uint8_t { kOff, kHard, kPcf };
 inline constexpr NamedValue<ShadowFilter> kShadowFilterNames[] = {
     {"off", ShadowFilter::kOff}, {"hard", ShadowFilter::kHard}, {"pcf", ShadowFilter::kPcf}};
 
+// How lit (phong) frames are shaded: forward, each pixel lit as its triangle is drawn, or
+// deferred, the surfaces first written to a G-buffer and then lit in one pass, each screen tile
+// with only the lights whose range reaches it (deferred_lighting.h).
+enum class RasterPipeline : uint8_t { kForward, kDeferred };
+
+inline constexpr NamedValue<RasterPipeline> kRasterPipelineNames[] = {
+    {"forward", RasterPipeline::kForward}, {"deferred", RasterPipeline::kDeferred}};
+
 struct RasterSettings {
     int width = 640;  // pixels
     int height = 480;
@@ -44,6 +52,7 @@ struct RasterSettings {
     int shadow_map_size = 2048;  // texels on a side of every map
     float ao_radius = 0.0f;      // the ao shading's reach; 0: ambient_occlusion_radius's
     int msaa = 1;                // samples per pixel of coverage and depth (msaa.h)
+    RasterPipeline pipeline = RasterPipeline::kForward;
 };
 
 }  // namespace glint

@@ -96,13 +96,13 @@ struct TrianglePixels {
     }
 };
 
-// The shader's colour at a covered pixel with shading barycentrics (b0, b1): the varyings
-// interpolated perspective-correctly (v/w and 1/w are linear in screen space) and, for shaders that
-// use them, their derivatives from the same planes one pixel to the right and one below.
-// `varyings_over_w`: the three corners' varyings divided by w, S::kVaryings floats each.
-template <Shader S>
-auto shade_pixel(const S& shader, const TrianglePixels& p, const float* varyings_over_w, float b0,
-                 float b1) {
+// The fragment at a covered pixel with shading barycentrics (b0, b1), handed to `shade`: the
+// varyings interpolated perspective-correctly (v/w and 1/w are linear in screen space) and, for
+// shaders that use them, their derivatives from the same planes one pixel to the right and one
+// below. `varyings_over_w`: the three corners' varyings divided by w, S::kVaryings floats each.
+template <Shader S, typename Shade>
+auto shade_fragment(const S& shader, const TrianglePixels& p, const float* varyings_over_w,
+                    float b0, float b1, const Shade& shade) {
     const TriangleEdges& t = p.t;
     const float* v0 = varyings_over_w;
     const float* v1 = v0 + S::kVaryings;
@@ -117,7 +117,7 @@ auto shade_pixel(const S& shader, const TrianglePixels& p, const float* varyings
     interpolate(b0, b1, varyings);
     if (!uses_derivatives(shader)) {
         static constexpr Varyings kNone{};
-        return shader.pixel(Fragment{varyings, kNone, kNone, t.front_facing});
+        return shade(Fragment{varyings, kNone, kNone, t.front_facing});
     }
     Varyings right, below, ddx, ddy;
     interpolate(b0 + t.shading[0][0], b1 + t.shading[1][0], right);
@@ -126,7 +126,15 @@ auto shade_pixel(const S& shader, const TrianglePixels& p, const float* varyings
         ddx.v[i] = right.v[i] - varyings.v[i];
         ddy.v[i] = below.v[i] - varyings.v[i];
     }
-    return shader.pixel(Fragment{varyings, ddx, ddy, t.front_facing});
+    return shade(Fragment{varyings, ddx, ddy, t.front_facing});
+}
+
+// The shader's colour at a covered pixel (shade_fragment).
+template <Shader S>
+auto shade_pixel(const S& shader, const TrianglePixels& p, const float* varyings_over_w, float b0,
+                 float b1) {
+    return shade_fragment(shader, p, varyings_over_w, b0, b1,
+                          [&](const Fragment& f) { return shader.pixel(f); });
 }
 
 }  // namespace glint

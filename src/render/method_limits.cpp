@@ -87,6 +87,16 @@ void report_method_limits(const Scene& scene, const RenderSettings& settings,
                          std::string(name_of(kRasterShadingNames, settings.shading)) +
                          " shading keeps one sample per pixel; msaa " +
                          std::to_string(settings.msaa) + " is not used");
+    if (settings.pipeline == RasterPipeline::kDeferred) {
+        if (settings.shading != RasterShading::kPhong)
+            diagnostics.warn("raster: the deferred pipeline lights the phong shading; the " +
+                             std::string(name_of(kRasterShadingNames, settings.shading)) +
+                             " shading is drawn forward");
+        else if (settings.msaa > 1)
+            diagnostics.warn("raster: deferred shading keeps one surface per pixel; msaa " +
+                             std::to_string(settings.msaa) +
+                             " is not used (--spp supersamples it)");
+    }
     report_raster_area_light_limits(scene, diagnostics);
     if (settings.shadows != ShadowFilter::kOff) report_shadow_limits(scene, settings, diagnostics);
     size_t transmissive = 0;

@@ -42,5 +42,30 @@ TEST(MethodLimits, MsaaOnASingleSampleViewIsNamed) {
               "raster: the normals shading keeps one sample per pixel; msaa 4 is not used");
 }
 
+// Deferred shading keeps one surface per pixel and lights only the phong shading.
+TEST(MethodLimits, DeferredShadingNamesWhatItDoesNotDo) {
+    RenderSettings settings;
+    settings.method = Method::kRaster;
+    settings.pipeline = RasterPipeline::kDeferred;
+    Diagnostics plain;
+    report_method_limits(Scene{}, settings, plain);
+    EXPECT_TRUE(plain.warnings.empty());
+    settings.msaa = 8;
+    Diagnostics msaa;
+    report_method_limits(Scene{}, settings, msaa);
+    ASSERT_EQ(msaa.warnings.size(), 1u);
+    EXPECT_EQ(msaa.warnings[0],
+              "raster: deferred shading keeps one surface per pixel; msaa 8 is not used (--spp "
+              "supersamples it)");
+    settings.msaa = 1;
+    settings.shading = RasterShading::kGouraud;
+    Diagnostics gouraud;
+    report_method_limits(Scene{}, settings, gouraud);
+    ASSERT_EQ(gouraud.warnings.size(), 1u);
+    EXPECT_EQ(gouraud.warnings[0],
+              "raster: the deferred pipeline lights the phong shading; the gouraud shading is "
+              "drawn forward");
+}
+
 }  // namespace
 }  // namespace glint

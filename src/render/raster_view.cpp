@@ -7,11 +7,6 @@
 
 namespace glint {
 
-RasterView::RasterView(const Scene& scene, const RenderSettings& settings)
-    : scene_(scene),
-      renderer_(scene, settings.raster()),
-      culler_(scene, renderer_.triangle_counts()) {}
-
 namespace {
 
 // Debug views of normals and depth keep one sample through the centre: a mean of normals or
@@ -21,7 +16,28 @@ bool averages_samples(RasterShading shading) {
     return shading != RasterShading::kNormals && shading != RasterShading::kDepth;
 }
 
+// Samples of coverage per pixel: one for the views above, and for deferred shading, whose
+// G-buffer keeps one surface per pixel.
+int coverage_samples(const RenderSettings& settings) {
+    const bool one_sample = !averages_samples(settings.shading) ||
+                            settings.shading == RasterShading::kAo ||
+                            (settings.pipeline == RasterPipeline::kDeferred &&
+                             settings.shading == RasterShading::kPhong);
+    return one_sample ? 1 : settings.msaa;
+}
+
+RasterSettings raster_settings(const RenderSettings& settings) {
+    RasterSettings raster = settings.raster();
+    raster.msaa = coverage_samples(settings);
+    return raster;
+}
+
 }  // namespace
+
+RasterView::RasterView(const Scene& scene, const RenderSettings& settings)
+    : scene_(scene),
+      renderer_(scene, raster_settings(settings)),
+      culler_(scene, renderer_.triangle_counts()) {}
 
 int supersampled_frames(const RenderSettings& settings) {
     return averages_samples(settings.shading) ? std::max(1, settings.samples_per_pixel) : 1;
@@ -38,9 +54,7 @@ Vec2 supersample_offset(int frame, int frames) {
 
 const Image& RasterView::draw(const Camera& camera, const RenderSettings& settings,
                               CullStats& stats, DisplayOutput* display, Vec2 subpixel) {
-    const bool one_sample =
-        !averages_samples(settings.shading) || settings.shading == RasterShading::kAo;
-    renderer_.resize(settings.width, settings.height, one_sample ? 1 : settings.msaa);
+    renderer_.resize(settings.width, settings.height, coverage_samples(settings));
     const float aspect = float(settings.width) / float(settings.height);
     // The culler's portal, occluder and fog stages reason from an eye point.
     const CullLevel level = camera.projection == Projection::kPerspective

@@ -24,6 +24,7 @@ class RasterView {
                       DisplayOutput* display = nullptr, Vec2 subpixel = Vec2(0.0f));
     // The top-down map of the last frame's culling.
     Image map(const Camera& camera, float aspect, int size) const;
+    const RasterRenderer& renderer() const { return renderer_; }
 
   private:
     const Scene& scene_;

@@ -48,6 +48,7 @@ uint64_t job_fingerprint(const Scene& scene, const RenderSettings& s) {
     h.value(s.shadows);
     h.value(s.shadow_map_size);
     h.value(s.msaa);
+    h.value(s.pipeline);
     h.value(s.ao_radius);
     h.value(s.cull);
     h.value(s.level_overlay);

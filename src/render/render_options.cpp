@@ -206,6 +206,12 @@ const std::vector<RenderOption>& table() {
                          s.msaa = int(samples);
                      }});
         o.push_back(choice(
+            "pipeline", "--pipeline",
+            "Rasterizer: forward or deferred (a G-buffer lit in one pass, each tile by the "
+            "lights whose range reaches it) shading of the phong shading",
+            kRasterOptions, [](RenderSettings& s) -> RasterPipeline& { return s.pipeline; },
+            kRasterPipelineNames, "pipeline"));
+        o.push_back(choice(
             "cull", "--cull", "raster: visibility culling (cumulative levels)", kCullOptions,
             [](RenderSettings& s) -> CullLevel& { return s.cull; }, kCullLevelNames, "culling"));
         o.push_back(number(

@@ -28,6 +28,7 @@ std::pair<std::string, std::string> valid_value(const RenderOption& o) {
     if (key == "shadows") return {"\"pcf\"", "pcf"};
     if (key == "shadow_map_size") return {"512", "512"};
     if (key == "msaa") return {"4", "4"};
+    if (key == "pipeline") return {"\"deferred\"", "deferred"};
     if (key == "radiosity/view") return {"\"raycast\"", "raycast"};
     if (key == "tonemap") return {"\"aces\"", "aces"};
     if (key == "crop") return {"\"1,2,30,40\"", "1,2,30,40"};
@@ -70,6 +71,7 @@ TEST(RenderOptions, SceneFileAndCommandLineGiveTheSameSettings) {
         EXPECT_EQ(from_file.shadows, from_flag.shadows);
         EXPECT_EQ(from_file.shadow_map_size, from_flag.shadow_map_size);
         EXPECT_EQ(from_file.msaa, from_flag.msaa);
+        EXPECT_EQ(from_file.pipeline, from_flag.pipeline);
         EXPECT_EQ(from_file.radiosity_view, from_flag.radiosity_view);
         EXPECT_EQ(from_file.radiosity.patch_size, from_flag.radiosity.patch_size);
         EXPECT_EQ(from_file.exposure, from_flag.exposure);

@@ -41,6 +41,7 @@ struct RenderSettings {
     ShadowFilter shadows = ShadowFilter::kOff;
     int shadow_map_size = 2048;
     int msaa = 1;  // raster: multisampling's samples per pixel, 1, 2, 4 or 8
+    RasterPipeline pipeline = RasterPipeline::kForward;  // raster: forward or deferred shading
     CullLevel cull = CullLevel::kAll;
     bool level_overlay = false;  // raster: portals and anti-portals blended over the frame
     bool level_map = false;      // raster: also make a top-down map of the level (RenderStatus)
@@ -59,7 +60,8 @@ struct RenderSettings {
                 next_event, filter, sampler,           mlt,  crop,      ao_radius};
     }
     RasterSettings raster() const {
-        return {width, height, local_viewer, fill_rule, shadows, shadow_map_size, ao_radius, msaa};
+        return {width,           height,    local_viewer, fill_rule, shadows,
+                shadow_map_size, ao_radius, msaa,         pipeline};
     }
 };
 
