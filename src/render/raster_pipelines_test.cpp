@@ -8,6 +8,7 @@
 #include "io/scene_loader.h"
 #include "render/raster_view.h"
 #include "support/test_support.h"
+#include "visibility/level_generator.h"
 
 // Deferred shading (a G-buffer lit in one pass, lights culled per tile) against forward shading
 // on the same scenes: the same image to within 1/255, on scenes glint did not write (the
@@ -173,6 +174,15 @@ TEST(RasterPipelines, TheRepositorysScenesAgree) {
         job.settings.shadow_map_size = 512;
         expect_pipelines_agree(job, name);
     }
+}
+
+TEST(RasterPipelines, AGeneratedLevelAgreesWithItsCulling) {
+    test::SceneJob level = test::scene_from_json(generate_level(30, 4).dump());
+    level.settings.width = 200;
+    level.settings.height = 120;
+    level.settings.shadows = ShadowFilter::kHard;
+    level.settings.shadow_map_size = 512;
+    expect_pipelines_agree(level, "30-room level, hard shadows");
 }
 
 TEST(RasterPipelines, TheCornellBoxAndTheKhronosSampleModelsAgree) {

@@ -99,9 +99,10 @@ TEST(Renderer, RefusesImagesThatCannotFitInMemory) {
 TEST(Integrator, UnknownNameListsTheKnownOnes) {
     std::string error = test::input_error_of(
         [] { test::scene_from_json(R"({"render": {"integrator": "pathh"}})"); });
-    EXPECT_NE(error.find("test.json:/render/integrator: unknown integrator 'pathh' (available: "
-                         "normals, depth, raycast, whitted, raster, path, light, mlt, radiosity, ao)"),
-              std::string::npos)
+    EXPECT_NE(
+        error.find("test.json:/render/integrator: unknown integrator 'pathh' (available: "
+                   "normals, depth, raycast, whitted, raster, path, light, mlt, radiosity, ao)"),
+        std::string::npos)
         << error;
 }
 
