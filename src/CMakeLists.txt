@@ -25,7 +25,7 @@ glint_layer(io USES core scene film
     SOURCES io/environment_map.cpp io/file_reader.cpp io/glb_container.cpp io/gltf_accessor.cpp io/gltf_camera_light.cpp io/gltf_instancing.cpp
             io/gltf_json_check.cpp io/gltf_loader.cpp io/gltf_material.cpp io/gltf_material_layers.cpp io/gltf_texture_transform.cpp io/gltf_validate.cpp io/image_io.cpp io/json_fog.cpp
             io/json_scene_loader.cpp io/json_value.cpp io/json_visibility.cpp
-            io/obj_line_index.cpp io/obj_loader.cpp io/pbrt_loader.cpp io/pbrt_tokens.cpp io/ply_loader.cpp io/scene_loader.cpp
+            io/obj_line_index.cpp io/obj_loader.cpp io/bump_map.cpp io/pbrt_loader.cpp io/pbrt_tokens.cpp io/ply_loader.cpp io/scene_loader.cpp
             "${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp"
     LIBRARIES nlohmann_json::nlohmann_json
     PRIVATE_LIBRARIES TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader OpenEXR::OpenEXR

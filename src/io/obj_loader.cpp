@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "io/bump_map.h"
 #include "io/file_reader.h"
 #include "io/image_io.h"
 #include "io/obj_line_index.h"
@@ -97,7 +98,6 @@ std::vector<std::pair<const char*, const std::string*>> unread_maps(const tinyob
         {"map_Ka", &m.ambient_texname},
         {"map_Ks", &m.specular_texname},
         {"map_Ns", &m.specular_highlight_texname},
-        {"map_Bump (height bump map)", &m.bump_texname},
         {"disp", &m.displacement_texname},
         {"map_d", &m.alpha_texname},
         {"refl", &m.reflection_texname},
@@ -212,10 +212,29 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
                                   base_dir, scene, diagnostics, source);
     out.emission_map = load_map(m.emissive_texname, m.emissive_texopt, true, "map_Ke", m.name,
                                 base_dir, scene, diagnostics, source);
+    for (const tinyobj::texture_option_t* option : {&m.normal_texopt, &m.bump_texopt})
+        if (!std::isfinite(option->bump_multiplier))
+            throw InputError(source, "material '" + m.name + "'", "-bm is not a finite number");
     // `norm`: a tangent-space normal map (OpenGL's +y up the image, as glTF's), -bm its scale.
     out.normal_map = load_map(m.normal_texname, m.normal_texopt, false, "norm", m.name, base_dir,
                               scene, diagnostics, source);
     out.normal_scale = float(m.normal_texopt.bump_multiplier);
+    // `bump` (map_Bump): a height map, shaded as the normal map of its slopes (-bm scales them),
+    // so that every integrator bumps alike. `norm`, where a material has both, is the finer.
+    if (!m.bump_texname.empty() && out.normal_map.present()) {
+        diagnostics.warn(source + ": material '" + m.name +
+                         "': map_Bump ignored, its norm map is used");
+    } else if (!m.bump_texname.empty()) {
+        TextureRef bump = load_map(m.bump_texname, m.bump_texopt, false, "map_Bump", m.name,
+                                   base_dir, scene, diagnostics, source);
+        if (bump.present()) {
+            Texture& heights = scene.textures[size_t(bump.texture)];
+            heights = normal_map_from_heights(heights, m.bump_texopt.imfchan,
+                                              float(m.bump_texopt.bump_multiplier));
+            out.normal_map = bump;
+            out.normal_scale = 1.0f;
+        }
+    }
     return out;
 }
 

@@ -89,19 +89,16 @@ TEST(ObjLoader, MapsGlintDoesNotReadAreWarnedOnceByKeyword) {
         });
     };
     const std::vector<std::string> bump = warnings_of("map-bump.obj");
-    EXPECT_EQ(count(bump,
-                    "map_Bump (height bump map) is not supported, ignored (material "
-                    "'Material.001')"),
-              1);
+    EXPECT_EQ(count(bump, "material 'Material.001': map_Bump not loaded"), 1);  // no bump.jpg
     const std::vector<std::string> options = warnings_of("texture-options-issue-85.obj");
     EXPECT_EQ(count(options, "map_Ks is not supported, ignored (material 'bm2' and 1 more)"), 1);
     // tinyobjloader reads `-s 0.1 0.2 specular.jpg` as three numbers, leaving no file name.
     EXPECT_EQ(count(options, "'default': map_Ks names no file after its options, ignored"), 1);
     EXPECT_EQ(count(options, "'default': map_Kd names no file after its options, ignored"), 1);
-    for (const char* keyword :
-         {"map_Ka ", "map_Ns ", "map_Bump (height bump map) ", "map_d ", "disp "})
+    for (const char* keyword : {"map_Ka ", "map_Ns ", "map_d ", "disp "})
         EXPECT_EQ(count(options, std::string(keyword) + "is not supported"), 1) << keyword;
     EXPECT_EQ(count(options, "map_Kd not loaded"), 2);  // diffuse.jpg is not there
+    EXPECT_EQ(count(options, "map_Bump not loaded"), 3);
     const std::vector<std::string> pbr = warnings_of("pbr-mat-ext.obj");
     for (const char* keyword : {"map_Pr ", "map_Pm ", "map_Ps "})
         EXPECT_EQ(count(pbr, std::string(keyword) + "is not supported"), 1) << keyword;
@@ -134,6 +131,47 @@ TEST(ObjLoader, NormalAndEmissionMapsAndTheirOptionsAreRead) {
     const Vec3 st = lamp.base_color_map.uv_transform * Vec3(0.1f, 0.8f, 1.0f);
     EXPECT_NEAR(st.x, 0.45f, 1e-6f);
     EXPECT_NEAR(st.y, -0.3f, 1e-6f);
+}
+
+// `bump` is a height map, shaded as the normal map of its slopes: a ramp rising along u by a
+// third a texel, at -bm 1.5, tilts the normal to (−0.5, 0, 1) in the tangent frame — on a quad
+// facing +z with u along +x, in the world too — in the ray tracer and the rasterizer alike.
+TEST(ObjLoader, BumpMapsShadeAsTheNormalsOfTheirSlopes) {
+    test::TempDir dir;
+    Image ramp(4, 4);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) ramp.at(x, y) = Color(float(x) / 3.0f);
+    ImageWriteOptions linear;
+    linear.png_linear = true;
+    write_image((dir.path() / "h.png").string(), ramp, linear);
+    dir.file("m.mtl", "newmtl bumpy\nKd 1 1 1\nKs 0 0 0\nbump -bm 1.5 h.png\n");
+    const std::string obj =
+        dir.file("q.obj",
+                 "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n"
+                 "vt 0 1\nvn 0 0 1\nusemtl bumpy\nf 1/1/1 2/2/1 3/3/1 4/4/1\n");
+    Scene scene;
+    Diagnostics diagnostics;
+    load_obj(obj, ImportOptions{}, scene, diagnostics);
+    EXPECT_TRUE(diagnostics.warnings.empty());
+    const Material& bumpy = scene.materials[1];
+    ASSERT_TRUE(bumpy.normal_map.present());
+    const Texture& normals = scene.textures[size_t(bumpy.normal_map.texture)];
+    const Vec3 tilted = glm::normalize(Vec3(-0.5f, 0.0f, 1.0f));
+    for (int x : {1, 2}) {  // inside; the edges wrap onto the ramp's other end
+        const Vec3 n = 2.0f * Vec3(normals.texel(x, 1)) - Vec3(1.0f);
+        EXPECT_NEAR(n.x, tilted.x, 1e-3f);
+        EXPECT_NEAR(n.y, 0.0f, 1e-3f);
+        EXPECT_NEAR(n.z, tilted.z, 1e-3f);
+    }
+    for (const char* method : {"raycast", "raster"}) {
+        test::SceneJob job = test::scene_from_json(
+            R"({"render": {"width": 3, "height": 3, "integrator": ")" + std::string(method) +
+            R"("}, "camera": {"eye": [0, 0, 3], "look_at": [0, 0, 0], "fov": 5},
+                "lights": [{"type": "directional", "direction": [0, 0, -1]}],
+                "objects": [{"type": "obj", "file": ")" +
+            obj + R"("}]})");
+        EXPECT_NEAR(test::render(job, 0, nullptr).at(1, 1).x, tilted.z, 1e-3f) << method;
+    }
 }
 
 // tinyobjloader reports illum 0 (unlit) when the key is missing: the Cornell box's MTL has none
