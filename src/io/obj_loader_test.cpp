@@ -233,6 +233,16 @@ TEST(ObjLoader, NonFiniteNumbersNameTheLine) {
         std::string::npos);
 }
 
+TEST(ObjLoader, ANonFiniteBumpMultiplierNamesTheMaterial) {
+    test::TempDir dir;
+    dir.file("m.mtl", "newmtl a\nKd 1 1 1\nbump -bm 1e999 h.png\n");
+    EXPECT_EQ(test::input_error_of([&] {
+                  load_text("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n", nullptr,
+                            dir.path().string());
+              }),
+              "test.obj:material 'a': -bm is not a finite number");
+}
+
 TEST(ObjLoader, MissingMtlWarnsAndUsesTheDefaultMaterial) {
     Diagnostics diagnostics;
     Scene scene = load_text("mtllib nowhere.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl x\nf 1 2 3\n",
