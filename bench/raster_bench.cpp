@@ -1,7 +1,8 @@
 // Software rasterizer throughput: frame time and million triangles per second at 1920×1080 on
 // the 1M-triangle bumpy torus (bench/README.md) with per-pixel lighting and exponential fog, and
 // fill rate (million pixels per second) for 16 overlapping full-screen quads, on 1 and 2
-// threads; the same with 4× and 8× multisampling, and their cost. Medians of --runs runs.
+// threads; the torus with its light's hard shadows from a cube map drawn every frame; the same
+// with 4× and 8× multisampling, and their cost. Medians of --runs runs.
 //   raster_bench [--runs N] [--width W] [--height H] [--torus NU NV]
 #include <fmt/core.h>
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/thread_limit.h"
+#include "film/tone_map.h"
 #include "raster/raster_renderer.h"
 #include "support/bumpy_torus.h"
 
@@ -21,15 +23,29 @@ using Clock = std::chrono::steady_clock;
 
 // Frames of a renderer prepared once (tessellation, mipmaps), as a real-time loop draws them and
 // as the anchor draws from a vertex buffer uploaded once; the first frame warms the buffers.
-double median_seconds(const Scene& scene, const RasterSettings& settings, int runs) {
+// With shadows the light moves by a hair every frame, so that each frame draws its shadow maps
+// again (they are kept while nothing moves), as the anchor does. `mean_red`, when given, gets the
+// last frame's mean 8-bit red (linear, as the anchor's buffer holds it).
+double median_seconds(Scene& scene, const RasterSettings& settings, int runs,
+                      double* mean_red = nullptr) {
     RasterRenderer renderer(scene, settings);
     renderer.render(scene.camera, RasterShading::kPhong);
     std::vector<double> times;
+    const Vec3 light = scene.lights[0].position;
     for (int run = 0; run < runs; ++run) {
+        if (settings.shadows != ShadowFilter::kOff)
+            scene.lights[0].position.x = light.x * (run % 2 == 0 ? 1.000001f : 1.0f);
         auto start = Clock::now();
-        renderer.render(scene.camera, RasterShading::kPhong);
+        const Image& frame = renderer.render(scene.camera, RasterShading::kPhong);
         times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        if (mean_red && run == runs - 1) {
+            const std::vector<uint8_t> bytes = to_linear_rgb8(frame);
+            double sum = 0.0;
+            for (size_t i = 0; i < bytes.size(); i += 3) sum += bytes[i];
+            *mean_red = sum / double(bytes.size() / 3);
+        }
     }
+    scene.lights[0].position = light;
     std::sort(times.begin(), times.end());
     return times[times.size() / 2];
 }
@@ -120,6 +136,22 @@ int main(int argc, char** argv) {
                triangles / frame[0][1] * 1e-6);
     fmt::print("| fill rate, 16 full-screen quads (Mpixels/s) | {:.1f} | {:.1f} |\n",
                pixels / fill[0][0] * 1e-6, pixels / fill[0][1] * 1e-6);
+    // One shadowed point light (a cube of 1024² faces, hard), maps drawn every frame.
+    double shadowed[2], mean_red[2];
+    for (int t = 0; t < 2; ++t) {
+        ThreadLimit limit(t + 1);
+        RasterSettings settings{width, height, true};
+        settings.shadows = ShadowFilter::kHard;
+        settings.shadow_map_size = 1024;
+        shadowed[t] = median_seconds(torus, settings, runs, &mean_red[1]);
+    }
+    median_seconds(torus, RasterSettings{width, height, true}, 1, &mean_red[0]);
+    fmt::print(
+        "| torus frame time, shadowed: cube map 6 x 1024², drawn every frame (ms) | {:.1f} | "
+        "{:.1f} |\n",
+        shadowed[0] * 1e3, shadowed[1] * 1e3);
+    fmt::print("| mean 8-bit red, unshadowed / shadowed | {:.2f} | {:.2f} |\n", mean_red[0],
+               mean_red[1]);
     for (int m = 1; m < 3; ++m) {
         fmt::print(
             "| torus frame time, MSAA {}x (ms; x one sample) | {:.1f} ({:.2f}x) | {:.1f} "

@@ -110,24 +110,77 @@ std::vector<std::pair<const char*, const std::string*>> unread_maps(const tinyob
     return unread;
 }
 
-// A map named by the material, loaded into scene.textures; a file that cannot be read leaves
-// the map absent, warned.
-TextureRef load_map(const std::string& file, const tinyobj::texture_option_t& option, bool srgb,
-                    const char* keyword, const std::string& material, const std::string& base_dir,
-                    Scene& scene, Diagnostics& diagnostics, const std::string& source) {
-    TextureRef ref;
-    if (file.empty()) return ref;
-    const std::string path = (fs::path(base_dir) / file).string();
-    try {
-        scene.textures.push_back(read_texture(path, srgb));
-        ref.texture = int32_t(scene.textures.size() - 1);
-        ref.uv_transform = uv_transform_of(option);
-    } catch (const InputError& e) {
-        diagnostics.warn(source + ": material '" + material + "': " + keyword +
-                         " not loaded, rendered without it (" + e.what() + ")");
+// The maps an OBJ file's materials name, loaded into scene.textures once per file and use (a
+// PNG that is both map_Kd and map_Ke is decoded once); a file that cannot be read leaves the
+// map absent, warned for every material that names it.
+class MapLoader {
+  public:
+    MapLoader(const std::string& base_dir, Scene& scene, Diagnostics& diagnostics,
+              const std::string& source)
+        : base_dir_(base_dir), scene_(scene), diagnostics_(diagnostics), source_(source) {}
+
+    // `colour`: sRGB-encoded colour (decoded to linear), else data.
+    TextureRef load(const std::string& file, const tinyobj::texture_option_t& option, bool colour,
+                    const char* keyword, const std::string& material) {
+        return load_as(file, option, colour ? Use::kColour : Use::kData, keyword, material);
     }
-    return ref;
-}
+    // A height map, as the normal map of its slopes (normal_map_from_heights).
+    TextureRef load_bump(const std::string& file, const tinyobj::texture_option_t& option,
+                         const std::string& material) {
+        return load_as(file, option, Use::kBump, "map_Bump", material);
+    }
+
+  private:
+    enum class Use { kColour, kData, kBump };
+    struct Key {
+        std::string path;
+        Use use;
+        char channel;
+        double strength;
+        auto operator<=>(const Key&) const = default;
+    };
+    struct Loaded {
+        int32_t texture = -1;
+        std::string error;
+    };
+
+    TextureRef load_as(const std::string& file, const tinyobj::texture_option_t& option, Use use,
+                       const char* keyword, const std::string& material) {
+        TextureRef ref;
+        if (file.empty()) return ref;
+        const std::string path = (fs::path(base_dir_) / file).string();
+        const Key key{path, use, use == Use::kBump ? option.imfchan : ' ',
+                      use == Use::kBump ? option.bump_multiplier : 0.0};
+        auto [it, fresh] = loaded_.try_emplace(key);
+        Loaded& loaded = it->second;
+        if (fresh) {
+            try {
+                Texture texture = read_texture(path, use == Use::kColour);
+                if (use == Use::kBump)
+                    texture = normal_map_from_heights(texture, option.imfchan,
+                                                      float(option.bump_multiplier));
+                scene_.textures.push_back(std::move(texture));
+                loaded.texture = int32_t(scene_.textures.size() - 1);
+            } catch (const InputError& e) {
+                loaded.error = e.what();
+            }
+        }
+        if (loaded.texture < 0) {
+            diagnostics_.warn(source_ + ": material '" + material + "': " + keyword +
+                              " not loaded, rendered without it (" + loaded.error + ")");
+            return ref;
+        }
+        ref.texture = loaded.texture;
+        ref.uv_transform = uv_transform_of(option);
+        return ref;
+    }
+
+    const std::string& base_dir_;
+    Scene& scene_;
+    Diagnostics& diagnostics_;
+    const std::string& source_;
+    std::map<Key, Loaded> loaded_;
+};
 
 // Maps the material's lines name whose file tinyobjloader did not keep: it reads -o, -s and -t
 // as three numbers, so `-s 0.1 0.2 file.png` takes the file name for the third.
@@ -157,9 +210,8 @@ void warn_maps_without_file(const tinyobj::material_t& m, const MtlReader& keys,
                                  " names no file after its options, ignored");
 }
 
-Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
-                          const std::string& base_dir, Scene& scene, Diagnostics& diagnostics,
-                          const std::string& source) {
+Material convert_material(const tinyobj::material_t& m, const MtlReader& keys, MapLoader& maps,
+                          Diagnostics& diagnostics, const std::string& source) {
     for (const tinyobj::real_t* c : {m.ambient, m.diffuse, m.specular, m.emission, m.transmittance})
         if (!finite_color(c))
             throw InputError(source, "material '" + m.name + "'", "colour is not a finite number");
@@ -208,16 +260,13 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
     }
 
     warn_maps_without_file(m, keys, diagnostics, source);
-    out.base_color_map = load_map(m.diffuse_texname, m.diffuse_texopt, true, "map_Kd", m.name,
-                                  base_dir, scene, diagnostics, source);
-    out.emission_map = load_map(m.emissive_texname, m.emissive_texopt, true, "map_Ke", m.name,
-                                base_dir, scene, diagnostics, source);
+    out.base_color_map = maps.load(m.diffuse_texname, m.diffuse_texopt, true, "map_Kd", m.name);
+    out.emission_map = maps.load(m.emissive_texname, m.emissive_texopt, true, "map_Ke", m.name);
     for (const tinyobj::texture_option_t* option : {&m.normal_texopt, &m.bump_texopt})
         if (!std::isfinite(option->bump_multiplier))
             throw InputError(source, "material '" + m.name + "'", "-bm is not a finite number");
     // `norm`: a tangent-space normal map (OpenGL's +y up the image, as glTF's), -bm its scale.
-    out.normal_map = load_map(m.normal_texname, m.normal_texopt, false, "norm", m.name, base_dir,
-                              scene, diagnostics, source);
+    out.normal_map = maps.load(m.normal_texname, m.normal_texopt, false, "norm", m.name);
     out.normal_scale = float(m.normal_texopt.bump_multiplier);
     // `bump` (map_Bump): a height map, shaded as the normal map of its slopes (-bm scales them),
     // so that every integrator bumps alike. `norm`, where a material has both, is the finer.
@@ -225,15 +274,8 @@ Material convert_material(const tinyobj::material_t& m, const MtlReader& keys,
         diagnostics.warn(source + ": material '" + m.name +
                          "': map_Bump ignored, its norm map is used");
     } else if (!m.bump_texname.empty()) {
-        TextureRef bump = load_map(m.bump_texname, m.bump_texopt, false, "map_Bump", m.name,
-                                   base_dir, scene, diagnostics, source);
-        if (bump.present()) {
-            Texture& heights = scene.textures[size_t(bump.texture)];
-            heights = normal_map_from_heights(heights, m.bump_texopt.imfchan,
-                                              float(m.bump_texopt.bump_multiplier));
-            out.normal_map = bump;
-            out.normal_scale = 1.0f;
-        }
+        out.normal_map = maps.load_bump(m.bump_texname, m.bump_texopt, m.name);
+        out.normal_scale = 1.0f;
     }
     return out;
 }
@@ -349,9 +391,10 @@ void load_obj_from_string(const std::string& text, const std::string& source,
 
     std::vector<int32_t> material_of;
     std::map<std::string, std::vector<std::string>> unread;  // keyword → materials naming it
+    MapLoader maps(base_dir, scene, diagnostics, source);
     for (const auto& m : materials) {
         material_of.push_back(
-            scene.add_material(convert_material(m, mtl, base_dir, scene, diagnostics, source)));
+            scene.add_material(convert_material(m, mtl, maps, diagnostics, source)));
         for (const auto& [keyword, file] : unread_maps(m)) unread[keyword].push_back(m.name);
     }
     for (const auto& [keyword, names] : unread)

@@ -124,6 +124,10 @@ TEST(ObjLoader, NormalAndEmissionMapsAndTheirOptionsAreRead) {
     EXPECT_TRUE(lamp.emission_map.present());
     EXPECT_TRUE(lamp.normal_map.present());
     EXPECT_FLOAT_EQ(lamp.normal_scale, 0.5f);
+    // t.png is decoded once as colour (map_Kd, map_Ke) and once as data (norm).
+    EXPECT_EQ(lamp.base_color_map.texture, lamp.emission_map.texture);
+    EXPECT_NE(lamp.normal_map.texture, lamp.emission_map.texture);
+    EXPECT_EQ(scene.textures.size(), 2u);
     ASSERT_EQ(scene.meshes[0].tangents.size(), 3u);
     EXPECT_NEAR(glm::dot(Vec3(scene.meshes[0].tangents[0]), Vec3(1, 0, 0)), 1.0f, 1e-5f);
     // The file's (u, v) = (0.1, 0.2) is glint's (0.1, 0.8); scaled and offset in the file's
