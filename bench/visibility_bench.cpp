@@ -1,15 +1,19 @@
 // Visibility culling on generated levels of 10, 100 and 1,000 rooms (glint gen-level), along each
 // level's camera path: the culling time per frame, the triangles drawn against the triangles of
 // the objects that are exactly visible (those with a pixel in an ID-buffer render without
-// culling), and whole frames (culling + rasterizing) with culling all against none.
+// culling), and whole frames (culling + rasterizing) with culling all against none. Then, with
+// --random N, the same culling from N random cameras of every region of levels of 100, 1,000
+// and 10,000 rooms (test::random_level_camera: inside rooms, in and beside doorways, outdoors
+// around, behind, above and below the building): median, 95th percentile and maximum.
 //
-//   visibility_bench [--frames F] [--width W] [--height H]
+//   visibility_bench [--frames F] [--width W] [--height H] [--random N] [--rooms R ...]
 //
 // Medians over the path's frames; one process, so the ratios are measured side by side.
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <set>
 #include <string>
@@ -18,6 +22,7 @@
 #include "core/diagnostics.h"
 #include "io/json_scene_loader.h"
 #include "raster/raster_renderer.h"
+#include "support/level_cameras.h"
 #include "visibility/camera_path.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
@@ -30,6 +35,17 @@ using Clock = std::chrono::steady_clock;
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+// The value below which a share q of v lies (nearest rank).
+double percentile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    if (v.empty()) return 0.0;
+    return v[std::min(v.size() - 1, size_t(std::ceil(q * double(v.size())) - 1.0))];
+}
+
+double largest(const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
 // The same scene with every instance unlit in a colour of its own: instance i is red = i + 1.
@@ -50,13 +66,78 @@ Scene id_scene(const Scene& scene) {
 
 }  // namespace
 
+// The exactly visible triangles from `camera`: those of the instances with a pixel in the ID
+// render without culling.
+uint64_t exactly_visible(RasterRenderer& id_renderer, const Camera& camera,
+                         const std::vector<uint32_t>& triangles) {
+    const Image& id = id_renderer.render(camera, RasterShading::kUnlit);
+    std::set<uint32_t> visible;
+    for (const Color& c : id.pixels)
+        if (c.x > 0.5f) visible.insert(uint32_t(c.x + 0.5f) - 1);
+    uint64_t exact = 0;
+    for (uint32_t i : visible) exact += triangles[i];
+    return exact;
+}
+
+// Culling from random cameras of every region of a level of `rooms` rooms.
+void random_cameras(int rooms, int cameras, int width, int height) {
+    Scene scene;
+    Diagnostics diagnostics;
+    load_json_scene_from_string(generate_level(rooms, 1).dump(), "level.json", ".", scene,
+                                diagnostics);
+    const RasterSettings settings{width, height, true};
+    const float aspect = float(width) / float(height);
+    const std::vector<uint32_t> triangles = RasterRenderer(scene, settings).triangle_counts();
+    VisibilityCuller culler(scene, triangles);
+    Scene ids = id_scene(scene);
+    RasterRenderer id_renderer(ids, settings);
+    Rng rng(uint64_t(rooms), 9);
+    std::vector<double> cull_ms, ratio, inside, outside;
+    for (int c = 0; c < cameras; ++c) {
+        const int kind = c % test::kLevelCameraKinds;
+        const Camera camera = test::random_level_camera(scene, rng, kind);
+        CullStats stats;
+        std::vector<double> times;
+        for (int repeat = 0; repeat < 3; ++repeat) {
+            culler.cull(camera, aspect, CullLevel::kAll, &stats);
+            times.push_back(stats.milliseconds);
+        }
+        cull_ms.push_back(median(times));
+        const uint64_t exact = exactly_visible(id_renderer, camera, triangles);
+        if (exact == 0) continue;
+        const double r = double(stats.triangles_drawn) / double(exact);
+        ratio.push_back(r);
+        (kind <= 2 ? inside : outside).push_back(r);
+    }
+    uint64_t all = 0;
+    for (uint32_t t : triangles) all += t;
+    fmt::print(
+        "| {} | {} | {} | {:.3f} / {:.3f} / {:.3f} | {:.2f} / {:.2f} / {:.2f} | {:.2f} | {:.2f} "
+        "|\n",
+        rooms, all, cameras, median(cull_ms), percentile(cull_ms, 0.95), largest(cull_ms),
+        median(ratio), percentile(ratio, 0.95), largest(ratio), median(inside), median(outside));
+    std::fflush(stdout);
+}
+
 int main(int argc, char** argv) {
-    int frames = 60, width = 640, height = 360;
+    int frames = 60, width = 640, height = 360, cameras = 0;
+    std::vector<int> random_rooms;
     for (int i = 1; i + 1 < argc; i += 2) {
         std::string a = argv[i];
         if (a == "--frames") frames = std::stoi(argv[i + 1]);
         if (a == "--width") width = std::stoi(argv[i + 1]);
         if (a == "--height") height = std::stoi(argv[i + 1]);
+        if (a == "--random") cameras = std::stoi(argv[i + 1]);
+        if (a == "--rooms") random_rooms.push_back(std::stoi(argv[i + 1]));
+    }
+    if (cameras > 0) {
+        if (random_rooms.empty()) random_rooms = {100, 1000, 10000};
+        fmt::print(
+            "| rooms | triangles | cameras | culling ms (median / p95 / max) | drawn / exactly "
+            "visible (median / p95 / max) | median, inside rooms and doorways | median, "
+            "outdoors |\n|---|---|---|---|---|---|---|\n");
+        for (int rooms : random_rooms) random_cameras(rooms, cameras, width, height);
+        return 0;
     }
     fmt::print(
         "| rooms | objects | triangles | culling ms/frame (median, max) | drawn / exactly visible "
@@ -87,12 +168,7 @@ int main(int argc, char** argv) {
                 if (repeat > 0) cull_ms.push_back(stats.milliseconds);
                 worst = std::max(worst, stats.milliseconds);
             }
-            const Image& id = id_renderer.render(camera, RasterShading::kUnlit);
-            std::set<uint32_t> visible;
-            for (const Color& c : id.pixels)
-                if (c.x > 0.5f) visible.insert(uint32_t(c.x + 0.5f) - 1);
-            uint64_t exact = 0;
-            for (uint32_t i : visible) exact += triangles[i];
+            const uint64_t exact = exactly_visible(id_renderer, camera, triangles);
             if (exact > 0) ratio.push_back(double(stats.triangles_drawn) / double(exact));
 
             auto time_frame = [&](CullLevel level) {
