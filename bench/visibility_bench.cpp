@@ -4,7 +4,8 @@
 // culling), and whole frames (culling + rasterizing) with culling all against none. Then, with
 // --random N, the same culling from N random cameras of every region of levels of 100, 1,000
 // and 10,000 rooms (test::random_level_camera: inside rooms, in and beside doorways, outdoors
-// around, behind, above and below the building): median, 95th percentile and maximum.
+// around, behind, above and below the building): median, 95th percentile and maximum, with and
+// without the occlusion buffer.
 //
 //   visibility_bench [--frames F] [--width W] [--height H] [--random N] [--rooms R ...]
 //
@@ -89,10 +90,11 @@ void random_cameras(int rooms, int cameras, int width, int height) {
     const float aspect = float(width) / float(height);
     const std::vector<uint32_t> triangles = RasterRenderer(scene, settings).triangle_counts();
     VisibilityCuller culler(scene, triangles);
+    VisibilityCuller without_buffer(scene, triangles, 4, 0);  // the same, no occlusion buffer
     Scene ids = id_scene(scene);
     RasterRenderer id_renderer(ids, settings);
     Rng rng(uint64_t(rooms), 9);
-    std::vector<double> cull_ms, ratio, inside, outside;
+    std::vector<double> cull_ms, ratio, inside, outside, ratio_without, outside_without;
     for (int c = 0; c < cameras; ++c) {
         const int kind = c % test::kLevelCameraKinds;
         const Camera camera = test::random_level_camera(scene, rng, kind);
@@ -108,14 +110,19 @@ void random_cameras(int rooms, int cameras, int width, int height) {
         const double r = double(stats.triangles_drawn) / double(exact);
         ratio.push_back(r);
         (kind <= 2 ? inside : outside).push_back(r);
+        without_buffer.cull(camera, aspect, CullLevel::kAll, &stats);
+        ratio_without.push_back(double(stats.triangles_drawn) / double(exact));
+        if (kind > 2) outside_without.push_back(ratio_without.back());
     }
     uint64_t all = 0;
     for (uint32_t t : triangles) all += t;
     fmt::print(
         "| {} | {} | {} | {:.3f} / {:.3f} / {:.3f} | {:.2f} / {:.2f} / {:.2f} | {:.2f} | {:.2f} "
-        "|\n",
+        "| {:.2f} / {:.2f} / {:.2f} | {:.2f} |\n",
         rooms, all, cameras, median(cull_ms), percentile(cull_ms, 0.95), largest(cull_ms),
-        median(ratio), percentile(ratio, 0.95), largest(ratio), median(inside), median(outside));
+        median(ratio), percentile(ratio, 0.95), largest(ratio), median(inside), median(outside),
+        median(ratio_without), percentile(ratio_without, 0.95), largest(ratio_without),
+        median(outside_without));
     std::fflush(stdout);
 }
 
@@ -135,7 +142,8 @@ int main(int argc, char** argv) {
         fmt::print(
             "| rooms | triangles | cameras | culling ms (median / p95 / max) | drawn / exactly "
             "visible (median / p95 / max) | median, inside rooms and doorways | median, "
-            "outdoors |\n|---|---|---|---|---|---|---|\n");
+            "outdoors | without the occlusion buffer: drawn / visible | median outdoors |\n"
+            "|---|---|---|---|---|---|---|---|---|\n");
         for (int rooms : random_rooms) random_cameras(rooms, cameras, width, height);
         return 0;
     }

@@ -56,7 +56,8 @@ glint_layer(radiosity USES core scene shading accel
 
 glint_layer(visibility USES core scene film
     SOURCES visibility/camera_path.cpp visibility/cull_report.cpp visibility/culler.cpp
-            visibility/debug_views.cpp visibility/level_generator.cpp)
+            visibility/debug_views.cpp visibility/depth_occluders.cpp
+            visibility/level_generator.cpp visibility/occlusion_buffer.cpp)
 
 glint_layer(render USES core scene film io shading accel trace raster radiosity visibility
     SOURCES render/live_view.cpp render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp

@@ -50,10 +50,13 @@ void draw_panel(const ViewerSession& session, const LoopTiming& timing) {
                     static_cast<unsigned long long>(c.triangles_drawn));
         ImGui::Text("zones visited %u  portals traversed %u  occluders used %u", c.zones_visited,
                     c.portals_traversed, c.occluders_used);
+        ImGui::Text("occlusion buffer: %u occluders, %llu texels", c.depth_occluders,
+                    static_cast<unsigned long long>(c.depth_texels));
         ImGui::Text("culled by stage:");
         stage_line("frustum", c.frustum);
         stage_line("portals", c.portals);
         stage_line("occluders", c.occluders);
+        stage_line("depth", c.depth);
         stage_line("fog", c.fog);
         ImGui::Text("culling took %.3f ms", c.milliseconds);
     }

@@ -48,6 +48,7 @@ TEST(Conservative, CullingNeverHidesAVisiblePixel) {
         {30, 13, 1e3f, Vec3(0.0f), 150}, {30, 17, 1.0f, Vec3(1e5f, 0.0f, 1e5f), 150},
     };
     int cameras = 0;
+    uint64_t depth_culled = 0;  // by the occlusion buffer, over all the cameras
     for (const LevelCase& c : cases) {
         // The cameras are drawn in the level as generated, then placed with it.
         const test::SceneJob unit = level_scene(c.rooms, c.seed, false);
@@ -60,6 +61,7 @@ TEST(Conservative, CullingNeverHidesAVisiblePixel) {
             CullStats stats;
             Image all = frames.frame(camera, CullLevel::kAll, &stats);
             culled_something += stats.objects_drawn < frames.scene.instances.size();
+            depth_culled += stats.depth.objects_culled;
             Image none = frames.frame(camera, CullLevel::kNone);
             ASSERT_EQ(0, std::memcmp(all.pixels.data(), none.pixels.data(),
                                      all.pixels.size() * sizeof(Color)))
@@ -70,6 +72,7 @@ TEST(Conservative, CullingNeverHidesAVisiblePixel) {
         EXPECT_GT(culled_something, c.cameras / 2) << c.rooms << " rooms, scale " << c.scale;
     }
     EXPECT_GE(cameras, 1000);
+    EXPECT_GT(depth_culled, 1000u);
 }
 
 TEST(Conservative, FogCullingRemovesOnlyWhatTheFogHides) {

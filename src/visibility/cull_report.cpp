@@ -35,6 +35,9 @@ std::string format_cull_stats(const CullStats& s) {
     out += stage_line("fog", s.fog);
     out += stage_line("portals", s.portals);
     out += stage_line("occluders", s.occluders);
+    out += stage_line("depth", s.depth);
+    out += fmt::format("  occlusion buffer: {} occluders, {} texels\n", s.depth_occluders,
+                       s.depth_texels);
     out += fmt::format("  drawn {} objects, {} triangles; {:.3f} ms\n", s.objects_drawn,
                        s.triangles_drawn, s.milliseconds);
     return out;
@@ -55,6 +58,9 @@ void write_cull_stats_json(const std::string& path, const std::vector<CullStats>
                        {"fog", stage_json(s.fog)},
                        {"portals", stage_json(s.portals)},
                        {"occluders", stage_json(s.occluders)},
+                       {"depth", stage_json(s.depth)},
+                       {"depth_occluders", s.depth_occluders},
+                       {"depth_texels", s.depth_texels},
                        {"objects_drawn", s.objects_drawn},
                        {"triangles_drawn", s.triangles_drawn},
                        {"milliseconds", s.milliseconds}});

@@ -97,19 +97,22 @@ void count(CullStageStats& stage, uint32_t triangles, bool culled) {
 }  // namespace
 
 VisibilityCuller::VisibilityCuller(const Scene& scene, std::vector<uint32_t> triangles_per_instance,
-                                   int max_occluders)
+                                   int max_occluders, int max_depth_occluders)
     : scene_(scene),
       level_(scene.level),
       triangles_(std::move(triangles_per_instance)),
-      max_occluders_(max_occluders) {
+      max_occluders_(max_occluders),
+      max_depth_occluders_(max_depth_occluders) {
     const size_t n = scene.instances.size();
     triangles_.resize(n, 0);
     bounds_.resize(n);
     unbounded_.assign(n, 0);
+    occluder_shape_.assign(n, 0);
     instance_zones_.resize(n);
     zone_instances_.resize(level_.zones.size());
     for (uint32_t i = 0; i < n; ++i) {
         unbounded_[i] = scene.instances[i].kind == ShapeKind::kPlane;
+        occluder_shape_[i] = can_occlude(scene.instances[i]);
         if (unbounded_[i]) {
             unbounded_list_.push_back(i);
             continue;
@@ -423,6 +426,7 @@ const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float a
     *stats_ = CullStats{};
     const size_t n = scene_.instances.size();
     chosen_.clear();
+    depth_chosen_.clear();
     occluders_.clear();
     std::fill(zone_visible_.begin(), zone_visible_.end(), uint8_t(1));
     eye_ = DVec3(camera.eye());
@@ -478,6 +482,8 @@ const std::vector<uint8_t>& VisibilityCuller::cull(const Camera& camera, float a
             for (size_t i = 0; i < n; ++i)
                 if (!unbounded_[i]) evaluate(i, false);
         }
+        if (level >= CullLevel::kOccluders && camera.projection == Projection::kPerspective)
+            occlude_by_depth(camera, aspect);
     }
     for (size_t i = 0; i < n; ++i)
         if (draw_[i]) {

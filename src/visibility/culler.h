@@ -9,6 +9,7 @@
 #include "scene/camera.h"
 #include "scene/scene.h"
 #include "visibility/convex.h"
+#include "visibility/occlusion_buffer.h"
 
 namespace glint {
 
@@ -17,7 +18,7 @@ enum class CullLevel {
     kNone,
     kFrustum,    // object bounds against the view frustum
     kPortals,    // + the zones seen through open portals
-    kOccluders,  // + the best few anti-portals' occlusion volumes
+    kOccluders,  // + the best few anti-portals' occlusion volumes, the occluders' depth buffer
     kAll,        // + what the fog hides completely
 };
 
@@ -36,7 +37,9 @@ struct CullStats {
     bool camera_in_zone = false;
     bool traversal_overflow = false;  // too many portal paths: every zone was taken as visible
     uint32_t zones_visited = 0, portals_traversed = 0, occluders_used = 0;
-    CullStageStats frustum, fog, portals, occluders;
+    uint32_t depth_occluders = 0;  // objects drawn into the occlusion buffer
+    uint64_t depth_texels = 0;     // texels they wrote
+    CullStageStats frustum, fog, portals, occluders, depth;
     uint64_t objects_drawn = 0, triangles_drawn = 0;
     double milliseconds = 0.0;
 };
@@ -57,6 +60,11 @@ struct CullStats {
 // and their edges plus their own plane, minus the pyramids through their holes — that hide the
 // objects and portals entirely inside. An anti-portal nearer the eye than the near plane's
 // corners is not used: the near plane may cut away the wall it stands for.
+// Last, the occlusion buffer (occlusion_buffer.h): the `max_depth_occluders` objects left to
+// draw that look largest from the eye, of those that make good occluders (opaque boxes, and
+// opaque meshes of few triangles), are drawn into a small depth buffer, and every object left
+// is tested against it; perspective cameras only. The occluders are objects the frame draws (or
+// ones the buffer hides behind such objects), so what hides an object is on screen.
 //
 // All of it is camera-relative and in double (convex.h); tolerances follow each polygon's own
 // size and magnitude (rounding_tolerance), never the scene's extent.
@@ -69,7 +77,7 @@ struct CullStats {
 class VisibilityCuller {
   public:
     VisibilityCuller(const Scene& scene, std::vector<uint32_t> triangles_per_instance,
-                     int max_occluders = 4);
+                     int max_occluders = 4, int max_depth_occluders = 128);
 
     // 1 for every instance to draw; valid until the next call.
     const std::vector<uint8_t>& cull(const Camera& camera, float aspect, CullLevel level,
@@ -78,6 +86,10 @@ class VisibilityCuller {
     // Of the last frame: which zones were found visible, which anti-portals were used.
     const std::vector<uint8_t>& visible_zones() const { return zone_visible_; }
     const std::vector<uint32_t>& used_occluders() const { return chosen_; }
+    // The last frame's occluders drawn into the occlusion buffer, and the buffer (the last frame
+    // that had any drew it).
+    const OcclusionBuffer& depth_buffer() const { return depth_buffer_; }
+    const std::vector<uint32_t>& depth_occluders() const { return depth_chosen_; }
 
   private:
     struct FrustumRef {
@@ -96,12 +108,17 @@ class VisibilityCuller {
     bool in_visible_zone_frustum(size_t instance, const DBox& box) const;
     bool eye_over_portal(uint32_t portal, double margin) const;
     void evaluate(size_t instance, bool through_zones);
+    bool can_occlude(const Instance& instance) const;
+    void collect_occluder_faces(const Instance& instance);
+    void draw_occluder_surfaces();
+    void occlude_by_depth(const Camera& camera, double aspect);
 
     const Scene& scene_;
     const VisibilityLevel& level_;
     std::vector<uint32_t> triangles_;
-    int max_occluders_;
-    std::vector<Bounds3> bounds_;  // world bounds per instance (empty: unbounded, a plane)
+    int max_occluders_, max_depth_occluders_;
+    std::vector<uint8_t> occluder_shape_;  // per instance: may be drawn into the depth buffer
+    std::vector<Bounds3> bounds_;          // world bounds per instance (empty: unbounded, a plane)
     std::vector<uint8_t> unbounded_;
     std::vector<std::vector<int32_t>> instance_zones_;
     std::vector<std::vector<uint32_t>> zone_instances_;  // static instances per zone
@@ -125,7 +142,22 @@ class VisibilityCuller {
     std::vector<std::vector<DVec3>> clip_a_, clip_b_;  // per walk depth
     std::vector<DVec3> polygon_;
     std::vector<std::pair<double, uint32_t>> candidates_;
-    std::vector<uint32_t> chosen_;
+    std::vector<uint32_t> chosen_, depth_chosen_;
+    OcclusionBuffer depth_buffer_;
+    struct FaceEdge {
+        Vec3 lo, hi;  // its corners, ordered
+        uint32_t face, edge;
+        bool forward;  // the face runs from lo to hi
+    };
+    std::vector<OccluderFace> occluder_faces_;              // the first faces_used_ this frame
+    std::vector<std::vector<Vec3>> occluder_face_corners_;  // their world corners
+    std::vector<uint8_t> occluder_face_front_;              // and whether they face the eye
+    uint32_t faces_used_ = 0;
+    std::vector<Vec3> occluder_world_;
+    std::vector<FaceEdge> edge_ends_;
+    std::vector<uint32_t> surface_of_;
+    std::vector<std::pair<uint32_t, uint32_t>> surface_faces_;
+    std::vector<const OccluderFace*> surface_list_;
     std::vector<Occluder> occluders_;
     std::vector<HalfSpace> occluder_planes_;
     std::vector<std::pair<uint32_t, uint32_t>> hole_ranges_;  // planes of each hole pyramid
