@@ -126,6 +126,13 @@ namespace {
 
 constexpr uint8_t kTouched = 1, kCentreCovered = 2, kOuterEdge = 4;
 
+// The texel a coordinate falls in, clamped to the buffer (in double first: a vertex near the
+// near plane can project a long way off it).
+int texel_at_least(double v) { return int(std::clamp(std::floor(v), 0.0, 1073741824.0)); }
+int texel_at_most(double v, int size) {
+    return int(std::clamp(std::floor(v), -1.0, double(size - 1)));
+}
+
 // On a row of texels centred at yc, the first and last texel (lo > hi: none) at whose centre
 // every edge's line is at least `reach` inside — with `touching`, the texels some corner of
 // which is within the edge's margin of its inside instead.
@@ -152,8 +159,8 @@ std::pair<double, double> row_span(const std::vector<Edge>& edges, double yc, do
 }  // namespace
 
 void OcclusionBuffer::touch(const ScreenFace& face) {
-    const int y0 = std::max(0, int(std::floor(face.min_y - face.widest_margin))),
-              y1 = std::min(height_ - 1, int(std::floor(face.max_y + face.widest_margin)));
+    const int y0 = texel_at_least(face.min_y - face.widest_margin),
+              y1 = texel_at_most(face.max_y + face.widest_margin, height_);
     const double slack = 0.5 * (std::fabs(face.gx) + std::fabs(face.gy));
     for (int y = y0; y <= y1; ++y) {
         const double yc = y + 0.5;
@@ -161,6 +168,7 @@ void OcclusionBuffer::touch(const ScreenFace& face) {
         const auto [lo, hi] = row_span(face.edges, yc, 0.0, true, width_ - 1);
         // The centre inside (a shared edge's centres belong to both faces).
         const auto [clo, chi] = row_span(face.edges, yc, -1e-9, false, width_ - 1);
+        if (lo > hi) continue;  // (then both lie in the row)
         for (int x = int(lo); x <= int(hi); ++x) {
             const size_t t = size_t(y) * size_t(width_) + size_t(x);
             if (!(surface_flags_[t] & kTouched)) {
@@ -178,8 +186,8 @@ void OcclusionBuffer::touch(const ScreenFace& face) {
 
 // Marks the touched texels that the segment passes within `margin` of.
 void OcclusionBuffer::block(DVec3 p, DVec3 q, double margin) {
-    const int y0 = std::max(0, int(std::floor(std::min(p.y, q.y) - margin))),
-              y1 = std::min(height_ - 1, int(std::floor(std::max(p.y, q.y) + margin)));
+    const int y0 = texel_at_least(std::min(p.y, q.y) - margin),
+              y1 = texel_at_most(std::max(p.y, q.y) + margin, height_);
     for (int y = y0; y <= y1; ++y) {
         // The part of the segment within the row's band, grown by the margin.
         double t0 = 0.0, t1 = 1.0;
@@ -194,8 +202,8 @@ void OcclusionBuffer::block(DVec3 p, DVec3 q, double margin) {
             continue;
         }
         const double xa = p.x + (q.x - p.x) * t0, xb = p.x + (q.x - p.x) * t1;
-        const int x0 = std::max(0, int(std::floor(std::min(xa, xb) - margin))),
-                  x1 = std::min(width_ - 1, int(std::floor(std::max(xa, xb) + margin)));
+        const int x0 = texel_at_least(std::min(xa, xb) - margin),
+                  x1 = texel_at_most(std::max(xa, xb) + margin, width_);
         for (int x = x0; x <= x1; ++x) {
             const size_t t = size_t(y) * size_t(width_) + size_t(x);
             if (surface_flags_[t] & kTouched) surface_flags_[t] |= kOuterEdge;
@@ -280,10 +288,8 @@ bool OcclusionBuffer::covers(const DBox& box) const {
         max_y = std::max(max_y, y);
     }
     // No sample looks beyond the guard band: only the part of the box within it counts.
-    const Rect rect{int(std::max(0.0, std::floor(min_x))),
-                    int(std::min(double(width_ - 1), std::floor(max_x))),
-                    int(std::max(0.0, std::floor(min_y))),
-                    int(std::min(double(height_ - 1), std::floor(max_y)))};
+    const Rect rect{texel_at_least(min_x), texel_at_most(max_x, width_), texel_at_least(min_y),
+                    texel_at_most(max_y, height_)};
     if (rect.x0 > rect.x1 || rect.y0 > rect.y1) return false;  // wholly beyond: not judged here
     int level = 0;
     while ((rect.x1 >> level) - (rect.x0 >> level) > 1 ||
