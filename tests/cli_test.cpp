@@ -359,6 +359,37 @@ TEST(Cli, GeneratedLevelsWalkAndReportTheirCulling) {
     EXPECT_NE(render.output.find("occluders  tested"), std::string::npos) << render.output;
 }
 
+// gen-level --mesh-only writes the same level without its zones, portals and anti-portals: the
+// same objects, and the same picture unculled.
+TEST(Cli, MeshOnlyLevelsAreTheLevelWithoutItsVisibility) {
+    test::TempDir dir;
+    const std::string full = (dir.path() / "full.json").string(),
+                      mesh = (dir.path() / "mesh.json").string();
+    ASSERT_EQ(run("gen-level --rooms 14 --seed 4 -o " + quote(full)).status, 0);
+    Result wrote = run("gen-level --rooms 14 --seed 4 --mesh-only -o " + quote(mesh));
+    ASSERT_EQ(wrote.status, 0) << wrote.output;
+    EXPECT_NE(wrote.output.find("geometry only"), std::string::npos) << wrote.output;
+    auto load = [](const std::string& path) {
+        std::ifstream in(path);
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json a = load(full), b = load(mesh);
+    EXPECT_FALSE(a["zones"].empty());
+    EXPECT_FALSE(b.contains("zones") || b.contains("portals") || b.contains("anti_portals"));
+    EXPECT_EQ(a["objects"], b["objects"]);
+    EXPECT_EQ(a["camera_path"], b["camera_path"]);
+    const std::string pa = (dir.path() / "a.pfm").string(), pb = (dir.path() / "b.pfm").string();
+    ASSERT_EQ(
+        run("render " + quote(full) + " --width 32 --height 24 --cull none -o " + quote(pa)).status,
+        0);
+    ASSERT_EQ(run("render " + quote(mesh) + " --width 32 --height 24 -o " + quote(pb)).status, 0);
+    auto bytes = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_EQ(bytes(pa), bytes(pb));
+}
+
 // mlt and radiosity say how their run went: the normalisation and acceptance, the patches,
 // shots and residual.
 TEST(Cli, MltAndRadiosityReportTheirRun) {

@@ -55,6 +55,7 @@ struct GenLevelArgs {
     int rooms = 10;
     uint64_t seed = 1;
     std::string output = "level.json";
+    bool mesh_only = false;
 };
 
 struct WalkArgs {

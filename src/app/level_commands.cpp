@@ -43,6 +43,8 @@ void add_gen_level_options(CLI::App& cmd, GenLevelArgs& a) {
     cmd.add_option("--rooms", a.rooms, "Rooms in the building")->capture_default_str();
     cmd.add_option("--seed", a.seed, "Random seed")->capture_default_str();
     cmd.add_option("-o,--output", a.output, "Level file (.json)")->capture_default_str();
+    cmd.add_flag("--mesh-only", a.mesh_only,
+                 "Geometry only: no zones, portals or anti-portals (as a modelled level)");
 }
 
 void add_walk_options(CLI::App& cmd, WalkArgs& a) {
@@ -68,8 +70,11 @@ int run_gen_level(const GenLevelArgs& args) {
     if (args.rooms < 1 || args.rooms > 100000)
         throw InputError("", "--rooms", "must be between 1 and 100000");
     prepare_output(args.output);
-    write_file(args.output, generate_level(args.rooms, args.seed).dump(1) + '\n');
-    fmt::print(stderr, "wrote {} ({} rooms)\n", args.output, args.rooms);
+    nlohmann::ordered_json level = generate_level(args.rooms, args.seed);
+    if (args.mesh_only) level = geometry_only(std::move(level));
+    write_file(args.output, level.dump(1) + '\n');
+    fmt::print(stderr, "wrote {} ({} rooms{})\n", args.output, args.rooms,
+               args.mesh_only ? ", geometry only" : "");
     return 0;
 }
 

@@ -152,12 +152,14 @@ void VisibilityCuller::draw_occluder_surfaces() {
     for (size_t e = 0; e < edge_ends_.size();) {
         size_t end = e + 1;
         while (end < edge_ends_.size() && !key_less(edge_ends_[e], edge_ends_[end])) ++end;
-        const FaceEdge &x = edge_ends_[e], &y = edge_ends_[e + 1];
-        if (end - e == 2 && x.forward != y.forward && x.face != y.face &&
-            occluder_face_front_[x.face] == occluder_face_front_[y.face]) {
-            occluder_faces_[x.face].shared[x.edge] = 1;
-            occluder_faces_[y.face].shared[y.edge] = 1;
-            surface_of_[root(x.face)] = root(y.face);
+        if (end - e == 2) {
+            const FaceEdge &x = edge_ends_[e], &y = edge_ends_[e + 1];
+            if (x.forward != y.forward && x.face != y.face &&
+                occluder_face_front_[x.face] == occluder_face_front_[y.face]) {
+                occluder_faces_[x.face].shared[x.edge] = 1;
+                occluder_faces_[y.face].shared[y.edge] = 1;
+                surface_of_[root(x.face)] = root(y.face);
+            }
         }
         e = end;
     }

@@ -398,4 +398,9 @@ nlohmann::ordered_json generate_level(int rooms, uint64_t seed) {
     return writer.write();
 }
 
+nlohmann::ordered_json geometry_only(nlohmann::ordered_json level) {
+    for (const char* key : {"zones", "portals", "anti_portals"}) level.erase(key);
+    return level;
+}
+
 }  // namespace glint

@@ -15,4 +15,9 @@ namespace glint {
 // along doorways and up stairwells. The same rooms and seed give the same level.
 nlohmann::ordered_json generate_level(int rooms, uint64_t seed);
 
+// The same level as geometry only (`glint gen-level --mesh-only`): its objects, lights,
+// materials, camera and path without zones, portals or anti-portals — a level as authored in
+// a modelling tool, for finding its zones from its geometry.
+nlohmann::ordered_json geometry_only(nlohmann::ordered_json level);
+
 }  // namespace glint
