@@ -57,7 +57,10 @@ glint_layer(radiosity USES core scene shading accel
 glint_layer(visibility USES core scene film
     SOURCES visibility/camera_path.cpp visibility/cull_report.cpp visibility/culler.cpp
             visibility/debug_views.cpp visibility/depth_occluders.cpp
-            visibility/level_generator.cpp visibility/occlusion_buffer.cpp)
+            visibility/level_generator.cpp visibility/occlusion_buffer.cpp
+            visibility/anti_portal_finder.cpp visibility/zone_basins.cpp
+            visibility/zone_boxes.cpp visibility/zone_finder.cpp visibility/zone_grid.cpp
+            visibility/zone_grid_meshes.cpp visibility/zone_portals.cpp)
 
 glint_layer(render USES core scene film io shading accel trace raster radiosity visibility
     SOURCES render/live_view.cpp render/method.cpp render/method_limits.cpp render/radiosity_views.cpp render/raster_view.cpp
@@ -73,7 +76,7 @@ glint_layer(viewer USES core scene film io render visibility accel
 # The farm's scheduling; its MPI transport where MPI was found (docs/farm.md).
 set(GLINT_FARM_SOURCES farm/chunking.cpp)
 set(GLINT_APP_SOURCES app/farm_commands.cpp app/info_command.cpp app/interrupt.cpp
-    app/level_commands.cpp app/render_command.cpp app/view_command.cpp)
+    app/level_commands.cpp app/render_command.cpp app/view_command.cpp app/zone_command.cpp)
 if(MPI_CXX_FOUND)
     list(APPEND GLINT_FARM_SOURCES farm/mpi_farm.cpp)
     list(APPEND GLINT_APP_SOURCES app/mpi_commands.cpp)

@@ -390,6 +390,32 @@ TEST(Cli, MeshOnlyLevelsAreTheLevelWithoutItsVisibility) {
     EXPECT_EQ(bytes(pa), bytes(pb));
 }
 
+// gen-zones writes a level that loads, with zones, portals and anti-portals found in a
+// mesh-only level; bad settings and unreadable inputs exit 2 naming what is wrong.
+TEST(Cli, GenZonesFindsZonesForAMeshOnlyLevel) {
+    test::TempDir dir;
+    const std::string mesh = (dir.path() / "mesh.json").string(),
+                      zoned = (dir.path() / "zoned.json").string();
+    ASSERT_EQ(run("gen-level --rooms 4 --seed 2 --mesh-only -o " + quote(mesh)).status, 0);
+    Result found = run("gen-zones " + quote(mesh) + " -o " + quote(zoned));
+    ASSERT_EQ(found.status, 0) << found.output;
+    std::ifstream in(zoned);
+    const nlohmann::json level = nlohmann::json::parse(in);
+    EXPECT_GE(level["zones"].size(), 3u);
+    EXPECT_FALSE(level["portals"].empty());
+    EXPECT_FALSE(level["anti_portals"].empty());
+    Result render = run("render " + quote(zoned) + " --width 16 --height 12 -o " +
+                        quote((dir.path() / "z.pfm").string()));
+    EXPECT_EQ(render.status, 0) << render.output;
+    Result voxel = run("gen-zones " + quote(mesh) + " --voxel -1 -o " + quote(zoned));
+    EXPECT_EQ(voxel.status, 2);
+    EXPECT_NE(voxel.output.find("--voxel"), std::string::npos) << voxel.output;
+    Result missing =
+        run("gen-zones " + quote((dir.path() / "none.json").string()) + " -o " + quote(zoned));
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_NE(missing.output.find("none.json"), std::string::npos) << missing.output;
+}
+
 // mlt and radiosity say how their run went: the normalisation and acceptance, the patches,
 // shots and residual.
 TEST(Cli, MltAndRadiosityReportTheirRun) {

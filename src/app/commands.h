@@ -58,6 +58,14 @@ struct GenLevelArgs {
     bool mesh_only = false;
 };
 
+struct GenZonesArgs {
+    std::string level;
+    std::string output = "level.json";
+    double voxel = 0.2;
+    double opening = 0.8;
+    std::optional<std::string> stats_json;
+};
+
 struct WalkArgs {
     std::string level;
     int frames = 100;
@@ -87,6 +95,7 @@ void add_table_flags(CLI::App& command, RenderArgs& args,
                      std::initializer_list<std::string_view> except = {});
 void add_info_options(CLI::App& command, InfoArgs& args);
 void add_gen_level_options(CLI::App& command, GenLevelArgs& args);
+void add_gen_zones_options(CLI::App& command, GenZonesArgs& args);
 void add_walk_options(CLI::App& command, WalkArgs& args);
 void add_merge_options(CLI::App& command, MergeArgs& args);
 void add_view_options(CLI::App& command, ViewArgs& args);
@@ -95,6 +104,7 @@ void add_view_options(CLI::App& command, ViewArgs& args);
 int run_render(const RenderArgs& args);
 int run_info(const InfoArgs& args);
 int run_gen_level(const GenLevelArgs& args);
+int run_gen_zones(const GenZonesArgs& args);
 int run_walk(const WalkArgs& args);
 int run_merge(const MergeArgs& args);
 int run_view(const ViewArgs& args);

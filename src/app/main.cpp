@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
     CLI::App* walk =
         app.add_subcommand("walk", "Move the camera along a level's path, culling every frame");
     glint::add_gen_level_options(*gen_level, gen_level_args);
+    glint::GenZonesArgs gen_zones_args;
+    CLI::App* gen_zones = app.add_subcommand(
+        "gen-zones", "Find zones, portals and anti-portals for a level of plain geometry");
+    glint::add_gen_zones_options(*gen_zones, gen_zones_args);
     glint::add_walk_options(*walk, walk_args);
     glint::MergeArgs merge_args;
     CLI::App* merge = app.add_subcommand(
@@ -54,6 +58,7 @@ int main(int argc, char** argv) {
     std::signal(SIGXFSZ, SIG_IGN);
     const char* doing = render->parsed()      ? "rendering"
                         : gen_level->parsed() ? "generating the level"
+                        : gen_zones->parsed() ? "finding the zones"
                         : walk->parsed()      ? "walking the level"
                         : merge->parsed()     ? "merging the parts"
                         : view->parsed()      ? "viewing the scene"
@@ -61,6 +66,7 @@ int main(int argc, char** argv) {
     try {
         if (render->parsed()) return glint::run_render(render_args);
         if (gen_level->parsed()) return glint::run_gen_level(gen_level_args);
+        if (gen_zones->parsed()) return glint::run_gen_zones(gen_zones_args);
         if (walk->parsed()) return glint::run_walk(walk_args);
         if (merge->parsed()) return glint::run_merge(merge_args);
         if (view->parsed()) return glint::run_view(view_args);

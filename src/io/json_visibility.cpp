@@ -116,4 +116,46 @@ void read_camera_path(const JsonValue& path, VisibilityLevel& level) {
     }
 }
 
+namespace {
+
+nlohmann::ordered_json point_json(Vec3 p) { return nlohmann::ordered_json::array({p.x, p.y, p.z}); }
+
+nlohmann::ordered_json polygon_json(const std::vector<Vec3>& polygon) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::array();
+    for (Vec3 p : polygon) out.push_back(point_json(p));
+    return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json visibility_json(const VisibilityLevel& level) {
+    nlohmann::ordered_json zones = nlohmann::ordered_json::array(),
+                           portals = nlohmann::ordered_json::array(),
+                           anti_portals = nlohmann::ordered_json::array();
+    for (const Zone& zone : level.zones) {
+        nlohmann::ordered_json boxes = nlohmann::ordered_json::array();
+        for (const Bounds3& b : zone.boxes)
+            boxes.push_back({{"min", point_json(b.min)}, {"max", point_json(b.max)}});
+        zones.push_back({{"name", zone.name}, {"boxes", boxes}});
+    }
+    for (const Portal& p : level.portals)
+        portals.push_back(
+            {{"name", p.name},
+             {"zones",
+              {level.zones[size_t(p.zones[0])].name, level.zones[size_t(p.zones[1])].name}},
+             {"vertices", polygon_json(p.vertices)},
+             {"open", p.open}});
+    for (const AntiPortal& a : level.anti_portals) {
+        nlohmann::ordered_json entry = {{"name", a.name}, {"vertices", polygon_json(a.vertices)}};
+        if (!a.holes.empty()) {
+            nlohmann::ordered_json holes = nlohmann::ordered_json::array();
+            for (const auto& hole : a.holes) holes.push_back(polygon_json(hole));
+            entry["holes"] = holes;
+        }
+        if (a.zone >= 0) entry["zone"] = level.zones[size_t(a.zone)].name;
+        anti_portals.push_back(entry);
+    }
+    return {{"zones", zones}, {"portals", portals}, {"anti_portals", anti_portals}};
+}
+
 }  // namespace glint

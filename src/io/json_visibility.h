@@ -13,4 +13,8 @@ void read_portals(const JsonValue& portals, VisibilityLevel& level);
 void read_anti_portals(const JsonValue& anti_portals, VisibilityLevel& level);
 void read_camera_path(const JsonValue& path, VisibilityLevel& level);
 
+// The zones, portals and anti-portals of a level as the members that read_zones,
+// read_portals and read_anti_portals accept (portals name their zones).
+nlohmann::ordered_json visibility_json(const VisibilityLevel& level);
+
 }  // namespace glint
