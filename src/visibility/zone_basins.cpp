@@ -1,6 +1,7 @@
 // The distance field of the zone grid and its zones (zone_steps.h).
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "visibility/zone_steps.h"
 
@@ -9,6 +10,7 @@ namespace glint {
 namespace {
 
 constexpr uint8_t kFar = 250;
+constexpr double kLeastCore = 1.0;  // m³: smaller cores are pockets, not rooms
 
 }  // namespace
 
@@ -72,44 +74,69 @@ Basins flood_basins(const ZoneGrid& grid, const std::vector<uint8_t>& depth, uin
             if (xyz[size_t(a)] + 1 < size[a] && !grid.solid(a, c + s)) f(c + s);
         }
     };
-    // The cores: connected cells deeper than any opening, each a zone.
-    std::vector<uint32_t> frontier, next;
+    // The cores: connected cells deeper than any opening, each a zone; a core too small to be
+    // a room (a pocket behind a pillar) is left to the growth below.
+    constexpr int32_t kPocket = -2;
+    const size_t least = size_t(std::ceil(kLeastCore / std::pow(grid.cell(), 3.0)));
+    std::vector<uint32_t> members;
     auto flood = [&](int64_t seed, bool (*accept)(uint8_t, uint8_t), uint8_t limit) {
         const int32_t id = result.count++;
         result.zone[size_t(seed)] = id;
-        frontier.assign(1, uint32_t(seed));
-        while (!frontier.empty()) {
-            next.clear();
-            for (uint32_t c : frontier)
-                for_open_neighbours(c, [&](int64_t q) {
-                    if (result.zone[size_t(q)] == kInsideSolid && accept(depth[size_t(q)], limit)) {
-                        result.zone[size_t(q)] = id;
-                        next.push_back(uint32_t(q));
-                    }
-                });
-            frontier.swap(next);
-        }
+        members.assign(1, uint32_t(seed));
+        for (size_t m = 0; m < members.size(); ++m)
+            for_open_neighbours(members[m], [&](int64_t q) {
+                if (result.zone[size_t(q)] == kInsideSolid && accept(depth[size_t(q)], limit)) {
+                    result.zone[size_t(q)] = id;
+                    members.push_back(uint32_t(q));
+                }
+            });
     };
     auto deeper = [](uint8_t d, uint8_t limit) { return d > limit; };
     for (int64_t c = 0; c < n; ++c)
-        if (result.zone[size_t(c)] == kInsideSolid && depth[size_t(c)] > opening)
+        if (result.zone[size_t(c)] == kInsideSolid && depth[size_t(c)] > opening) {
             flood(c, deeper, opening);
+            if (members.size() >= least) continue;
+            for (uint32_t m : members) result.zone[m] = kPocket;
+            --result.count;
+        }
+    for (int32_t& z : result.zone)
+        if (z == kPocket) z = kInsideSolid;
     result.maxima = size_t(result.count);
-    // Grown back into the rest of the empty space, breadth first from all cores at once (a
-    // cell ties to the lowest core), so that two rooms meet in the middle of their doorway.
-    frontier.clear();
-    for (int64_t c = 0; c < n; ++c)
-        if (result.zone[size_t(c)] != kInsideSolid) frontier.push_back(uint32_t(c));
-    while (!frontier.empty()) {
-        next.clear();
-        for (uint32_t c : frontier)
-            for_open_neighbours(c, [&](int64_t q) {
-                if (result.zone[size_t(q)] == kInsideSolid && depth[size_t(q)] > 0) {
-                    result.zone[size_t(q)] = result.zone[c];
-                    next.push_back(uint32_t(q));
-                }
-            });
-        frontier.swap(next);
+    // Grown back into the rest of the empty space deepest first, breadth first within a depth
+    // (a cell goes to the first core that reaches it): two rooms meet in their doorway, where
+    // the fronts from either side arrive at the same depth.
+    std::array<std::vector<uint32_t>, 256> queue;
+    std::array<size_t, 256> next{};
+    int top = 0;
+    auto grow_from = [&](int64_t c) {
+        for_open_neighbours(c, [&](int64_t q) {
+            const uint8_t d = depth[size_t(q)];
+            if (result.zone[size_t(q)] != kInsideSolid || d == 0) return;
+            result.zone[size_t(q)] = result.zone[size_t(c)];
+            queue[d].push_back(uint32_t(q));
+            top = std::max(top, int(d));
+        });
+    };
+    // The cores' surface cells first (growing from a cell while still sweeping would carry a
+    // label along the sweep).
+    members.clear();
+    for (int64_t c = 0; c < n; ++c) {
+        if (result.zone[size_t(c)] == kInsideSolid) continue;
+        bool surface = false;
+        for_open_neighbours(c, [&](int64_t q) {
+            surface = surface || (result.zone[size_t(q)] == kInsideSolid && depth[size_t(q)] > 0);
+        });
+        if (surface) members.push_back(uint32_t(c));
+    }
+    for (uint32_t c : members) grow_from(c);
+    while (top > 0) {
+        if (next[size_t(top)] == queue[size_t(top)].size()) {
+            queue[size_t(top)].clear();
+            queue[size_t(top)].shrink_to_fit();
+            next[size_t(top--)] = 0;
+            continue;
+        }
+        grow_from(queue[size_t(top)][next[size_t(top)]++]);
     }
     // Empty space no core reaches (narrow everywhere): a zone of its own per piece.
     auto any = [](uint8_t d, uint8_t) { return d > 0; };

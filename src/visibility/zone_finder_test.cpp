@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "core/rng.h"
@@ -14,6 +15,102 @@
 
 namespace glint {
 namespace {
+
+int32_t zone_at(const VisibilityLevel& level, Vec3 p) {
+    for (size_t z = 0; z < level.zones.size(); ++z)
+        for (const Bounds3& box : level.zones[z].boxes)
+            if (glm::all(glm::lessThanEqual(box.min, p)) &&
+                glm::all(glm::lessThanEqual(p, box.max)))
+                return int32_t(z);
+    return -1;
+}
+
+bool portal_between(const VisibilityLevel& level, int32_t a, int32_t b, Vec3 p) {
+    for (const Portal& portal : level.portals) {
+        const Bounds3 box = polygon_bounds(portal.vertices);
+        if (((portal.zones[0] == a && portal.zones[1] == b) ||
+             (portal.zones[0] == b && portal.zones[1] == a)) &&
+            glm::all(glm::lessThanEqual(box.min - 1e-4f, p)) &&
+            glm::all(glm::lessThanEqual(p, box.max + 1e-4f)))
+            return true;
+    }
+    return false;
+}
+
+// Whether the segment from p to q, between two zones, crosses a portal between them (the found
+// portals are rectangles in grid planes).
+bool crosses_portal(const VisibilityLevel& level, Vec3 p, Vec3 q) {
+    const int32_t a = zone_at(level, p), b = zone_at(level, q);
+    if (a == b) return true;
+    for (const Portal& portal : level.portals) {
+        if (!((portal.zones[0] == a && portal.zones[1] == b) ||
+              (portal.zones[0] == b && portal.zones[1] == a)))
+            continue;
+        const Vec3 n = polygon_normal(portal.vertices);
+        const float dp = glm::dot(p - portal.vertices[0], n),
+                    dq = glm::dot(q - portal.vertices[0], n);
+        if ((dp > 0.0f) == (dq > 0.0f)) continue;
+        const Vec3 hit = p + (q - p) * (dp / (dp - dq));
+        const Bounds3 box = polygon_bounds(portal.vertices);
+        if (glm::all(glm::lessThanEqual(box.min - 1e-4f, hit)) &&
+            glm::all(glm::lessThanEqual(hit, box.max + 1e-4f)))
+            return true;
+    }
+    return false;
+}
+
+// Two 4 × 3 × 4 m rooms side by side under one roof, joined by a 1.2 m doorway in the wall
+// between them, the first with a doorway to the outside; walls and floors 0.2 m thick, ending
+// at coordinates that floats do not hold exactly (1.4, 2.6).
+constexpr const char* kTwoRooms = R"({
+  "materials": {"wall": {"base_color": [0.8, 0.8, 0.8]}},
+  "objects": [
+    {"type": "box", "material": "wall", "min": [-0.1, -0.1, -0.1], "max": [8.1, 0.1, 4.1]},
+    {"type": "box", "material": "wall", "min": [-0.1, 2.9, -0.1], "max": [8.1, 3.1, 4.1]},
+    {"type": "box", "material": "wall", "min": [-0.1, 0, -0.1], "max": [0.1, 3, 4.1]},
+    {"type": "box", "material": "wall", "min": [7.9, 0, -0.1], "max": [8.1, 3, 4.1]},
+    {"type": "box", "material": "wall", "min": [-0.1, 0, 3.9], "max": [8.1, 3, 4.1]},
+    {"type": "box", "material": "wall", "min": [-0.1, 0, -0.1], "max": [1.4, 3, 0.1]},
+    {"type": "box", "material": "wall", "min": [2.6, 0, -0.1], "max": [8.1, 3, 0.1]},
+    {"type": "box", "material": "wall", "min": [1.4, 2.2, -0.1], "max": [2.6, 3, 0.1]},
+    {"type": "box", "material": "wall", "min": [3.9, 0, -0.1], "max": [4.1, 3, 1.4]},
+    {"type": "box", "material": "wall", "min": [3.9, 0, 2.6], "max": [4.1, 3, 4.1]},
+    {"type": "box", "material": "wall", "min": [3.9, 2.2, 1.4], "max": [4.1, 3, 2.6]},
+    {"type": "box", "material": "wall", "min": [-20, -1, -20], "max": [30, -0.1, 30]}
+  ]
+})";
+
+TEST(ZoneFinder, TwoRoomsJoinedByAPortalOverTheirDoorway) {
+    const test::SceneJob job = test::scene_from_json(kTwoRooms);
+    Diagnostics diagnostics;
+    const VisibilityLevel level = find_zones(job, ZoneFinderSettings{}, diagnostics).level;
+    ASSERT_EQ(level.zones.size(), 3u);
+    const int32_t west = zone_at(level, Vec3(2, 1.5f, 2)), east = zone_at(level, Vec3(6, 1.5f, 2)),
+                  outside = zone_at(level, Vec3(2, 1.5f, -5));
+    ASSERT_GE(west, 0);
+    ASSERT_GE(east, 0);
+    ASSERT_GE(outside, 0);
+    EXPECT_NE(west, east);
+    EXPECT_NE(west, outside);
+    EXPECT_NE(east, outside);
+    // The doorways' openings lie in portals between the zones on either side of them.
+    for (float y : {0.1f, 1.1f, 2.1f})
+        for (float z : {1.45f, 2.0f, 2.55f})
+            EXPECT_TRUE(portal_between(level, west, east, Vec3(4, y, z)));
+    EXPECT_TRUE(portal_between(level, west, outside, Vec3(2, 1.1f, 0)));
+    // None between the east room and the outside: a wall and the floor are in between.
+    for (const Portal& portal : level.portals)
+        EXPECT_FALSE((portal.zones[0] == east && portal.zones[1] == outside) ||
+                     (portal.zones[0] == outside && portal.zones[1] == east));
+    // Anti-portals lie in the walls: the long north wall's mid-plane holds one.
+    bool north = false;
+    for (const AntiPortal& a : level.anti_portals) {
+        const Bounds3 b = polygon_bounds(a.vertices);
+        north = north ||
+                (b.min.z == b.max.z && b.min.z > 3.9f && b.max.z < 4.1f && b.extent().x > 6.0f);
+    }
+    EXPECT_TRUE(north);
+}
 
 // A mesh counts as a solid only when it is closed: a cube of 12 triangles fills the faces inside
 // it; with one triangle gone it fills none and is warned about.
@@ -44,24 +141,78 @@ TEST(ZoneFinder, ClosedMeshesAreSolidsOpenOnesAreNot) {
     }
 }
 
+// A generated level of two floors (doorways, shut doors, a stairwell) and the same level
+// exported as plain geometry with the zones found for it; found once for the tests below.
+struct FoundLevel {
+    test::SceneJob full, mesh;
+};
+
+const FoundLevel& found_level() {
+    static const FoundLevel level = [] {
+        const nlohmann::ordered_json json = generate_level(24, 3);
+        FoundLevel l{test::scene_from_json(json.dump()),
+                     test::scene_from_json(geometry_only(json).dump())};
+        Diagnostics diagnostics;
+        l.mesh.level = find_zones(l.mesh, ZoneFinderSettings{}, diagnostics).level;
+        return l;
+    }();
+    return level;
+}
+
+// Against the generator's own zones: every open doorway and stairwell it made is found, as a
+// portal between the zones on either side or inside one zone (a stairwell joins the rooms it
+// climbs between, deeper than an opening); a shut door is a wall; and there are as many zones
+// as rooms and outdoors, less the stairwells' joins.
+TEST(ZoneFinder, FindsTheGeneratorsOpeningsAndRooms) {
+    const FoundLevel& l = found_level();
+    const VisibilityLevel& mine = l.full.level;
+    const VisibilityLevel& found = l.mesh.level;
+    size_t open = 0, joined = 0, stairwells = 0;
+    for (const Portal& portal : mine.portals) {
+        const Vec3 normal = polygon_normal(portal.vertices);
+        Vec3 centre(0.0f);
+        for (Vec3 v : portal.vertices) centre += v / float(portal.vertices.size());
+        const int32_t a = zone_at(found, centre + 0.4f * normal),
+                      b = zone_at(found, centre - 0.4f * normal);
+        ASSERT_GE(a, 0) << portal.name;
+        ASSERT_GE(b, 0) << portal.name;
+        const bool stairwell = std::fabs(normal.y) > 0.5f;
+        stairwells += stairwell;
+        if (!portal.open) {
+            EXPECT_NE(a, b) << portal.name << ": a shut door is a wall";
+            EXPECT_FALSE(portal_between(found, a, b, centre)) << portal.name;
+            continue;
+        }
+        ++open;
+        if (a == b) {
+            ++joined;
+            EXPECT_TRUE(stairwell) << portal.name << ": a doorway inside one found zone";
+            continue;
+        }
+        // Sight lines straight through the opening, at its centre and a few centimetres in from
+        // its corners, cross a portal between the zones at their ends.
+        std::vector<Vec3> through{centre};
+        for (Vec3 v : portal.vertices) through.push_back(v + 0.05f * glm::normalize(centre - v));
+        for (Vec3 p : through)
+            EXPECT_TRUE(crosses_portal(found, p + 0.4f * normal, p - 0.4f * normal)) << portal.name;
+    }
+    EXPECT_GT(open, 20u);
+    EXPECT_GE(stairwells, 1u);
+    EXPECT_EQ(found.zones.size(), mine.zones.size() - joined);
+}
+
 // The zones found for a generated level exported as plain geometry cull nothing that shows:
 // from random cameras of every region, the culled image equals the unculled one; and they do
 // cull.
 TEST(ZoneFinder, FoundZonesNeverHideAVisiblePixel) {
-    const nlohmann::ordered_json json = generate_level(8, 3);
-    const test::SceneJob full = test::scene_from_json(json.dump());
-    test::SceneJob mesh = test::scene_from_json(geometry_only(json).dump());
-    Diagnostics diagnostics;
-    mesh.level = find_zones(mesh, ZoneFinderSettings{}, diagnostics).level;
-    EXPECT_GE(mesh.level.zones.size(), 4u);
-    EXPECT_GE(mesh.level.portals.size(), 3u);
-    RasterRenderer renderer(mesh, RasterSettings{96, 54, true});
-    VisibilityCuller culler(mesh, renderer.triangle_counts());
-    const std::vector<uint8_t> all(mesh.instances.size(), 1);
+    const FoundLevel& l = found_level();
+    RasterRenderer renderer(l.mesh, RasterSettings{96, 54, true});
+    VisibilityCuller culler(l.mesh, renderer.triangle_counts());
+    const std::vector<uint8_t> all(l.mesh.instances.size(), 1);
     Rng rng(24, 12);
     uint64_t culled = 0;
     for (int c = 0; c < 160; ++c) {
-        const Camera camera = test::random_level_camera(full, rng, c % test::kLevelCameraKinds);
+        const Camera camera = test::random_level_camera(l.full, rng, c % test::kLevelCameraKinds);
         CullStats stats;
         const std::vector<uint8_t>& draw =
             culler.cull(camera, 96.0f / 54.0f, CullLevel::kAll, &stats);

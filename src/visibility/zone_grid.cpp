@@ -77,11 +77,13 @@ class SolidMarker {
     }
 
   private:
-    // Plane indices strictly inside (lo, hi) along the axis; the outermost plane of the grid
-    // (index 0) bounds no face between two cells and is left out.
+    // Plane indices strictly inside (lo, hi) along the axis, or on them when not strict; the
+    // outermost plane of the grid (index 0) bounds no face between two cells and is left out.
     IndexRange planes_within(int axis, const Bounds3& world, bool strict) const {
-        const double lo = double(world.min[axis]) / grid_.cell(),
-                     hi = double(world.max[axis]) / grid_.cell();
+        // Widened by the inset: a face whose inset square is inside may reach past the solid's
+        // float bounds (a wall ending at 1.4 is at 1.39999998).
+        const double lo = double(world.min[axis]) / grid_.cell() - kFaceInset,
+                     hi = double(world.max[axis]) / grid_.cell() + kFaceInset;
         const int64_t offset = int64_t(std::llround(grid_.plane(axis, 0) / grid_.cell()));
         int64_t first = int64_t(strict ? std::floor(lo) + 1 : std::ceil(lo)) - offset;
         int64_t last = int64_t(strict ? std::ceil(hi) - 1 : std::floor(hi)) - offset;
