@@ -29,3 +29,7 @@ target_link_libraries(viewer_bench PRIVATE glint_viewer glint_render glint_test_
 # Many lights: forward against deferred shading with lights culled per tile.
 add_executable(lights_bench lights_bench.cpp)
 target_link_libraries(lights_bench PRIVATE glint_render)
+
+# Zones found in plain geometry (gen-zones) against the generator's: time, memory, culling.
+add_executable(zones_bench zones_bench.cpp)
+target_link_libraries(zones_bench PRIVATE glint_render glint_test_support)

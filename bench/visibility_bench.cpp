@@ -16,7 +16,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -27,58 +26,15 @@
 #include "visibility/camera_path.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
+#include "visible_triangles.h"
 
 namespace {
 
 using namespace glint;
+using namespace glint::bench;
 using Clock = std::chrono::steady_clock;
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? 0.0 : v[v.size() / 2];
-}
-
-// The value below which a share q of v lies (nearest rank).
-double percentile(std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    if (v.empty()) return 0.0;
-    return v[std::min(v.size() - 1, size_t(std::ceil(q * double(v.size())) - 1.0))];
-}
-
-double largest(const std::vector<double>& v) {
-    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
-}
-
-// The same scene with every instance unlit in a colour of its own: instance i is red = i + 1.
-Scene id_scene(const Scene& scene) {
-    Scene ids = scene;
-    ids.fog = FogSettings{};
-    ids.materials.resize(1);
-    for (size_t i = 0; i < ids.instances.size(); ++i) {
-        Material m;
-        m.unlit = true;
-        m.base_color = Color(float(i + 1), 0.0f, 0.0f);
-        ids.instances[i].material = ids.add_material(m);
-        ids.instances[i].override_face_materials = true;
-    }
-    ids.background = Color(0.0f);
-    return ids;
-}
-
 }  // namespace
-
-// The exactly visible triangles from `camera`: those of the instances with a pixel in the ID
-// render without culling.
-uint64_t exactly_visible(RasterRenderer& id_renderer, const Camera& camera,
-                         const std::vector<uint32_t>& triangles) {
-    const Image& id = id_renderer.render(camera, RasterShading::kUnlit);
-    std::set<uint32_t> visible;
-    for (const Color& c : id.pixels)
-        if (c.x > 0.5f) visible.insert(uint32_t(c.x + 0.5f) - 1);
-    uint64_t exact = 0;
-    for (uint32_t i : visible) exact += triangles[i];
-    return exact;
-}
 
 // Culling from random cameras of every region of a level of `rooms` rooms.
 void random_cameras(int rooms, int cameras, int width, int height) {

@@ -1,9 +1,60 @@
 // Zones as boxes (zone_steps.h).
 #include <algorithm>
+#include <array>
 
 #include "visibility/zone_steps.h"
 
 namespace glint {
+
+namespace {
+
+// What lies outside the grid is empty space, seen into only through the grid's outer faces:
+// when the cells on those faces all belong to one zone (the outdoors), the space outside is
+// that zone's too, out to four times the grid's size, so that an eye above or below the level
+// is in a zone rather than in none (which would show everything).
+void add_outside(const ZoneGrid& grid, const Basins& basins,
+                 std::vector<std::vector<Bounds3>>& boxes) {
+    const auto& size = grid.size();
+    int32_t outside = kInsideSolid;
+    bool one = true;
+    for (int a = 0; a < 3 && one; ++a) {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        for (int32_t side : {0, size[a] - 1})
+            for (int32_t k = 0; k < size[c] && one; ++k)
+                for (int32_t j = 0; j < size[b] && one; ++j) {
+                    std::array<int32_t, 3> at;
+                    at[size_t(a)] = side;
+                    at[size_t(b)] = j;
+                    at[size_t(c)] = k;
+                    const int32_t z = basins.zone[size_t(grid.index(at[0], at[1], at[2]))];
+                    if (z == kInsideSolid) continue;
+                    if (outside == kInsideSolid) outside = z;
+                    one = z == outside;
+                }
+    }
+    if (!one || outside == kInsideSolid) return;
+    Bounds3 inner;
+    inner.grow(Vec3(float(grid.plane(0, 0)), float(grid.plane(1, 0)), float(grid.plane(2, 0))));
+    inner.grow(Vec3(float(grid.plane(0, size[0])), float(grid.plane(1, size[1])),
+                    float(grid.plane(2, size[2]))));
+    const Vec3 e = inner.extent();
+    const Vec3 margin(4.0f * std::max({e.x, e.y, e.z}));
+    const Bounds3 outer{inner.min - margin, inner.max + margin};
+    // Six slabs around the grid: below and above it in x, then y, then z, each within the last.
+    for (int a = 0; a < 3; ++a) {
+        Bounds3 low = outer, high = outer;
+        for (int k = 0; k < a; ++k) {
+            low.min[k] = high.min[k] = inner.min[k];
+            low.max[k] = high.max[k] = inner.max[k];
+        }
+        low.max[a] = inner.min[a];
+        high.min[a] = inner.max[a];
+        boxes[size_t(outside)].push_back(low);
+        boxes[size_t(outside)].push_back(high);
+    }
+}
+
+}  // namespace
 
 std::vector<std::vector<Bounds3>> zone_boxes(const ZoneGrid& grid, const Basins& basins) {
     const std::vector<int32_t>& zone = basins.zone;
@@ -47,6 +98,7 @@ std::vector<std::vector<Bounds3>> zone_boxes(const ZoneGrid& grid, const Basins&
                               float(grid.plane(2, z1 + 1))));
                 boxes[size_t(id)].push_back(box);
             }
+    add_outside(grid, basins, boxes);
     return boxes;
 }
 

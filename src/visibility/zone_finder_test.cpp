@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/rng.h"
+#include "io/scene_loader.h"
 #include "raster/raster_renderer.h"
 #include "support/level_cameras.h"
 #include "support/test_support.h"
@@ -138,6 +139,27 @@ TEST(ZoneFinder, ClosedMeshesAreSolidsOpenOnesAreNot) {
         // a triangle's bounds touch (the planes at the cube's sides are its faces).
         EXPECT_EQ(grid.solid_faces(), closed ? 3u * 7 * 8 * 8 : 0u);
         EXPECT_EQ(diagnostics.warnings.size(), closed ? 0u : 1u);
+    }
+}
+
+// On files glint did not make: Khronos' Box (a cube of 24 corners, split per face, under a
+// node's rotation) is one closed solid; McGuire's Cornell box is made of open quads and has none.
+TEST(ZoneFinder, ThirdPartyMeshesAreSolidWhenClosed) {
+    GLINT_REQUIRE_SHARED();
+    struct Case {
+        const char* file;
+        size_t solids;
+    };
+    for (const Case& c : {Case{"gltf/khronos-sample-models/Box/glTF/Box.gltf", 1},
+                          Case{"obj/mcguire-cornell-box/CornellBox-Original.obj", 0}}) {
+        Diagnostics diagnostics;
+        const Scene scene = load_scene((test::assets_dir() / c.file).string(), diagnostics);
+        ZoneGrid grid(scene.finite_bounds(), 0.1);
+        Diagnostics found;
+        EXPECT_EQ(mark_solid_faces(scene, grid, found), c.solids) << c.file;
+        // The unit cube: 9 inner planes of 10 × 10 faces per axis.
+        EXPECT_EQ(grid.solid_faces(), c.solids ? 3u * 9 * 10 * 10 : 0u) << c.file;
+        EXPECT_EQ(found.warnings.size(), c.solids ? 0u : 1u) << c.file;
     }
 }
 

@@ -51,7 +51,12 @@ bool closed(const TriangleMesh& mesh) {
 bool covers(const std::array<glm::dvec2, 3>& v, glm::dvec2 p) {
     for (int k = 0; k < 3; ++k) {
         const glm::dvec2 a = v[size_t(k)], b = v[size_t((k + 1) % 3)], e = b - a;
-        const double w = e.x * (p.y - a.y) - e.y * (p.x - a.x);
+        // Evaluated from the edge's lesser end whichever way it runs, so that the two triangles
+        // sharing it get exactly opposite values (rounding cannot put the point in both).
+        const bool forward = a.x < b.x || (a.x == b.x && a.y < b.y);
+        const glm::dvec2 from = forward ? a : b, along = forward ? e : -e;
+        const double side = along.x * (p.y - from.y) - along.y * (p.x - from.x);
+        const double w = forward ? side : -side;
         if (w < 0.0) return false;
         if (w == 0.0 && !(e.y < 0.0 || (e.y == 0.0 && e.x > 0.0))) return false;
     }

@@ -33,7 +33,8 @@ Basins flood_basins(const ZoneGrid& grid, const std::vector<uint8_t>& depth, uin
 // its two zones.
 std::vector<Portal> place_portals(const ZoneGrid& grid, const Basins& basins);
 
-// Each zone as few boxes (world space); cells inside solids join whichever box they extend.
+// Each zone as few boxes (world space); cells inside solids join whichever box they extend. When
+// one zone alone meets the grid's outer faces, the empty space around the grid is its too.
 std::vector<std::vector<Bounds3>> zone_boxes(const ZoneGrid& grid, const Basins& basins);
 
 // Rectangles of solid faces at least `min_area` m² in the grid's planes, one of each stack of
