@@ -81,13 +81,22 @@ constexpr const char* kTwoRooms = R"({
   ]
 })";
 
-TEST(ZoneFinder, TwoRoomsJoinedByAPortalOverTheirDoorway) {
-    const test::SceneJob job = test::scene_from_json(kTwoRooms);
+// The same near the origin and 1e3 and 1e5 m from it (where floats are 0.008 m apart).
+class TwoRooms : public ::testing::TestWithParam<float> {};
+
+TEST_P(TwoRooms, JoinedByAPortalOverTheirDoorway) {
+    const Vec3 offset(GetParam(), 0.0f, GetParam());
+    test::SceneJob job = test::scene_from_json(kTwoRooms);
+    for (Box& box : job.boxes) box.min += offset, box.max += offset;
     Diagnostics diagnostics;
     const VisibilityLevel level = find_zones(job, ZoneFinderSettings{}, diagnostics).level;
-    ASSERT_EQ(level.zones.size(), 3u);
-    const int32_t west = zone_at(level, Vec3(2, 1.5f, 2)), east = zone_at(level, Vec3(6, 1.5f, 2)),
-                  outside = zone_at(level, Vec3(2, 1.5f, -5));
+    ASSERT_EQ(level.zones.size(), 3u) << "offset " << GetParam();
+    auto zone_of = [&](Vec3 p) { return zone_at(level, p + offset); };
+    auto between = [&](int32_t a, int32_t b, Vec3 p) {
+        return portal_between(level, a, b, p + offset);
+    };
+    const int32_t west = zone_of(Vec3(2, 1.5f, 2)), east = zone_of(Vec3(6, 1.5f, 2)),
+                  outside = zone_of(Vec3(2, 1.5f, -5));
     ASSERT_GE(west, 0);
     ASSERT_GE(east, 0);
     ASSERT_GE(outside, 0);
@@ -96,9 +105,8 @@ TEST(ZoneFinder, TwoRoomsJoinedByAPortalOverTheirDoorway) {
     EXPECT_NE(east, outside);
     // The doorways' openings lie in portals between the zones on either side of them.
     for (float y : {0.1f, 1.1f, 2.1f})
-        for (float z : {1.45f, 2.0f, 2.55f})
-            EXPECT_TRUE(portal_between(level, west, east, Vec3(4, y, z)));
-    EXPECT_TRUE(portal_between(level, west, outside, Vec3(2, 1.1f, 0)));
+        for (float z : {1.45f, 2.0f, 2.55f}) EXPECT_TRUE(between(west, east, Vec3(4, y, z)));
+    EXPECT_TRUE(between(west, outside, Vec3(2, 1.1f, 0)));
     // None between the east room and the outside: a wall and the floor are in between.
     for (const Portal& portal : level.portals)
         EXPECT_FALSE((portal.zones[0] == east && portal.zones[1] == outside) ||
@@ -107,11 +115,13 @@ TEST(ZoneFinder, TwoRoomsJoinedByAPortalOverTheirDoorway) {
     bool north = false;
     for (const AntiPortal& a : level.anti_portals) {
         const Bounds3 b = polygon_bounds(a.vertices);
-        north = north ||
-                (b.min.z == b.max.z && b.min.z > 3.9f && b.max.z < 4.1f && b.extent().x > 6.0f);
+        north = north || (b.min.z == b.max.z && b.min.z > offset.z + 3.9f &&
+                          b.max.z < offset.z + 4.1f && b.extent().x > 6.0f);
     }
     EXPECT_TRUE(north);
 }
+
+INSTANTIATE_TEST_SUITE_P(ZoneFinder, TwoRooms, ::testing::Values(0.0f, 1e3f, 1e5f));
 
 // A mesh counts as a solid only when it is closed: a cube of 12 triangles fills the faces inside
 // it; with one triangle gone it fills none and is warned about.

@@ -99,7 +99,10 @@ class SolidMarker {
     bool square_inside(int a, int64_t i, int64_t j, int64_t k,
                        const std::function<bool(const DVec3&)>& inside) const {
         const int b = (a + 1) % 3, c = (a + 2) % 3;
-        const double inset = kFaceInset * grid_.cell();
+        // Past the float spacing far from the origin too (a seam there is only known to it).
+        const double magnitude =
+            std::max(std::fabs(grid_.plane(b, j)), std::fabs(grid_.plane(c, k)));
+        const double inset = kFaceInset * grid_.cell() + 1e-6 * magnitude;
         for (int corner = 0; corner < 4; ++corner) {
             DVec3 p;
             p[a] = grid_.plane(a, i);
@@ -134,7 +137,9 @@ struct ObjectSpace {
 ObjectSpace object_space(const Transform& t, const Bounds3& local) {
     const DVec3 extent = DVec3(local.extent()), centre = DVec3(local.center());
     const double magnitude = glm::length(centre) + glm::length(extent);
-    return {glm::dmat4(t.inverse), 1e-5 * magnitude + 1e-6};
+    // About seven float ulps of the box's magnitude: more would exceed the faces' inset and
+    // open every seam on a grid plane far from the origin (a wall ending at x = 216).
+    return {glm::dmat4(t.inverse), 4e-7 * magnitude + 1e-7};
 }
 
 }  // namespace

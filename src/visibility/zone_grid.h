@@ -61,7 +61,8 @@ class ZoneGrid {
     std::array<std::vector<uint64_t>, 3> solid_, structural_;
 };
 
-// A face is tested inside a solid over its square inset by this fraction of a cell on every side:
+// A face is tested inside a solid over its square inset by this fraction of a cell on every side
+// (and by 1e-6 of its coordinates, about eight float spacings, far from the origin):
 // where two solids meet at a corner or a seam on a grid line (a wall's end against the next
 // wall), the face along the seam touches the outside of each only along its edge. The price: a
 // crack narrower than this between two solids counts as closed.
