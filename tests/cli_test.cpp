@@ -416,6 +416,35 @@ TEST(Cli, GenZonesFindsZonesForAMeshOnlyLevel) {
     EXPECT_NE(missing.output.find("none.json"), std::string::npos) << missing.output;
 }
 
+// A model file is written as a JSON level that loads it by its absolute path; the Cornell box's
+// walls are open quads, no solids, so it is one zone, warned about; other formats exit 2.
+TEST(Cli, GenZonesWrapsModelFilesAndNamesWhatItCannotRead) {
+    GLINT_REQUIRE_SHARED();
+    test::TempDir dir;
+    const std::string zoned = (dir.path() / "zoned.json").string();
+    Result found = run("gen-zones " + quote(cornell_obj()) + " --voxel 20 -o " + quote(zoned));
+    ASSERT_EQ(found.status, 0) << found.output;
+    EXPECT_NE(found.output.find("do not count as solid"), std::string::npos) << found.output;
+    std::ifstream in(zoned);
+    const nlohmann::json level = nlohmann::json::parse(in);
+    ASSERT_EQ(level["objects"].size(), 1u);
+    EXPECT_EQ(level["objects"][0]["type"], "obj");
+    EXPECT_TRUE(
+        std::filesystem::path(level["objects"][0]["file"].get<std::string>()).is_absolute());
+    EXPECT_EQ(level["zones"].size(), 1u);
+    Result render = run("render " + quote(zoned) + " --width 16 --height 12 -o " +
+                        quote((dir.path() / "z.pfm").string()));
+    EXPECT_EQ(render.status, 0) << render.output;
+    const std::string ply = (dir.path() / "mesh.ply").string();
+    std::ofstream(ply) << "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    Result other = run("gen-zones " + quote(ply) + " -o " + quote(zoned));
+    EXPECT_EQ(other.status, 2) << other.output;
+    EXPECT_NE(other.output.find("mesh.ply"), std::string::npos) << other.output;
+}
+
 // mlt and radiosity say how their run went: the normalisation and acceptance, the patches,
 // shots and residual.
 TEST(Cli, MltAndRadiosityReportTheirRun) {

@@ -63,8 +63,10 @@ struct CullStats {
 // Last, the occlusion buffer (occlusion_buffer.h): the `max_depth_occluders` objects left to
 // draw that look largest from the eye, of those that make good occluders (opaque boxes, and
 // opaque meshes of few triangles), are drawn into a small depth buffer, and every object left
-// is tested against it; perspective cameras only. The occluders are objects the frame draws (or
-// ones the buffer hides behind such objects), so what hides an object is on screen.
+// is tested against it; perspective cameras only, and only when more than 20,000 triangles are
+// left to draw (fewer cost the rasterizer about what the stage would). The occluders are objects
+// the frame draws (or ones the buffer hides behind such objects), so what hides an object is on
+// screen.
 //
 // All of it is camera-relative and in double (convex.h); tolerances follow each polygon's own
 // size and magnitude (rounding_tolerance), never the scene's extent.
