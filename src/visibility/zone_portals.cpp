@@ -1,4 +1,4 @@
-// Portals over the openings between basins (zone_steps.h).
+// Portals over the openings between zones (zone_steps.h).
 #include <algorithm>
 #include <array>
 #include <tuple>
@@ -37,8 +37,6 @@ std::vector<Contact> find_contacts(const ZoneGrid& grid, const std::vector<int32
                     contacts.push_back({pair_of(here, below), a, at});
                 }
             }
-    std::stable_sort(contacts.begin(), contacts.end(),
-                     [](const Contact& l, const Contact& r) { return l.pair < r.pair; });
     return contacts;
 }
 
