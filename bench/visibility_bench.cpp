@@ -23,15 +23,15 @@
 #include "io/json_scene_loader.h"
 #include "raster/raster_renderer.h"
 #include "support/level_cameras.h"
+#include "support/visible_triangles.h"
 #include "visibility/camera_path.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
-#include "visible_triangles.h"
 
 namespace {
 
 using namespace glint;
-using namespace glint::bench;
+using namespace glint::test;
 using Clock = std::chrono::steady_clock;
 
 }  // namespace

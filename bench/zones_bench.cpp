@@ -15,15 +15,15 @@
 
 #include "io/json_scene_loader.h"
 #include "support/level_cameras.h"
+#include "support/visible_triangles.h"
 #include "visibility/culler.h"
 #include "visibility/level_generator.h"
 #include "visibility/zone_finder.h"
-#include "visible_triangles.h"
 
 namespace {
 
 using namespace glint;
-using namespace glint::bench;
+using namespace glint::test;
 
 Scene load_level(const nlohmann::ordered_json& json) {
     Scene scene;

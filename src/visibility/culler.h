@@ -63,8 +63,9 @@ struct CullStats {
 // Last, the occlusion buffer (occlusion_buffer.h): the `max_depth_occluders` objects left to
 // draw that look largest from the eye, of those that make good occluders (opaque boxes, and
 // opaque meshes of few triangles), are drawn into a small depth buffer, and every object left
-// is tested against it; perspective cameras only, and only when more than 20,000 triangles are
-// left to draw (fewer cost the rasterizer about what the stage would). The occluders are objects
+// is tested against it; perspective cameras only, and only when more than 20,000 triangles or
+// 128 objects are left to draw (fewer cost the rasterizer about what the stage would). The
+// occluders are objects
 // the frame draws (or ones the buffer hides behind such objects), so what hides an object is on
 // screen.
 //

@@ -17,9 +17,12 @@ constexpr size_t kMostOccluderTriangles = 256;
 // edge-on: far above rounding, so the buffer (occlusion_buffer.cpp) takes every face kept.
 constexpr double kLeastFacing = 1e-6;
 
-// Triangles left to draw under which the stage does not run: the rasterizer draws them in
-// about the time the stage takes (some 0.3 ms on 2 cores, bench/README.md).
+// Triangles and objects left to draw under both of which the stage does not run: the
+// rasterizer draws them in about the time the stage takes (some 0.3 ms on 2 cores,
+// bench/README.md). Inside rooms that is most frames; many small objects (a building's walls
+// and slabs seen from outside) cost a draw each.
 constexpr uint64_t kLeastTrianglesToOcclude = 20000;
+constexpr uint64_t kLeastObjectsToOcclude = 128;
 
 // How many views' worth of solid angle the occluders drawn may add up to.
 constexpr double kViewsOfOccluders = 3.0;
@@ -181,9 +184,12 @@ void VisibilityCuller::draw_occluder_surfaces() {
 void VisibilityCuller::occlude_by_depth(const Camera& camera, double aspect) {
     // Where what is left to draw costs the rasterizer less than this stage would (a fraction of
     // a millisecond), it is not worth running.
-    uint64_t left = 0;
-    for (size_t i = 0; i < draw_.size(); ++i) left += draw_[i] ? triangles_[i] : 0;
-    if (left < kLeastTrianglesToOcclude) return;
+    uint64_t left = 0, objects = 0;
+    for (size_t i = 0; i < draw_.size(); ++i) {
+        left += draw_[i] ? triangles_[i] : 0;
+        objects += draw_[i];
+    }
+    if (left < kLeastTrianglesToOcclude && objects < kLeastObjectsToOcclude) return;
     // The objects to draw that look largest: the solid angle of their bounds' faces that face
     // the eye, roughly (each face's area × cosine over the squared distance to its centre).
     candidates_.clear();

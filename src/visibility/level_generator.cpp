@@ -16,6 +16,8 @@ using Json = nlohmann::ordered_json;
 
 constexpr float kRoomWidth = 6.0f, kRoomHeight = 3.0f, kWall = 0.2f;
 constexpr float kDoorWidth = 1.2f, kDoorHeight = 2.2f, kStairwell = 2.0f, kEye = 1.7f;
+// How far the outdoor zone reaches into the building's outer shell, and around the level.
+constexpr float kInto = 0.01f, kFar = 1000.0f;
 
 Json vec(float x, float y, float z) { return Json::array({x, y, z}); }
 
@@ -24,6 +26,46 @@ struct Room {
     float x0, z0, y0;  // the corner with the smallest coordinates
     std::string zone;
 };
+
+// A rectangle of grid cells, [i0, i1) × [j0, j1).
+struct CellRectangle {
+    int i0, i1, j0, j1;
+};
+
+// The cells of an ni × nj grid where `filled`, as rectangles: the runs along j of each row i,
+// each joined with the same run of the rows after it.
+template <class Filled>
+std::vector<CellRectangle> cell_rectangles(int ni, int nj, Filled filled) {
+    std::vector<CellRectangle> done, open;
+    for (int i = 0; i <= ni; ++i) {
+        std::vector<CellRectangle> runs;
+        for (int j = 0; i < ni && j < nj;) {
+            if (!filled(i, j)) {
+                ++j;
+                continue;
+            }
+            int end = j;
+            while (end < nj && filled(i, end)) ++end;
+            runs.push_back({i, i + 1, j, end});
+            j = end;
+        }
+        std::vector<CellRectangle> still_open;
+        for (const CellRectangle& o : open) {
+            auto same = std::find_if(runs.begin(), runs.end(), [&](const CellRectangle& r) {
+                return r.j0 == o.j0 && r.j1 == o.j1;
+            });
+            if (same == runs.end()) {
+                done.push_back(o);
+            } else {
+                still_open.push_back({o.i0, i + 1, o.j0, o.j1});
+                runs.erase(same);
+            }
+        }
+        still_open.insert(still_open.end(), runs.begin(), runs.end());
+        open = std::move(still_open);
+    }
+    return done;
+}
 
 class LevelWriter {
   public:
@@ -79,6 +121,7 @@ class LevelWriter {
         add_outdoors();
         add_doors();
         add_floors();
+        add_shell_occluders();
         for (const Room& room : rooms_) furnish(room);
         add_camera_path();
         level_["objects"] = objects_;
@@ -300,34 +343,106 @@ class LevelWriter {
         }
     }
 
+    // The building's shell seen from outside, as the outdoors' anti-portals: each facade, each
+    // roof and the ground floor's slab as few rectangles as the footprint allows, 5 cm inside
+    // the outer walls (so they reach down into the ground floor's slab), in the roofs' and the
+    // slab's mid-planes. Per-room anti-portals are too small to be among the few a frame uses.
+    void add_shell_occluders() {
+        const float inset = 0.05f;
+        auto room = [&](int f, int r, int c) { return index(f, r, c) >= 0; };
+        // Facades: on each side, each line of rooms without a neighbour there, over the floors.
+        for (int side = 0; side < 4; ++side) {
+            const int axis = side < 2 ? 0 : 2, step = side % 2 == 0 ? -1 : 1;
+            const int lines = axis == 0 ? columns_ : rows_, along = axis == 0 ? rows_ : columns_;
+            for (int line = 0; line < lines; ++line) {
+                auto outer = [&](int f, int a) {
+                    const int r = axis == 0 ? a : line, c = axis == 0 ? line : a;
+                    return room(f, r, c) &&
+                           !room(f, r + (axis == 2) * step, c + (axis == 0) * step);
+                };
+                const float face = float(line + (step > 0)) * kRoomWidth, at = face - step * inset;
+                for (const CellRectangle& q : cell_rectangles(floors_, along, outer)) {
+                    const float y0 = q.i0 == 0 ? -inset : float(q.i0) * kRoomHeight + inset;
+                    std::vector<std::vector<Vec3>> holes;
+                    if (side == 2 && line == 0 && q.i0 == 0 && q.j0 == 0) {  // the entrance
+                        const float mid = 0.5f * kRoomWidth;
+                        holes.push_back(plane_rectangle(2, at, mid - 0.5f * kDoorWidth - 0.05f,
+                                                        mid + 0.5f * kDoorWidth + 0.05f, -0.05f,
+                                                        kDoorHeight + 0.05f));
+                    }
+                    anti_portal("facade " + std::to_string(side) + "." + std::to_string(line),
+                                plane_rectangle(axis, at, float(q.j0) * kRoomWidth + inset,
+                                                float(q.j1) * kRoomWidth - inset, y0,
+                                                float(q.i1) * kRoomHeight - inset),
+                                holes, "outdoors");
+                }
+            }
+        }
+        auto horizontal = [&](const std::string& name, float y, const CellRectangle& q) {
+            anti_portal(name,
+                        horizontal_rectangle(
+                            y, float(q.j0) * kRoomWidth + inset, float(q.j1) * kRoomWidth - inset,
+                            float(q.i0) * kRoomWidth + inset, float(q.i1) * kRoomWidth - inset),
+                        {}, "outdoors");
+        };
+        for (int f = 0; f < floors_; ++f)
+            for (const CellRectangle& q : cell_rectangles(rows_, columns_, [&](int r, int c) {
+                     return room(f, r, c) && !room(f + 1, r, c);
+                 }))
+                horizontal("roof " + std::to_string(f), float(f + 1) * kRoomHeight, q);
+        for (const CellRectangle& q :
+             cell_rectangles(rows_, columns_, [&](int r, int c) { return room(0, r, c); }))
+            horizontal("ground floor", 0.0f, q);
+    }
+
     void add_outdoors() {
         const float width = float(columns_) * kRoomWidth, depth = float(rows_) * kRoomWidth;
-        const float top = float(floors_) * kRoomHeight + 20.0f, margin = 80.0f;
-        // Everything around the building's footprint, and above it.
+        const float margin = 80.0f, roof = float(floors_) * kRoomHeight;
+        // The outdoors is the air around the building, and it reaches into the building's outer
+        // walls, slabs and roofs by 1 cm only (kInto): the faces seen from outside belong to it,
+        // the walls, floors and roofs inside that merely touch them do not (or every one of them
+        // would be drawn from anywhere outdoors). It reaches kFar around, above and below, so a
+        // camera anywhere near the level stands in it.
+        const float in = 0.5f * kWall - kInto;
+        const float w = width + in, d = depth + in;
         Json boxes = Json::array({
-            {{"min", vec(-margin, -1, -margin)}, {"max", vec(width + margin, top, 0)}},
-            {{"min", vec(-margin, -1, depth)}, {"max", vec(width + margin, top, depth + margin)}},
-            {{"min", vec(-margin, -1, 0)}, {"max", vec(0, top, depth)}},
-            {{"min", vec(width, -1, 0)}, {"max", vec(width + margin, top, depth)}},
-            {{"min", vec(0, float(floors_) * kRoomHeight + 0.5f * kWall, 0)},
-             {"max", vec(width, top, depth)}},
+            {{"min", vec(-kFar, -kFar, -kFar)}, {"max", vec(width + kFar, kFar, -in)}},
+            {{"min", vec(-kFar, -kFar, d)}, {"max", vec(width + kFar, kFar, depth + kFar)}},
+            {{"min", vec(-kFar, -kFar, -in)}, {"max", vec(-in, kFar, d)}},
+            {{"min", vec(w, -kFar, -in)}, {"max", vec(width + kFar, kFar, d)}},
+            {{"min", vec(-in, roof + in, -in)}, {"max", vec(w, kFar, d)}},
+            {{"min", vec(-in, -kFar, -in)}, {"max", vec(w, -in, d)}},
         });
         // The footprint's cells without a room, from the first floor that has none up: open
         // air, walled by the rooms beside them. Left in no zone, their walls would belong only
-        // to rooms that the outdoors cannot see into, and vanish seen from outside.
+        // to rooms that the outdoors cannot see into, and vanish seen from outside. A box per
+        // floor, into the walls of the rooms beside it by 1 cm, into the empty cells beside it
+        // and the outdoors around the building by half a wall.
         for (int r = 0; r < rows_; ++r)
             for (int c = 0; c < columns_; ++c) {
-                int f = 0;
-                while (f < floors_ && index(f, r, c) >= 0) ++f;
-                if (f == floors_) continue;
-                const float x0 = float(c) * kRoomWidth, z0 = float(r) * kRoomWidth;
-                const float y0 = f == 0 ? -1.0f : float(f) * kRoomHeight;
-                boxes.push_back({{"min", vec(x0, y0, z0)},
-                                 {"max", vec(x0 + kRoomWidth, top, z0 + kRoomWidth)}});
+                int first = 0;
+                while (first < floors_ && index(first, r, c) >= 0) ++first;
+                for (int f = first; f < floors_; ++f) {
+                    auto reach = [&](int row, int column) {
+                        return index(f, row, column) >= 0 ? -in : 0.5f * kWall;
+                    };
+                    const float x0 = float(c) * kRoomWidth, z0 = float(r) * kRoomWidth;
+                    const float y0 = float(f) * kRoomHeight;
+                    const float bottom = f > first ? y0 : f == 0 ? -0.5f * kWall : y0 + in;
+                    boxes.push_back(
+                        {{"min", vec(x0 - reach(r, c - 1), bottom, z0 - reach(r - 1, c))},
+                         {"max",
+                          vec(x0 + kRoomWidth + reach(r, c + 1), y0 + kRoomHeight + 0.5f * kWall,
+                              z0 + kRoomWidth + reach(r + 1, c))}});
+                }
             }
         zones_.push_back({{"name", "outdoors"}, {"boxes", boxes}});
         box("ground", Vec3(-margin, -0.6f, -margin), Vec3(width + margin, -0.5f * kWall, -0.01f),
             "ground");
+        anti_portal("ground",
+                    horizontal_rectangle(-0.35f, -margin + 0.1f, width + margin - 0.1f,
+                                         -margin + 0.1f, -0.11f),
+                    {});
         // A block of large buildings in front of the entrance, trees behind them.
         for (int i = 0; i < 4; ++i) {
             float x0 = -30.0f + 18.0f * float(i), z0 = -60.0f,

@@ -10,9 +10,11 @@ namespace glint {
 // up to 8 floors of 6 × 3 × 6 m rooms, joined by doorway portals (every room reachable; some
 // other doors shut) and by stairwell portals through the floors; walls, floors (with their
 // stairwell holes) and pillars carry anti-portals; tables, balls and pillars furnish the rooms.
-// Around it an outdoor zone with a block of large buildings whose insides hold anti-portals, a
-// row of trees behind them, linear fog, and a camera path from outdoors through the entrance,
-// along doorways and up stairwells. The same rooms and seed give the same level.
+// Around it an outdoor zone — the air around the building, reaching 1 cm into its outer shell
+// and a kilometre out — whose anti-portals are the building's facades, roofs and ground-floor
+// slab, the ground, and the insides of a block of large buildings; a row of trees behind them,
+// linear fog, and a camera path from outdoors through the entrance, along doorways and up
+// stairwells. The same rooms and seed give the same level.
 nlohmann::ordered_json generate_level(int rooms, uint64_t seed);
 
 // The same level as geometry only (`glint gen-level --mesh-only`): its objects, lights,

@@ -54,6 +54,38 @@ void add_outside(const ZoneGrid& grid, const Basins& basins,
     }
 }
 
+// A box's side that lies wholly on solid faces (the mid-plane of an outer wall) ends half the
+// faces' depth of matter short of it (zone_grid.h), inside the box: an object that only touches
+// the side from inside the solids — an inner wall's end in an outer wall — is not the zone's,
+// while one that reaches into the box (out of the solids) still is.
+void end_short_of_solid_faces(const ZoneGrid& grid, std::array<int32_t, 3> lo,
+                              std::array<int32_t, 3> hi, Bounds3& box) {
+    const auto& size = grid.size();
+    const float shrink = float(0.5 * kFaceDepth * grid.cell());
+    for (int a = 0; a < 3; ++a) {
+        const int b = (a + 1) % 3, c = (a + 2) % 3;
+        for (int side = 0; side < 2; ++side) {
+            const int32_t plane = side ? hi[size_t(a)] + 1 : lo[size_t(a)];
+            if (plane <= 0 || plane >= size[size_t(a)]) continue;  // the grid's outer planes
+            bool solid = true;
+            for (int32_t k = lo[size_t(c)]; k <= hi[size_t(c)] && solid; ++k)
+                for (int32_t j = lo[size_t(b)]; j <= hi[size_t(b)] && solid; ++j) {
+                    std::array<int32_t, 3> at;
+                    at[size_t(a)] = plane;
+                    at[size_t(b)] = j;
+                    at[size_t(c)] = k;
+                    solid = grid.solid(a, grid.index(at[0], at[1], at[2]));
+                }
+            if (!solid) continue;
+            if (side) {
+                box.max[a] -= shrink;
+            } else {
+                box.min[a] += shrink;
+            }
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<std::vector<Bounds3>> zone_boxes(const ZoneGrid& grid, const Basins& basins) {
@@ -96,6 +128,7 @@ std::vector<std::vector<Bounds3>> zone_boxes(const ZoneGrid& grid, const Basins&
                               float(grid.plane(2, z))));
                 box.grow(Vec3(float(grid.plane(0, x1 + 1)), float(grid.plane(1, y1 + 1)),
                               float(grid.plane(2, z1 + 1))));
+                end_short_of_solid_faces(grid, {x, y, z}, {x1, y1, z1}, box);
                 boxes[size_t(id)].push_back(box);
             }
     add_outside(grid, basins, boxes);

@@ -173,6 +173,28 @@ TEST(ZoneFinder, ThirdPartyMeshesAreSolidWhenClosed) {
     }
 }
 
+// A face is solid only where matter reaches past it on both sides (kFaceDepth of a cell): a slab
+// whose top lies 0.3 mm above a grid plane leaves that plane's faces open, so a zone's box that
+// ends short of solid faces still holds the slab's top.
+TEST(ZoneFinder, AFaceIsSolidOnlyWhereMatterReachesPastIt) {
+    const test::SceneJob scene = test::scene_from_json(R"({"objects": [
+        {"type": "box", "min": [-1, -1, -1], "max": [1, 0.0003, 1]}]})");
+    ZoneGrid grid(scene.finite_bounds(), 0.25);
+    Diagnostics diagnostics;
+    ASSERT_EQ(mark_solid_faces(scene, grid, diagnostics), 1u);
+    auto solid_on_plane = [&](double y) {
+        int64_t i = 0;
+        while (grid.plane(1, i) < y - 1e-9) ++i;
+        size_t count = 0;
+        for (int32_t z = 0; z < grid.size()[2]; ++z)
+            for (int32_t x = 0; x < grid.size()[0]; ++x)
+                count += grid.solid(1, grid.index(x, int32_t(i), z));
+        return count;
+    };
+    EXPECT_EQ(solid_on_plane(0.0), 0u);
+    EXPECT_EQ(solid_on_plane(-0.25), 8u * 8u);
+}
+
 // A generated level of two floors (doorways, shut doors, a stairwell) and the same level
 // exported as plain geometry with the zones found for it; found once for the tests below.
 struct FoundLevel {
@@ -254,6 +276,49 @@ TEST(ZoneFinder, FoundZonesNeverHideAVisiblePixel) {
         ASSERT_EQ(shown.pixels, everything.pixels) << "camera " << c;
     }
     EXPECT_GT(culled, 500u);
+}
+
+// Zones hold what can be seen from them, not what touches them from inside solids: with the
+// generator's zones the outdoors holds the facades and the roofs, and none of the upper floors'
+// slabs, whose ends lie inside the outer walls (drawn from anywhere outdoors while the outdoor
+// zone reached the walls' mid-planes). (The found zones end short of a wall's mid-plane only
+// where a box's whole side lies on solid faces; zones_bench measures what that leaves.)
+TEST(ZoneFinder, TheOutdoorsHoldsTheShellNotWhatMeetsItFromInside) {
+    const FoundLevel& l = found_level();
+    for (const test::SceneJob* scene : {&l.full}) {
+        const VisibilityLevel& level = scene->level;
+        const int32_t outdoors = zone_at(level, Vec3(-30.0f, 5.0f, -30.0f));
+        ASSERT_GE(outdoors, 0);
+        auto in_outdoors = [&](const Instance& inst) {
+            const Bounds3 local = scene->object_bounds(inst);
+            Bounds3 world;
+            for (int k = 0; k < 8; ++k) world.grow(inst.world_from_object.point(local.corner(k)));
+            for (const Bounds3& box : level.zones[size_t(outdoors)].boxes)
+                if (glm::all(glm::lessThanEqual(world.min, box.max)) &&
+                    glm::all(glm::lessThanEqual(box.min, world.max)))
+                    return true;
+            return false;
+        };
+        size_t slabs = 0, roofs = 0, facades = 0;
+        for (const Instance& inst : scene->instances) {
+            const std::string& name = inst.name;
+            if (name.rfind("room 1.", 0) == 0 && name.find("floor") != std::string::npos) {
+                ++slabs;
+                EXPECT_FALSE(in_outdoors(inst)) << name;
+            }
+            if (name.find(" roof") != std::string::npos) {
+                ++roofs;
+                EXPECT_TRUE(in_outdoors(inst)) << name;
+            }
+            if (name == "room 0.0 south wall (2)" || name == "room 0.0 west wall") {
+                ++facades;
+                EXPECT_TRUE(in_outdoors(inst)) << name;
+            }
+        }
+        EXPECT_GT(slabs, 8u);
+        EXPECT_GT(roofs, 8u);
+        EXPECT_EQ(facades, 2u);
+    }
 }
 
 }  // namespace

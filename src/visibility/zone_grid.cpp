@@ -56,7 +56,7 @@ class SolidMarker {
     explicit SolidMarker(ZoneGrid& grid) : grid_(grid) {}
 
     // Every face whose square lies within `world` (the solid's world bounds) and whose four
-    // corners `inside` accepts.
+    // corners, each kFaceDepth of a cell either side of it, `inside` accepts.
     void mark_convex(const Bounds3& world, const std::function<bool(const DVec3&)>& inside) {
         const bool structure = structural(world);
         for (int a = 0; a < 3; ++a) {
@@ -103,9 +103,9 @@ class SolidMarker {
         const double magnitude =
             std::max(std::fabs(grid_.plane(b, j)), std::fabs(grid_.plane(c, k)));
         const double inset = kFaceInset * grid_.cell() + 1e-6 * magnitude;
-        for (int corner = 0; corner < 4; ++corner) {
+        for (int corner = 0; corner < 8; ++corner) {
             DVec3 p;
-            p[a] = grid_.plane(a, i);
+            p[a] = grid_.plane(a, i) + ((corner & 4) ? 1.0 : -1.0) * kFaceDepth * grid_.cell();
             p[b] = (corner & 1) ? grid_.plane(b, j + 1) - inset : grid_.plane(b, j) + inset;
             p[c] = (corner >> 1) ? grid_.plane(c, k + 1) - inset : grid_.plane(c, k) + inset;
             if (!inside(p)) return false;

@@ -67,6 +67,10 @@ class ZoneGrid {
 // wall), the face along the seam touches the outside of each only along its edge. The price: a
 // crack narrower than this between two solids counts as closed.
 inline constexpr double kFaceInset = 0.01;
+// And a face is solid only where matter reaches this fraction of a cell beyond it on both sides
+// (less than the inset, so seams on grid planes stay closed): so a zone's box may end short of
+// a face of solids by half of it, and hold no object that only touches it from inside them.
+inline constexpr double kFaceDepth = 0.005;
 
 inline constexpr double kStructural = 1.25;
 

@@ -1,6 +1,6 @@
 // Closed triangle meshes as solids for the zone grid (zone_grid.h): a face is inside when the
 // ray along its normal through its centre crosses the mesh an odd number of times before it,
-// and no triangle's bounds touch it.
+// and no triangle's bounds come within kFaceDepth of a cell of it.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -79,6 +79,7 @@ size_t mark_closed_mesh_faces(const Scene& scene, const Instance& inst, ZoneGrid
         }
     const bool structure = structural(bounds);
     const double h = grid.cell(), slack = 1e-6 * (glm::length(DVec3(bounds.max)) + h);
+    const double depth = kFaceDepth * h;  // matter beyond a solid face, either side
     // Cell index ranges over the mesh's bounds, per axis.
     std::array<int64_t, 3> first, count;
     for (int a = 0; a < 3; ++a) {
@@ -101,8 +102,8 @@ size_t mark_closed_mesh_faces(const Scene& scene, const Instance& inst, ZoneGrid
             Bounds3 tb;
             for (const DVec3& p : t) tb.grow(Vec3(p));
             // Faces the triangle's bounds touch: planes within them, cells overlapping them.
-            const int64_t i0 = std::max<int64_t>(0, cell_of(a, tb.min[a] - slack) + 1),
-                          i1 = std::min<int64_t>(na - 1, cell_of(a, tb.max[a] + slack));
+            const int64_t i0 = std::max<int64_t>(0, cell_of(a, tb.min[a] - slack - depth) + 1),
+                          i1 = std::min<int64_t>(na - 1, cell_of(a, tb.max[a] + slack + depth));
             const double reach = slack - kFaceInset * h;  // the faces' squares are inset
             const int64_t j0 = std::max<int64_t>(0, cell_of(b, tb.min[b] - reach)),
                           j1 = std::min<int64_t>(nb - 1, cell_of(b, tb.max[b] + reach));
@@ -137,8 +138,9 @@ size_t mark_closed_mesh_faces(const Scene& scene, const Instance& inst, ZoneGrid
                 std::sort(row.begin(), row.end());
                 for (size_t m = 0; m + 1 < row.size(); m += 2)
                     for (int64_t i = std::max<int64_t>(0, cell_of(a, row[m]) + 1);
-                         i < na && grid.plane(a, first[size_t(a)] + i) < row[m + 1] - slack; ++i) {
-                        if (grid.plane(a, first[size_t(a)] + i) <= row[m] + slack) continue;
+                         i < na && grid.plane(a, first[size_t(a)] + i) < row[m + 1] - slack - depth;
+                         ++i) {
+                        if (grid.plane(a, first[size_t(a)] + i) <= row[m] + slack + depth) continue;
                         if (touched[size_t((i * nc + k) * nb + j)]) continue;
                         std::array<int32_t, 3> cell;
                         cell[size_t(a)] = int32_t(first[size_t(a)] + i);

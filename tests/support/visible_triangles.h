@@ -1,6 +1,6 @@
 #pragma once
 
-// What the visibility benchmarks share: the exactly visible triangles of a frame (from an
+// What the visibility benchmarks and tests share: the exactly visible triangles of a frame (from an
 // ID-buffer render without culling) and the statistics they report.
 
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include "raster/raster_renderer.h"
 #include "scene/scene.h"
 
-namespace glint::bench {
+namespace glint::test {
 
 inline double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
@@ -58,4 +58,4 @@ inline uint64_t exactly_visible(RasterRenderer& id_renderer, const Camera& camer
     return exact;
 }
 
-}  // namespace glint::bench
+}  // namespace glint::test
