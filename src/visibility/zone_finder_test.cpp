@@ -278,14 +278,14 @@ TEST(ZoneFinder, FoundZonesNeverHideAVisiblePixel) {
     EXPECT_GT(culled, 500u);
 }
 
-// Zones hold what can be seen from them, not what touches them from inside solids: with the
-// generator's zones the outdoors holds the facades and the roofs, and none of the upper floors'
-// slabs, whose ends lie inside the outer walls (drawn from anywhere outdoors while the outdoor
-// zone reached the walls' mid-planes). (The found zones end short of a wall's mid-plane only
-// where a box's whole side lies on solid faces; zones_bench measures what that leaves.)
+// Zones hold what can be seen from them, not what touches them from inside solids: the
+// outdoors holds the facades and the roofs, and none of the upper floors' slabs, whose ends lie
+// inside the outer walls (drawn from anywhere outdoors while the outdoor zone reached the
+// walls' mid-planes) — with the generator's zones none, with the found ones at most the four
+// corner rooms' (a box around a corner meets the slab along the corner's edge, off the walls).
 TEST(ZoneFinder, TheOutdoorsHoldsTheShellNotWhatMeetsItFromInside) {
     const FoundLevel& l = found_level();
-    for (const test::SceneJob* scene : {&l.full}) {
+    for (const test::SceneJob* scene : {&l.full, &l.mesh}) {
         const VisibilityLevel& level = scene->level;
         const int32_t outdoors = zone_at(level, Vec3(-30.0f, 5.0f, -30.0f));
         ASSERT_GE(outdoors, 0);
@@ -299,12 +299,12 @@ TEST(ZoneFinder, TheOutdoorsHoldsTheShellNotWhatMeetsItFromInside) {
                     return true;
             return false;
         };
-        size_t slabs = 0, roofs = 0, facades = 0;
+        size_t slabs = 0, slabs_outdoors = 0, roofs = 0, facades = 0;
         for (const Instance& inst : scene->instances) {
             const std::string& name = inst.name;
             if (name.rfind("room 1.", 0) == 0 && name.find("floor") != std::string::npos) {
                 ++slabs;
-                EXPECT_FALSE(in_outdoors(inst)) << name;
+                slabs_outdoors += in_outdoors(inst);
             }
             if (name.find(" roof") != std::string::npos) {
                 ++roofs;
@@ -316,6 +316,7 @@ TEST(ZoneFinder, TheOutdoorsHoldsTheShellNotWhatMeetsItFromInside) {
             }
         }
         EXPECT_GT(slabs, 8u);
+        EXPECT_LE(slabs_outdoors, scene == &l.full ? 0u : 4u);
         EXPECT_GT(roofs, 8u);
         EXPECT_EQ(facades, 2u);
     }
