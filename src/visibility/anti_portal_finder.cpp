@@ -11,6 +11,8 @@ namespace glint {
 namespace {
 
 constexpr double kShortestSide = 1.0;  // metres: thinner cross-sections hide little
+// Metres: a rectangle held by a larger one in a plane no further adds little to it.
+constexpr double kNearPlanes = 1.0;
 constexpr int kMostPerPlane = 32;
 
 struct Rectangle {
@@ -54,6 +56,7 @@ std::vector<AntiPortal> find_anti_portals(const ZoneGrid& grid, double min_area)
     const double h = grid.cell();
     const int64_t least_cells = int64_t(std::ceil(min_area / (h * h)));
     const int32_t least_side = int32_t(std::ceil(kShortestSide / h - 1e-9));
+    const int32_t near_planes = int32_t(std::ceil(kNearPlanes / h - 1e-9));
     std::vector<Rectangle> found;
     std::vector<uint8_t> mask;
     std::vector<int32_t> heights, stack;
@@ -101,8 +104,10 @@ std::vector<AntiPortal> find_anti_portals(const ZoneGrid& grid, double min_area)
         }
     }
     // A stack of the same rectangle in consecutive planes (a thick solid) keeps its middle one;
-    // then, largest first, a rectangle goes where a kept one in a plane nearer than half its
-    // shorter side holds it.
+    // then, largest first, a rectangle goes where a kept one holds it in a plane nearer than
+    // half its shorter side and than kNearPlanes (so the inside of a thick wall is one
+    // anti-portal, while a roof and the floor slabs under it, storeys apart, each cover what the
+    // others do not).
     std::stable_sort(found.begin(), found.end(), [](const Rectangle& l, const Rectangle& r) {
         return std::tie(l.axis, l.j0, l.j1, l.k0, l.k1, l.plane) <
                std::tie(r.axis, r.j0, r.j1, r.k0, r.k1, r.plane);
@@ -121,7 +126,7 @@ std::vector<AntiPortal> find_anti_portals(const ZoneGrid& grid, double min_area)
                      [](const Rectangle& l, const Rectangle& r) { return l.area() > r.area(); });
     std::vector<Rectangle> kept;
     for (const Rectangle& r : middles) {
-        const int32_t reach = std::min(r.j1 - r.j0, r.k1 - r.k0) / 2;
+        const int32_t reach = std::min({(r.j1 - r.j0) / 2, (r.k1 - r.k0) / 2, near_planes});
         bool held = false;
         for (const Rectangle& k : kept)
             held =

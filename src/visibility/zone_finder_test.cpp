@@ -322,5 +322,23 @@ TEST(ZoneFinder, TheOutdoorsHoldsTheShellNotWhatMeetsItFromInside) {
     }
 }
 
+// The found anti-portals include the roof and the ground floor's slab, storeys apart and each
+// of the whole building (24 × 18 m): a roof hides the rooms from above, the slab from below.
+// (While a rectangle within half its shorter side of a larger one holding it was dropped, the
+// roof went.)
+TEST(ZoneFinder, FindsTheRoofAndTheSlabUnderTheBuilding) {
+    const FoundLevel& l = found_level();
+    size_t roof = 0, slab = 0;
+    for (const AntiPortal& a : l.mesh.level.anti_portals) {
+        const Bounds3 b = polygon_bounds(a.vertices);
+        const Vec3 e = b.extent();
+        if (e.y > 1e-3f || e.x * e.z < 0.9f * 24.0f * 18.0f) continue;
+        roof += std::fabs(b.min.y - 6.0f) < 1e-3f;
+        slab += std::fabs(b.min.y) < 1e-3f;
+    }
+    EXPECT_EQ(roof, 1u);
+    EXPECT_EQ(slab, 1u);
+}
+
 }  // namespace
 }  // namespace glint
