@@ -309,11 +309,9 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
         for (uint32_t a = 0; a < level_.anti_portals.size(); ++a)
             if (level_.anti_portals[a].zone < 0) consider(a);
     }
-    const size_t keep = std::min(candidates_.size(), size_t(std::max(0, max_occluders_)));
-    std::partial_sort(candidates_.begin(), candidates_.begin() + ptrdiff_t(keep), candidates_.end(),
-                      [](const auto& x, const auto& y) {
-                          return x.first > y.first || (x.first == y.first && x.second < y.second);
-                      });
+    std::sort(candidates_.begin(), candidates_.end(), [](const auto& x, const auto& y) {
+        return x.first > y.first || (x.first == y.first && x.second < y.second);
+    });
     auto add_pyramid = [&](const std::vector<Vec3>& world) {
         const std::vector<DVec3>& polygon = relative_polygon(world, eye_, polygon_);
         const DVec3 centre = polygon_centroid(polygon);
@@ -323,9 +321,15 @@ void VisibilityCuller::choose_occluders(bool zones_known) {
             if (side != HalfSpace(0.0)) occluder_planes_.push_back(side);
         }
     };
-    for (size_t c = 0; c < keep; ++c) {
+    // Largest first, each unless those chosen already hide it (a building's floors behind its
+    // facade look large and hide nothing more).
+    const size_t most = size_t(std::max(0, max_occluders_));
+    for (size_t c = 0; c < candidates_.size() && chosen_.size() < most; ++c) {
         const uint32_t index = candidates_[c].second;
         const AntiPortal& a = level_.anti_portals[index];
+        if (!occluders_.empty() &&
+            occluded(polygon_bounds(relative_polygon(a.vertices, eye_, polygon_))))
+            continue;
         chosen_.push_back(index);
         Occluder o;
         o.first = uint32_t(occluder_planes_.size());

@@ -56,9 +56,10 @@ struct CullStats {
 // portal nearer its plane than the near plane's corners (or in its plane, within rounding)
 // goes through without clipping (planes through an eye in the portal's plane are degenerate).
 // Then the `max_occluders` anti-portals with the largest projected area among those in the
-// view (and in a visible zone, if owned) cast occlusion volumes — the planes through the eye
-// and their edges plus their own plane, minus the pyramids through their holes — that hide the
-// objects and portals entirely inside. An anti-portal nearer the eye than the near plane's
+// view (and in a visible zone, if owned), each but the first unless the larger ones chosen
+// hide it, cast occlusion volumes — the planes through the eye and their edges plus their own
+// plane, minus the pyramids through their holes — that hide the objects and portals entirely
+// inside. An anti-portal nearer the eye than the near plane's
 // corners is not used: the near plane may cut away the wall it stands for.
 // Last, the occlusion buffer (occlusion_buffer.h): the `max_depth_occluders` objects left to
 // draw that look largest from the eye, of those that make good occluders (opaque boxes, and

@@ -159,6 +159,22 @@ TEST(Visibility, AnAntiPortalHidesAPortal) {
     EXPECT_EQ(stats.occluders_used, 1u);
 }
 
+// The few anti-portals a frame uses are the largest in view that the larger ones chosen do not
+// already hide: of a wall, a smaller one behind it and one beside it, with room for two, the
+// wall and the one beside it (the one behind hides nothing the wall does not).
+TEST(Visibility, AnAntiPortalHiddenByALargerOneIsNotUsed) {
+    const test::SceneJob scene = test::scene_from_json(R"({"anti_portals": [
+        {"name": "wall", "vertices": [[10, 0, -4], [10, 0, 4], [10, 4, 4], [10, 4, -4]]},
+        {"name": "behind", "vertices": [[12, 0, -3], [12, 0, 3], [12, 3, 3], [12, 3, -3]]},
+        {"name": "beside", "vertices": [[10, 0, 5], [10, 0, 8], [10, 3, 8], [10, 3, 5]]}]})");
+    VisibilityCuller culler(scene, {}, 2);
+    culler.cull(Camera::look_at(Vec3(0, 1.5f, 0), Vec3(10, 1.5f, 0), Vec3(0, 1, 0), 90.0f), 1.0f,
+                CullLevel::kOccluders);
+    std::set<std::string> used;
+    for (uint32_t a : culler.used_occluders()) used.insert(scene.level.anti_portals[a].name);
+    EXPECT_EQ(used, Names({"wall", "beside"}));
+}
+
 TEST(Visibility, AnOccluderWithAHoleHidesOnlyWhatTheHoleDoesNotShow) {
     const Vec3 eye(2, 1.5f, 5), target(20, 1.5f, 5);
     // A hole in line with the portal: B is seen through it.
